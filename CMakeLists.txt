@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+project(psp_exact LANGUAGES CXX)
+
+# Release by default: the exact build is slow enough without -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings on; fused multiply-add off because it breaks the error bounds of
+# the floating-point filters (geogram's warning, see STYLE.md).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O2)
+endif()
+
+option(PSP_WITH_CGAL "Build the CGAL-backed pieces (LP second opinion, exact disjointness)" ON)
+option(PSP_WITH_CDD "Build the cddlib cross-check of the double description" ON)
+option(PSP_WITH_PPL "Build the PPL cross-check of the double description" ON)
+option(PSP_BUILD_TESTS "Build the Catch2 tests" ON)
+option(PSP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(PkgConfig QUIET)
+find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+
+add_subdirectory(exact)
+add_subdirectory(checker)
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+if(PSP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PSP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian machine: installs what is missing,
+# builds, and runs the main job or the tests.
+#
+#   ./build.sh run     build, then run the main job on its embedded default
+#   ./build.sh test    build, then run the whole test suite (what CI runs)
+#   ./build.sh deps    only install the missing Debian packages
+#   ./build.sh build   only configure and build (into ./build)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(cmake g++ make libgmp-dev libcgal-dev libboost-dev catch2 libcdd-dev libppl-dev
+          python3 python3-matplotlib)
+
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "build.sh: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+build() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j "$(nproc)"
+}
+
+case "${1:-run}" in
+  deps) install_missing ;;
+  build) install_missing; build ;;
+  run)
+    install_missing; build
+    ./build/cli/psp build --random 8 --seed 1
+    ;;
+  test)
+    install_missing; build
+    cd build && ctest --output-on-failure -j "$(nproc)"
+    ;;
+  *) echo "usage: ./build.sh [run|test|deps|build]" >&2; exit 2 ;;
+esac

@@ -1,0 +1,9 @@
+// The subcommands of `psp`. Each returns the process exit code.
+#pragma once
+
+namespace psp::cli {
+
+int cmd_gen(int argc, char** argv);
+int cmd_build(int argc, char** argv);
+
+}  // namespace psp::cli

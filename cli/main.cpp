@@ -1,0 +1,42 @@
+// psp: exact Plücker space partition trees. See README.md.
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "exact/scene.hpp"
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace {
+
+const char* kUsage =
+    "usage: psp COMMAND [options]   (psp COMMAND --help for its options)\n"
+    "\n"
+    "  gen      write a random scene of SPEC §7 as OFF\n"
+    "  build    build the exact PSP tree of a scene and print its statistics\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace psp::cli;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "gen") return cmd_gen(argc, argv);
+    if (command == "build") return cmd_build(argc, argv);
+    std::cerr << "psp: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  } catch (const UsageError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const psp::InputError& e) {
+    std::cerr << "psp: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "psp " << command << ": error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,41 @@
+#include "cli/scene_source.hpp"
+
+#include "exact/random_scene.hpp"
+
+namespace psp::cli {
+
+std::vector<OptionSpec> scene_options() {
+  return {
+      {"random", true, "generate N random triangles (SPEC §7) instead of reading a file"},
+      {"seed", true, "seed of --random (default 1)"},
+      {"size", true, "box size S of --random (default 65536)"},
+      {"window", true, "x0,y0,x1,y1,z (exact rationals); default: the scene's"},
+  };
+}
+
+Scene load_scene(const Args& args) {
+  const bool random = args.has("random");
+  if (random && !args.positional().empty())
+    throw UsageError("psp " + args.command() + ": give a scene file or --random, not both");
+  if (random) {
+    RandomSceneOptions o;
+    o.triangles = static_cast<int>(args.get_int("random", 1, 0, 100000));
+    o.seed = static_cast<std::uint64_t>(args.get_int("seed", 1, 0, INT64_MAX));
+    o.size = args.get_int("size", 65536, 2, std::int64_t{1} << 40);
+    return random_scene(o);
+  }
+  if (args.positional().empty())
+    throw UsageError("psp " + args.command() + ": missing the scene file (or --random N)");
+  return read_scene(args.positional()[0]);
+}
+
+Window choose_window(const Args& args, const Scene& scene) {
+  try {
+    if (args.has("window")) return parse_window(args.get("window"));
+    return default_window(scene);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("psp " + args.command() + ": " + e.what());
+  }
+}
+
+}  // namespace psp::cli

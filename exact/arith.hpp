@@ -1,0 +1,43 @@
+// The few number-type operations the templated algorithms need beyond + - *.
+//
+// Exact types decide signs exactly. The float build's tolerance is an
+// explicit, named parameter of the float instantiation (issue 5); it never
+// appears in the exact build.
+#pragma once
+
+#include "exact/numbers.hpp"
+
+#include <cmath>
+
+namespace psp {
+
+template <class T>
+struct Arith;
+
+template <>
+struct Arith<Int> {
+  static constexpr bool exact = true;
+  static int sign(const Int& x, double /*tolerance*/ = 0) { return sgn(x); }
+  // out = (a*p - b*q) / d, the division being exact (fraction-free pivoting).
+  static void pivot(Int& out, const Int& a, const Int& p, const Int& b, const Int& q,
+                    const Int& d, Int& scratch) {
+    mpz_mul(scratch.get_mpz_t(), a.get_mpz_t(), p.get_mpz_t());
+    mpz_submul(scratch.get_mpz_t(), b.get_mpz_t(), q.get_mpz_t());
+    mpz_divexact(out.get_mpz_t(), scratch.get_mpz_t(), d.get_mpz_t());
+  }
+};
+
+template <>
+struct Arith<double> {
+  static constexpr bool exact = false;
+  // Sign with an absolute tolerance: |x| <= tolerance counts as zero.
+  static int sign(double x, double tolerance = 0) {
+    return (x > tolerance) - (x < -tolerance);
+  }
+  static void pivot(double& out, double a, double p, double b, double q, double d,
+                    double& /*scratch*/) {
+    out = (a * p - b * q) / d;
+  }
+};
+
+}  // namespace psp

@@ -1,0 +1,179 @@
+// Building the tree: SPEC §3-§4, the paper's Fig. 4.
+//
+// Two builders produce the same tree from the same cut decisions:
+//  * build_sequential is Fig. 4 literally: each line is inserted from the
+//    root, passed to every child whose cone it cuts, and splits the leaves
+//    it reaches. It recomputes cells along paths; it is the reference.
+//  * build_depth_first grows one node at a time: a node receives the lines
+//    that cut its parent (after the parent's split), in insertion order; the
+//    first that cuts it becomes its split, the later ones that cut it go to
+//    both children, the others are recorded. Which lines reach a node, and
+//    in which order, is the same as in Fig. 4, so the tree is identical
+//    (proofs-notes/depth-first-equals-fig4.md); only the cells on the
+//    current path are alive, so memory stays small.
+//
+// Both are templates on an Engine that owns the cell representation and
+// the cut test:
+//   typename Engine::Cell;
+//   Cell root(const PspTree&);
+//   Side decide(Cell&, int line);                // cut, or which side
+//   void split(const Cell&, int line, Cell& positive, Cell& negative);
+//   void at_leaf(Cell&, PspTree&, int node);     // e.g. emptiness
+#pragma once
+
+#include "exact/tree.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace psp {
+
+// Called now and then during a build: nodes so far and an estimate of the
+// fraction done (the binary measure of the finished leaves).
+using BuildProgress = std::function<void(long nodes, double fraction)>;
+
+struct BuildTiming {
+  double seconds = 0;
+};
+
+// Fills every leaf's label from the recorded sides and splits on its path.
+// Throws std::logic_error if some line's side is unknown at a leaf (which
+// would mean a line was lost during insertion).
+void compute_labels(PspTree& tree);
+
+namespace detail {
+inline std::int32_t add_children(PspTree& t, std::int32_t v, std::int32_t line) {
+  const auto c0 = static_cast<std::int32_t>(t.nodes.size());
+  t.nodes.emplace_back();
+  t.nodes.emplace_back();
+  Node& n = t.nodes[static_cast<size_t>(v)];
+  n.split = line;
+  n.child[0] = c0;
+  n.child[1] = c0 + 1;
+  for (int i = 0; i < 2; ++i) {
+    Node& c = t.nodes[static_cast<size_t>(c0 + i)];
+    c.parent = v;
+    c.depth = n.depth + 1;
+  }
+  return c0;
+}
+}  // namespace detail
+
+template <class Engine>
+class DepthFirstBuilder {
+ public:
+  using Cell = typename Engine::Cell;
+  DepthFirstBuilder(PspTree& tree, Engine& engine, BuildProgress progress = {})
+      : t_(tree), engine_(engine), progress_(std::move(progress)) {}
+
+  BuildTiming run() {
+    const auto start = std::chrono::steady_clock::now();
+    last_report_ = start;
+    sign_.assign(t_.lines.size(), 0);
+    std::vector<int> all(t_.lines.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    Cell root = engine_.root(t_);
+    grow(0, root, all);
+    t_.thread_leaves();
+    BuildTiming timing;
+    timing.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return timing;
+  }
+
+ private:
+  void grow(std::int32_t v, Cell& cell, const std::vector<int>& candidates) {
+    std::vector<int> passed;
+    std::int32_t split = -1;
+    for (int e : candidates) {
+      const Side s = engine_.decide(cell, e);
+      if (s == Side::Cut) {
+        if (split < 0) split = e;
+        else passed.push_back(e);
+      } else {
+        t_.nodes[static_cast<size_t>(v)].records.push_back(SideRecord{e, s});
+        sign_[static_cast<size_t>(e)] = static_cast<std::int8_t>(to_int(s));
+      }
+    }
+    if (split < 0) {
+      Node& n = t_.nodes[static_cast<size_t>(v)];
+      for (size_t i = 0; i < sign_.size(); ++i)
+        if (sign_[i] == 0) throw std::logic_error("a line's side is unknown at a leaf");
+      n.stabs = label_from_signs(t_, sign_);
+      engine_.at_leaf(cell, t_, v);
+      done_ += 1.0 / static_cast<double>(1ull << std::min(n.depth, 62));
+      report();
+    } else {
+      const std::int32_t c0 = detail::add_children(t_, v, split);
+      Cell positive, negative;
+      engine_.split(cell, split, positive, negative);
+      sign_[static_cast<size_t>(split)] = 1;
+      grow(c0, positive, passed);
+      sign_[static_cast<size_t>(split)] = -1;
+      grow(c0 + 1, negative, passed);
+      sign_[static_cast<size_t>(split)] = 0;
+    }
+    for (const auto& r : t_.nodes[static_cast<size_t>(v)].records)
+      sign_[static_cast<size_t>(r.line)] = 0;
+  }
+
+  void report() {
+    if (!progress_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_report_ < std::chrono::milliseconds(500)) return;
+    last_report_ = now;
+    progress_(static_cast<long>(t_.nodes.size()), done_);
+  }
+
+  PspTree& t_;
+  Engine& engine_;
+  BuildProgress progress_;
+  std::vector<std::int8_t> sign_;
+  double done_ = 0;
+  std::chrono::steady_clock::time_point last_report_;
+};
+
+template <class Engine>
+BuildTiming build_depth_first(PspTree& tree, Engine& engine, BuildProgress progress = {}) {
+  return DepthFirstBuilder<Engine>(tree, engine, std::move(progress)).run();
+}
+
+// Fig. 4 literally. Cells are rebuilt along each insertion path.
+template <class Engine>
+BuildTiming build_sequential(PspTree& t, Engine& engine) {
+  using Cell = typename Engine::Cell;
+  const auto start = std::chrono::steady_clock::now();
+  std::function<void(std::int32_t, Cell&, int)> insert = [&](std::int32_t v, Cell& cell,
+                                                              int e) {
+    if (t.nodes[static_cast<size_t>(v)].is_leaf()) {
+      detail::add_children(t, v, e);
+      return;
+    }
+    const int split = t.nodes[static_cast<size_t>(v)].split;
+    Cell halves[2];
+    engine.split(cell, split, halves[0], halves[1]);
+    for (int i = 0; i < 2; ++i) {
+      const std::int32_t c = t.nodes[static_cast<size_t>(v)].child[i];
+      const Side s = engine.decide(halves[i], e);
+      if (s == Side::Cut) insert(c, halves[i], e);
+      else t.nodes[static_cast<size_t>(c)].records.push_back(SideRecord{e, s});
+    }
+  };
+  for (int e = 0; e < static_cast<int>(t.lines.size()); ++e) {
+    Cell root = engine.root(t);
+    const Side s = engine.decide(root, e);
+    if (s == Side::Cut) insert(0, root, e);
+    else t.nodes[0].records.push_back(SideRecord{e, s});
+  }
+  compute_labels(t);
+  t.thread_leaves();
+  BuildTiming timing;
+  timing.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return timing;
+}
+
+}  // namespace psp

@@ -1,0 +1,86 @@
+// The Plücker space partition tree (the paper's Fig. 3, SPEC §2-§5).
+#pragma once
+
+#include "exact/plucker.hpp"
+#include "exact/scene.hpp"
+#include "exact/window.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace psp {
+
+// Where a cone lies with respect to a hyperplane H_e.
+enum class Side : std::int8_t { Negative = -1, Cut = 0, Positive = 1 };
+
+inline int to_int(Side s) { return static_cast<int>(s); }
+
+// A line that reached a node without cutting it: the node's cone lies in the
+// closed halfspace side(., line) >= 0 (Positive) or <= 0 (Negative).
+struct SideRecord {
+  std::int32_t line;
+  Side side;
+};
+
+// A polygon stabbed by every line of a leaf's interior, and the direction:
+// +1 when all of its edge sides are > 0, -1 when all are < 0 (SPEC §5).
+struct Stab {
+  std::int32_t polygon;
+  std::int8_t direction;
+  bool operator==(const Stab& o) const { return polygon == o.polygon && direction == o.direction; }
+  bool operator!=(const Stab& o) const { return !(*this == o); }
+};
+
+// Emptiness of a leaf's open cone with respect to the Grassmann quadric.
+enum class Emptiness : std::int8_t { Unknown = 0, Empty = 1, NonEmpty = 2 };
+
+struct Node {
+  std::int32_t split = -1;  // edge line index, -1 for a leaf
+  std::int32_t child[2] = {-1, -1};  // [0] positive, [1] negative
+  std::int32_t parent = -1;
+  std::int32_t depth = 0;
+  std::vector<SideRecord> records;  // lines that reached here without cutting
+  // Leaf data.
+  std::int32_t prev_leaf = -1, next_leaf = -1;  // the threaded leaf list
+  std::vector<Stab> stabs;                      // the label, by polygon index
+  Emptiness emptiness = Emptiness::Unknown;
+  bool is_leaf() const { return split < 0; }
+  std::int32_t positive() const { return child[0]; }
+  std::int32_t negative() const { return child[1]; }
+};
+
+struct TreeStats {
+  long leaves = 0;
+  long transparent_leaves = 0;
+  long nodes = 0;
+  int height = 0;
+};
+
+class PspTree {
+ public:
+  Window window;
+  std::vector<EdgeLine> lines;       // insertion order
+  std::vector<Vec6<Int>> normals;    // normals[e] . x = side(x, line e)
+  std::vector<int> polygon_first_line;  // polygon k owns lines [first[k], first[k+1])
+  std::vector<Node> nodes;           // nodes[0] is the root
+  std::int32_t first_leaf = -1, last_leaf = -1;
+
+  int polygon_count() const { return static_cast<int>(polygon_first_line.size()) - 1; }
+
+  // Rebuilds prev_leaf/next_leaf in left-to-right (positive first) order.
+  void thread_leaves();
+  TreeStats stats() const;
+};
+
+// The lines and polygon bookkeeping of a tree for this scene and window,
+// with only the root node (a leaf).
+PspTree empty_tree(const Scene& scene, const Window& window);
+
+// The label of a leaf whose sign vector (one entry per line, each +-1) is given.
+std::vector<Stab> label_from_signs(const PspTree& tree, const std::vector<std::int8_t>& sign);
+
+// Structural equality: same shape, splits, recorded sides and labels.
+// Returns "" when equal, otherwise where they first differ.
+std::string first_difference(const PspTree& a, const PspTree& b);
+
+}  // namespace psp

@@ -1,0 +1,72 @@
+#include "support.hpp"
+
+#include "exact/json_read.hpp"
+#include "exact/plucker.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace psp::test {
+
+std::string data_path(const std::string& name) { return std::string(PSP_TEST_DATA) + "/" + name; }
+
+Scene scene_from_text(const std::string& off_text, const std::string& name) {
+  return parse_off(off_text, name);
+}
+
+std::vector<Vector> load_vectors() {
+  std::ifstream in(data_path("vectors/expected.json"));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const JsonValue doc = parse_json(buf.str());
+  std::vector<Vector> out;
+  for (const auto& [name, v] : doc.fields) {
+    Vector x;
+    x.name = name;
+    x.scene = read_scene(data_path("vectors/" + v["file"].as_string()));
+    const auto& w = v["window"];
+    x.window = parse_window(w["x0"].as_string() + "," + w["y0"].as_string() + "," +
+                            w["x1"].as_string() + "," + w["y1"].as_string() + "," +
+                            w["z"].as_string());
+    x.leaves = v["untrimmed"]["leaves"].as_int();
+    x.transparent_leaves = v["untrimmed"]["transparent_leaves"].as_int();
+    x.nodes = v["untrimmed"]["nodes"].as_int();
+    x.height = static_cast<int>(v["untrimmed"]["height"].as_int());
+    x.c_leaves = v["C"]["leaves"].as_int();
+    x.c_nodes = v["C"]["nodes"].as_int();
+    x.g_leaves = v["G"]["leaves"].as_int();
+    x.g_nodes = v["G"]["nodes"].as_int();
+    x.cg_leaves = v["CG"]["leaves"].as_int();
+    x.cg_nodes = v["CG"]["nodes"].as_int();
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+namespace {
+Rat unit(SplitMix64& rng) {  // uniform in the open interval (0, 1)
+  const std::int64_t den = 1 << 20;
+  return Rat(rng.uniform(1, den - 1), den);
+}
+}  // namespace
+
+TestLine random_window_line(SplitMix64& rng, const Window& w) {
+  Point3 p{w.x0 + (w.x1 - w.x0) * unit(rng), w.y0 + (w.y1 - w.y0) * unit(rng), w.z};
+  const Rat span = (w.x1 - w.x0) + (w.y1 - w.y0);
+  Point3 q{p.x + span * (2 * unit(rng) - 1), p.y + span * (2 * unit(rng) - 1),
+           p.z + span * unit(rng)};
+  return {p, q};
+}
+
+std::optional<int> locate_leaf(const PspTree& tree, const Vec6<Int>& line) {
+  int v = 0;
+  while (!tree.nodes[static_cast<size_t>(v)].is_leaf()) {
+    const Node& n = tree.nodes[static_cast<size_t>(v)];
+    const int s = sign(side(line, tree.lines[static_cast<size_t>(n.split)].plucker));
+    if (s == 0) return std::nullopt;
+    v = s > 0 ? n.child[0] : n.child[1];
+  }
+  return v;
+}
+
+}  // namespace psp::test

@@ -1,0 +1,44 @@
+// Helpers shared by the tests: test data, exact 3-D oracles, random lines.
+#pragma once
+
+#include "exact/random_scene.hpp"
+#include "exact/scene.hpp"
+#include "exact/tree.hpp"
+#include "exact/window.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace psp::test {
+
+std::string data_path(const std::string& name);  // tests/data/<name>
+Scene scene_from_text(const std::string& off_text, const std::string& name = "inline.off");
+
+// A test vector of ../shared/vectors (copied into tests/data/vectors).
+struct Vector {
+  std::string name;
+  Scene scene;
+  Window window;
+  long leaves, transparent_leaves, nodes;
+  int height;
+  long c_leaves, c_nodes, g_leaves, g_nodes, cg_leaves, cg_nodes;
+};
+std::vector<Vector> load_vectors();
+
+// A random rational directed line crossing the window's interior towards +z:
+// p in the open window, q = p + (a, b, c) with c > 0.
+struct TestLine {
+  Point3 p, q;
+};
+TestLine random_window_line(SplitMix64& rng, const Window& w);
+
+// Exact 3-D answer from CGAL's exact kernel: does the line pq meet the
+// (convex, planar) polygon? Defined in cgal_oracle.cpp.
+bool cgal_line_meets_polygon(const Point3& p, const Point3& q, const Polygon& polygon);
+
+// Locates the line in the tree by the signs of its sides with the splits.
+// Returns nullopt when the line lies on a split hyperplane (a boundary).
+std::optional<int> locate_leaf(const PspTree& tree, const Vec6<Int>& line);
+
+}  // namespace psp::test
