@@ -1,4 +1,7 @@
-add_library(psp_cli STATIC args.cpp progress.cpp scene_source.cpp cmd_gen.cpp cmd_build.cpp)
+add_library(psp_cli STATIC args.cpp progress.cpp scene_source.cpp cmd_gen.cpp cmd_build.cpp cmd_experiment.cpp)
+target_compile_definitions(psp_cli PRIVATE PSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(Threads REQUIRED)
+target_link_libraries(psp_cli PUBLIC Threads::Threads)
 target_link_libraries(psp_cli PUBLIC psp_exact)
 add_executable(psp main.cpp)
 target_link_libraries(psp PRIVATE psp_cli)

@@ -1,24 +1,59 @@
-// psp build SCENE.off | --random N --seed K  [--window ...] [--json]
+// psp build SCENE.off | --random N --seed K  [--window ...] [--trim ...] [--json]
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
 #include "cli/progress.hpp"
 #include "cli/scene_source.hpp"
-#include "exact/builder.hpp"
-#include "exact/lp_cut.hpp"
+#include "exact/atomic_file.hpp"
+#include "exact/pipeline.hpp"
+#include "exact/ray_engine.hpp"
 
 #include <cstdio>
 #include <iostream>
+#include <sys/stat.h>
 
 namespace psp::cli {
+
+namespace {
+
+JsonObject counts(const TreeStats& s) {
+  JsonObject j;
+  j.add("leaves", s.leaves)
+      .add("transparent_leaves", s.transparent_leaves)
+      .add("nodes", s.nodes)
+      .add("height", s.height);
+  return j;
+}
+
+// Writes DIR/scene.off and DIR/disagreements.jsonl (one leaf per line).
+void write_disagreements(const std::string& dir, const Scene& scene, const Window& window,
+                         const PipelineResult& r) {
+  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+    throw std::runtime_error(dir + ": cannot create the directory");
+  write_file_atomically(dir + "/scene.off", to_off(scene, &window));
+  std::string lines;
+  for (const auto& d : r.leaves.disagreements) {
+    JsonObject j;
+    j.add("node", static_cast<long>(d.node))
+        .add("path", node_path(r.tree, d.node))
+        .add("reason", to_string(d.kind));
+    lines += j.str() + "\n";
+  }
+  write_file_atomically(dir + "/disagreements.jsonl", lines);
+}
+
+}  // namespace
 
 int cmd_build(int argc, char** argv) {
   std::vector<OptionSpec> specs = scene_options();
   specs.insert(specs.end(), {
       {"json", false, "print one JSON object on stdout"},
-      {"lp", true, "exact LP backend of the cut test: simplex (default) or cgal"},
-      {"builder", true, "depth-first (default) or fig4 (the paper's insertion, literally)"},
-      {"no-witness-reuse", false, "solve every LP (do not decide cuts from known points)"},
+      {"trim", true, "none (default), c, g or cg (SPEC §6)"},
+      {"cut", true, "cut test: rays (default: signs over the cell's rays) or lp"},
+      {"lp", true, "exact LP backend of --cut lp: simplex (default) or cgal"},
+      {"no-witness-reuse", false, "--cut lp: solve every LP"},
+      {"no-skeleton", false, "skip the paper's 1-skeleton test at the leaves"},
+      {"disagreements", true, "write the scene and every skeleton disagreement to DIR"},
       {"quiet", false, "no progress on stderr"},
       {"help", false, "this help"},
   });
@@ -30,57 +65,74 @@ int cmd_build(int argc, char** argv) {
   }
   if (args.positional().size() > 1)
     throw UsageError("psp build: unexpected argument '" + args.positional()[1] + "'");
-  const Scene scene = load_scene(args);
-  const Window window = choose_window(args, scene);
-  LpBackend backend;
+  PipelineOptions o;
+  Trim mode;
   try {
-    backend = parse_lp_backend(args.get("lp", "simplex"));
+    mode = parse_trim(args.get("trim", "none"));
+    o.cut = parse_cut_method(args.get("cut", "rays"));
+    o.lp = parse_lp_backend(args.get("lp", "simplex"));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("psp build: ") + e.what());
   }
-  const std::string builder = args.get("builder", "depth-first");
-  if (builder != "depth-first" && builder != "fig4")
-    throw UsageError("psp build: --builder must be depth-first or fig4");
+  o.witness_reuse = !args.has("no-witness-reuse");
+  o.leaves.skeleton = !args.has("no-skeleton");
+  o.leaves.emptiness = true;
+  const Scene scene = load_scene(args);
+  const Window window = choose_window(args, scene);
 
-  PspTree tree = empty_tree(scene, window);
-  LpEngine engine(backend, !args.has("no-witness-reuse"));
   Progress progress("build", !args.has("quiet"));
-  BuildTiming timing;
-  if (builder == "fig4") {
-    timing = build_sequential(tree, engine);
-  } else {
-    timing = build_depth_first(tree, engine, [&](long nodes, double fraction) {
-      progress.update(fraction, std::to_string(nodes) + " nodes");
-    });
-  }
+  o.progress = [&](long nodes, double fraction) {
+    progress.update(fraction, std::to_string(nodes) + " nodes");
+  };
+  const PipelineResult r = build_tree(scene, window, o);
   progress.finish();
-  const TreeStats st = tree.stats();
+  const TrimResult t = timed_trim(r.tree, mode);
+  const TreeStats before = r.tree.stats(), after = t.tree.stats();
+  if (args.has("disagreements")) write_disagreements(args.get("disagreements"), scene, window, r);
 
   if (args.has("json")) {
     JsonObject j;
     j.add("scene", scene.source)
         .add("window", to_string(window))
         .add("faces", static_cast<long>(scene.polygons.size()))
-        .add("lines_inserted", static_cast<long>(tree.lines.size()))
-        .add("leaves", st.leaves)
-        .add("transparent_leaves", st.transparent_leaves)
-        .add("nodes", st.nodes)
-        .add("height", st.height)
-        .add("build_seconds", timing.seconds)
-        .add("lp_backend", to_string(backend))
-        .add("builder", builder)
-        .add("cut_tests", engine.cut_tests)
-        .add("lp_calls", engine.lp_solves)
-        .add("cuts_decided_by_witnesses", engine.decided_by_witnesses);
+        .add("lines_inserted", static_cast<long>(r.tree.lines.size()))
+        .add("trim", to_string(mode))
+        .add("leaves", after.leaves)
+        .add("transparent_leaves", after.transparent_leaves)
+        .add("nodes", after.nodes)
+        .add("height", after.height)
+        .add("untrimmed", counts(before))
+        .add("build_seconds", r.build_seconds)
+        .add("trim_seconds", t.seconds)
+        .add("cut", to_string(o.cut))
+        .add("cut_tests", r.cut_tests)
+        .add("lp_calls", r.lp_calls)
+        .add("dd_steps", r.dd_steps)
+        .add("empty_leaves", r.leaves.empty_leaves)
+        .add("boundary_only_leaves", r.leaves.touching_leaves)
+        .add("skeleton_disagreements", static_cast<long>(r.leaves.disagreements.size()))
+        .add("skeleton_not_applicable", r.leaves.skeleton_not_applicable)
+        .add("leaf_analysis_seconds", r.leaves.seconds);
+    if (o.cut == CutMethod::Lp)
+      j.add("lp_backend", to_string(o.lp)).add("cuts_decided_by_witnesses", r.cuts_decided_by_witnesses);
     std::cout << j.str() << std::endl;
   } else {
     std::printf("scene   %s (%zu faces, %zu edge lines)\n", scene.source.c_str(),
-                scene.polygons.size(), tree.lines.size());
+                scene.polygons.size(), r.tree.lines.size());
     std::printf("window  %s\n", to_string(window).c_str());
-    std::printf("tree    %ld nodes, %ld leaves (%ld transparent), height %d\n", st.nodes,
-                st.leaves, st.transparent_leaves, st.height);
-    std::printf("build   %.3f s, %ld cut tests, %ld exact LP solves (%s)\n", timing.seconds,
-                engine.cut_tests, engine.lp_solves, to_string(backend).c_str());
+    std::printf("tree    %ld nodes, %ld leaves (%ld transparent), height %d\n", before.nodes,
+                before.leaves, before.transparent_leaves, before.height);
+    if (mode != Trim::None)
+      std::printf("trim %-3s %ld nodes, %ld leaves (%ld transparent), height %d\n",
+                  to_string(mode).c_str(), after.nodes, after.leaves, after.transparent_leaves,
+                  after.height);
+    std::printf("leaves  %ld empty (no real line inside), %ld of them touch the quadric\n",
+                r.leaves.empty_leaves, r.leaves.touching_leaves);
+    if (o.leaves.skeleton)
+      std::printf("1-skel  %zu leaves where the paper's 1-skeleton test disagrees\n",
+                  r.leaves.disagreements.size());
+    std::printf("build   %.3f s (%s cut test: %ld tests, %ld LP solves, %ld DD steps)\n",
+                r.build_seconds, to_string(o.cut).c_str(), r.cut_tests, r.lp_calls, r.dd_steps);
   }
   return 0;
 }

@@ -5,5 +5,6 @@ namespace psp::cli {
 
 int cmd_gen(int argc, char** argv);
 int cmd_build(int argc, char** argv);
+int cmd_experiment(int argc, char** argv);
 
 }  // namespace psp::cli

@@ -13,7 +13,8 @@ const char* kUsage =
     "usage: psp COMMAND [options]   (psp COMMAND --help for its options)\n"
     "\n"
     "  gen      write a random scene of SPEC §7 as OFF\n"
-    "  build    build the exact PSP tree of a scene and print its statistics\n";
+    "  build    build the exact PSP tree of a scene and print its statistics\n"
+    "  experiment  the paper's Section 4 experiments: CSV, fits, plots\n";
 
 }  // namespace
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "gen") return cmd_gen(argc, argv);
     if (command == "build") return cmd_build(argc, argv);
+    if (command == "experiment") return cmd_experiment(argc, argv);
     std::cerr << "psp: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const UsageError& e) {

@@ -13,6 +13,11 @@ add_library(psp_exact
   disjoint_cgal.cpp
   atomic_file.cpp
   json_read.cpp
+  ray_engine.cpp
+  leaf_analysis.cpp
+  trim.cpp
+  pipeline.cpp
+  experiment.cpp
 )
 target_include_directories(psp_exact PUBLIC ${PROJECT_SOURCE_DIR} ${GMP_INCLUDE_DIR})
 target_link_libraries(psp_exact PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})

@@ -6,7 +6,9 @@
 #pragma once
 
 #include "exact/numbers.hpp"
+#include "exact/plucker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace psp {
@@ -15,8 +17,16 @@ template <class T>
 struct Arith;
 
 template <>
+struct Arith<Rat> {
+  static constexpr bool exact = true;
+  using Field = Rat;
+  static int sign(const Rat& x, double /*tolerance*/ = 0) { return sgn(x); }
+};
+
+template <>
 struct Arith<Int> {
   static constexpr bool exact = true;
+  using Field = Rat;  // where divisions land
   static int sign(const Int& x, double /*tolerance*/ = 0) { return sgn(x); }
   // out = (a*p - b*q) / d, the division being exact (fraction-free pivoting).
   static void pivot(Int& out, const Int& a, const Int& p, const Int& b, const Int& q,
@@ -25,11 +35,14 @@ struct Arith<Int> {
     mpz_submul(scratch.get_mpz_t(), b.get_mpz_t(), q.get_mpz_t());
     mpz_divexact(out.get_mpz_t(), scratch.get_mpz_t(), d.get_mpz_t());
   }
+  // A canonical positive multiple: the primitive integer vector.
+  static void normalize(Vec6<Int>& v) { make_primitive(v); }
 };
 
 template <>
 struct Arith<double> {
   static constexpr bool exact = false;
+  using Field = double;
   // Sign with an absolute tolerance: |x| <= tolerance counts as zero.
   static int sign(double x, double tolerance = 0) {
     return (x > tolerance) - (x < -tolerance);
@@ -37,6 +50,13 @@ struct Arith<double> {
   static void pivot(double& out, double a, double p, double b, double q, double d,
                     double& /*scratch*/) {
     out = (a * p - b * q) / d;
+  }
+  // A canonical positive multiple: largest entry of magnitude 1.
+  static void normalize(Vec6<double>& v) {
+    double m = 0;
+    for (double c : v) m = std::max(m, std::fabs(c));
+    if (m > 0)
+      for (double& c : v) c /= m;
   }
 };
 

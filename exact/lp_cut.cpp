@@ -1,5 +1,7 @@
 #include "exact/lp_cut.hpp"
 
+#include "exact/cone.hpp"
+
 #include <stdexcept>
 
 namespace psp {
@@ -75,6 +77,14 @@ Side LpEngine::decide(Cell& cell, int line) {
   CutQuery q = lp_cut_test(cell.constraints, h, backend_, known, reuse_ ? &cell.points : nullptr);
   lp_solves += q.lp_solves;
   return q.side;
+}
+
+void LpEngine::at_leaf(Cell& cell, PspTree& tree, int node) {
+  if (!leaves.options.emptiness && !leaves.options.skeleton) return;
+  Cone<Int> cone = whole_space<Int>();
+  for (const auto& a : cell.constraints) add_halfspace(cone, a);
+  ++dd_from_scratch;
+  leaves.analyse(cone, tree, node);
 }
 
 void LpEngine::split(const Cell& parent, int line, Cell& positive, Cell& negative) const {

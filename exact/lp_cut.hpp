@@ -7,6 +7,7 @@
 // the cut.
 #pragma once
 
+#include "exact/leaf_analysis.hpp"
 #include "exact/simplex.hpp"
 #include "exact/tree.hpp"
 
@@ -50,17 +51,24 @@ class LpEngine {
     std::vector<Vec6<Int>> constraints;
     std::vector<Vec6<Int>> points;  // known points of the cell
   };
-  explicit LpEngine(LpBackend backend, bool reuse_witnesses = true)
-      : backend_(backend), reuse_(reuse_witnesses) {}
+  explicit LpEngine(LpBackend backend, bool reuse_witnesses = true,
+                    LeafAnalysisOptions leaf_options = {false, false})
+      : backend_(backend), reuse_(reuse_witnesses) {
+    leaves.options = leaf_options;
+  }
 
   Cell root(const PspTree& t);
   Side decide(Cell& cell, int line);
   void split(const Cell& parent, int line, Cell& positive, Cell& negative) const;
-  void at_leaf(Cell&, PspTree&, int) {}
+  // The leaf's cone by double description from its constraints, when the
+  // leaf analysis needs it (the paper's way: LP while building, cdd at leaves).
+  void at_leaf(Cell& cell, PspTree& tree, int node);
 
   long cut_tests = 0;
   long lp_solves = 0;
   long decided_by_witnesses = 0;  // cut tests that needed no LP at all
+  long dd_from_scratch = 0;
+  LeafAnalysis leaves;
 
  private:
   LpBackend backend_;

@@ -1,0 +1,208 @@
+// psp experiment [--max-n 14] [--scenes 100] [--out DIR] [--jobs J] [--shard i/N]
+// psp experiment --merge [SHARD_DIR ...] --out DIR
+//
+// The paper's Section 4 experiment: SPEC §7's scenes with seeds 1..scenes for
+// each n, every trim, one CSV row per scene appended as it finishes (an
+// interrupted run resumes), then per-n means, fits and plots.
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "exact/atomic_file.hpp"
+#include "exact/experiment.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <dirent.h>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <set>
+#include <sys/stat.h>
+#include <thread>
+
+#ifndef PSP_SOURCE_DIR
+#define PSP_SOURCE_DIR "."
+#endif
+
+namespace psp::cli {
+
+namespace {
+
+void make_dir(const std::string& dir) {
+  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+    throw std::runtime_error(dir + ": cannot create the directory");
+}
+
+std::vector<std::string> csv_files_in(const std::string& dir) {
+  std::vector<std::string> out;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (dirent* e = ::readdir(d)) {
+      const std::string name = e->d_name;
+      if (name.rfind("scenes", 0) == 0 && name.size() > 4 &&
+          name.compare(name.size() - 4, 4, ".csv") == 0)
+        out.push_back(dir + "/" + name);
+    }
+    ::closedir(d);
+  }
+  return out;
+}
+
+// All rows of all scenes*.csv files in the directories, one per (n, seed).
+std::vector<SceneRow> gather(const std::vector<std::string>& dirs) {
+  std::vector<SceneRow> rows;
+  std::set<std::pair<int, std::uint64_t>> seen;
+  for (const auto& dir : dirs)
+    for (const auto& file : csv_files_in(dir))
+      for (auto& r : read_rows(file))
+        if (seen.insert({r.n, r.seed}).second) rows.push_back(std::move(r));
+  return rows;
+}
+
+void finish(const std::string& out, const std::vector<SceneRow>& rows, bool plots) {
+  const std::string table = write_summary(out, rows);
+  std::cout << "\n" << table << "\nwrote " << out << "/summary.csv, " << out << "/fits.csv, "
+            << out << "/fits.md\n";
+  if (!plots) return;
+  const std::string script = std::string(PSP_SOURCE_DIR) + "/scripts/plot_experiment.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "'";
+  if (std::system(cmd.c_str()) != 0)
+    std::cerr << "psp experiment: plotting failed (needs Debian's python3-matplotlib; "
+                 "run: " << cmd << ")\n";
+}
+
+// "i/N" with 1 <= i <= N.
+std::pair<int, int> parse_shard(const std::string& s) {
+  int i = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(s);
+  if (!(in >> i >> slash >> n) || slash != '/' || i < 1 || n < 1 || i > n || !in.eof())
+    throw UsageError("psp experiment: --shard must be i/N with 1 <= i <= N, got '" + s + "'");
+  return {i, n};
+}
+
+}  // namespace
+
+int cmd_experiment(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = {
+      {"max-n", true, "largest number of triangles (default 14)"},
+      {"min-n", true, "smallest number of triangles (default 1)"},
+      {"scenes", true, "scenes per n, seeds 1..K (default 100)"},
+      {"size", true, "box size S (default 65536)"},
+      {"out", true, "output directory (default experiment-results)"},
+      {"jobs", true, "scenes built in parallel (default: all cores)"},
+      {"shard", true, "i/N: run every N-th scene (for batch schedulers)"},
+      {"merge", false, "join the scenes*.csv of --out and the given dirs, then summarise"},
+      {"no-plots", false, "skip the PNG plots"},
+      {"quiet", false, "no progress bar"},
+      {"help", false, "this help"},
+  };
+  Args args("experiment", argc, argv, 2, specs);
+  if (args.has("help")) {
+    std::cout << "usage: psp experiment [options]\n       psp experiment --merge "
+                 "[SHARD_DIR ...] --out DIR\n"
+              << Args::usage(specs);
+    return 0;
+  }
+  const std::string out = args.get("out", "experiment-results");
+  make_dir(out);
+  const bool plots = !args.has("no-plots");
+  if (args.has("merge")) {
+    std::vector<std::string> dirs{out};
+    for (const auto& d : args.positional()) dirs.push_back(d);
+    const auto rows = gather(dirs);
+    std::string merged = csv_header() + "\n";
+    for (const auto& r : rows) merged += csv_line(r) + "\n";
+    write_file_atomically(out + "/merged-scenes.csv", merged);
+    std::cout << "merged " << rows.size() << " scenes into " << out << "/merged-scenes.csv\n";
+    finish(out, rows, plots);
+    return 0;
+  }
+  if (!args.positional().empty())
+    throw UsageError("psp experiment: unexpected argument '" + args.positional()[0] + "'");
+  const int max_n = static_cast<int>(args.get_int("max-n", 14, 1, 1000));
+  const int min_n = static_cast<int>(args.get_int("min-n", 1, 1, max_n));
+  const int scenes = static_cast<int>(args.get_int("scenes", 100, 1, 1000000));
+  const std::int64_t size = args.get_int("size", 65536, 2, std::int64_t{1} << 40);
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = static_cast<int>(args.get_int("jobs", hw, 1, 256));
+  const auto [shard, shards] = args.has("shard") ? parse_shard(args.get("shard")) : std::pair{1, 1};
+  const std::string file = shards == 1 ? out + "/scenes.csv"
+                                       : out + "/scenes.shard-" + std::to_string(shard) + "-of-" +
+                                             std::to_string(shards) + ".csv";
+  // Resume: keep the complete rows already there, rewrite the file cleanly.
+  std::vector<SceneRow> done = read_rows(file);
+  {
+    std::string clean = csv_header() + "\n";
+    for (const auto& r : done) clean += csv_line(r) + "\n";
+    write_file_atomically(file, clean);
+  }
+  std::set<std::pair<int, std::uint64_t>> have;
+  for (const auto& r : done) have.insert({r.n, r.seed});
+  std::vector<std::pair<int, std::uint64_t>> todo;
+  for (const auto& s : shard_scenes(min_n, max_n, scenes, shard, shards))
+    if (!have.count(s)) todo.push_back(s);
+  // Work estimate ~ n^5 (the paper's growth) for the progress bar's ETA.
+  double total = 0;
+  for (const auto& [n, s] : todo) total += std::pow(n, 5.0);
+  std::cerr << "psp experiment: " << todo.size() << " scenes to build (" << done.size()
+            << " already in " << file << "), " << jobs << " jobs\n";
+  make_dir(out + "/disagreements");
+
+  std::ofstream append(file, std::ios::app);
+  std::mutex lock;
+  std::atomic<size_t> next{0};
+  double finished = 0;
+  long count = 0;
+  Progress progress("experiment", !args.has("quiet"));
+  std::vector<std::string> errors;
+  auto worker = [&]() {
+    for (;;) {
+      const size_t i = next++;
+      if (i >= todo.size()) return;
+      const auto [n, seed] = todo[i];
+      try {
+        std::string off, dis;
+        SceneRow row = run_scene(n, seed, size, &off, &dis);
+        std::lock_guard<std::mutex> g(lock);
+        append << csv_line(row) << '\n';
+        append.flush();
+        done.push_back(row);
+        if (!dis.empty()) {
+          char name[64];
+          std::snprintf(name, sizeof name, "/disagreements/n%02d-s%04llu", n,
+                        static_cast<unsigned long long>(seed));
+          write_file_atomically(out + name + ".off", off);
+          write_file_atomically(out + name + ".jsonl", dis);
+        }
+        finished += std::pow(n, 5.0);
+        ++count;
+        progress.update(total > 0 ? finished / total : 1,
+                        std::to_string(count) + "/" + std::to_string(todo.size()) +
+                            " scenes, n=" + std::to_string(n));
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> g(lock);
+        errors.push_back("n=" + std::to_string(n) + " seed=" + std::to_string(seed) + ": " +
+                         e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  progress.finish();
+  for (const auto& e : errors) std::cerr << "psp experiment: " << e << '\n';
+  if (!errors.empty()) return 1;
+  if (shards > 1) {
+    std::cout << "shard " << shard << "/" << shards << " done: " << file
+              << "\nwhen all shards are done: psp experiment --merge --out " << out << "\n";
+    return 0;
+  }
+  finish(out, done, plots);
+  std::cout << "plots and tables are in " << out << "/\n";
+  return 0;
+}
+
+}  // namespace psp::cli

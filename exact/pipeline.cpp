@@ -1,0 +1,47 @@
+#include "exact/pipeline.hpp"
+
+#include "exact/ray_engine.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace psp {
+
+CutMethod parse_cut_method(const std::string& name) {
+  if (name == "rays") return CutMethod::Rays;
+  if (name == "lp") return CutMethod::Lp;
+  throw std::invalid_argument("unknown cut test '" + name + "' (rays or lp)");
+}
+
+std::string to_string(CutMethod m) { return m == CutMethod::Rays ? "rays" : "lp"; }
+
+PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o) {
+  PipelineResult r;
+  r.tree = empty_tree(scene, window);
+  if (o.cut == CutMethod::Rays) {
+    RayEngine e(o.leaves);
+    r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
+    r.cut_tests = e.cut_tests;
+    r.dd_steps = e.dd_steps;
+    r.leaves = e.leaves;
+  } else {
+    LpEngine e(o.lp, o.witness_reuse, o.leaves);
+    r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
+    r.cut_tests = e.cut_tests;
+    r.lp_calls = e.lp_solves;
+    r.dd_steps = e.dd_from_scratch;
+    r.cuts_decided_by_witnesses = e.decided_by_witnesses;
+    r.leaves = e.leaves;
+  }
+  return r;
+}
+
+TrimResult timed_trim(const PspTree& tree, Trim mode) {
+  const auto start = std::chrono::steady_clock::now();
+  TrimResult r;
+  r.tree = trim(tree, mode);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace psp

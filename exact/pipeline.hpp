@@ -1,0 +1,41 @@
+// One call that builds a scene's tree with the chosen cut test and leaf
+// analysis, shared by the command line, the experiments and the benchmark.
+#pragma once
+
+#include "exact/builder.hpp"
+#include "exact/leaf_analysis.hpp"
+#include "exact/lp_cut.hpp"
+#include "exact/trim.hpp"
+
+#include <string>
+
+namespace psp {
+
+enum class CutMethod { Rays, Lp };
+CutMethod parse_cut_method(const std::string& name);  // rays | lp
+std::string to_string(CutMethod m);
+
+struct PipelineOptions {
+  CutMethod cut = CutMethod::Rays;
+  LpBackend lp = LpBackend::Simplex;  // when cut == Lp
+  bool witness_reuse = true;          // when cut == Lp
+  LeafAnalysisOptions leaves;         // emptiness (needed by G) and skeleton test
+  BuildProgress progress;
+};
+
+struct PipelineResult {
+  PspTree tree;  // untrimmed
+  double build_seconds = 0;
+  long cut_tests = 0, lp_calls = 0, dd_steps = 0, cuts_decided_by_witnesses = 0;
+  LeafAnalysis leaves;
+};
+
+PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o);
+
+struct TrimResult {
+  PspTree tree;
+  double seconds = 0;
+};
+TrimResult timed_trim(const PspTree& tree, Trim mode);
+
+}  // namespace psp

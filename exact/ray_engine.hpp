@@ -1,0 +1,46 @@
+// The engine of builder.hpp whose cells are double descriptions: cut tests
+// are sign checks over a cell's generators (no LP), children come from one
+// incremental double-description step, and each leaf's cone is analysed for
+// real lines (the complete test and the paper's 1-skeleton test).
+#pragma once
+
+#include "exact/cone.hpp"
+#include "exact/leaf_analysis.hpp"
+#include "exact/tree.hpp"
+
+#include <string>
+#include <vector>
+
+namespace psp {
+
+class RayEngine {
+ public:
+  using Cell = Cone<Int>;
+  explicit RayEngine(LeafAnalysisOptions options = {}) { leaves.options = options; }
+
+  Cell root(const PspTree& t);
+  Side decide(Cell& cell, int line);
+  void split(const Cell& parent, int line, Cell& positive, Cell& negative);
+  void at_leaf(Cell& cell, PspTree& tree, int node) { leaves.analyse(cell, tree, node); }
+
+  long cut_tests = 0;
+  long dd_steps = 0;
+  LeafAnalysis leaves;
+
+ private:
+  const PspTree* tree_ = nullptr;
+};
+
+// The header cone of a window, by double description from R^6.
+Cone<Int> header_cone(const Window& w);
+
+// The cone of a node from scratch: header and the halfspaces on its path.
+Cone<Int> node_cone(const PspTree& t, std::int32_t node);
+
+// The halfspace normals bounding a node: the header's and those on its path.
+std::vector<Vec6<Int>> node_constraints(const PspTree& t, std::int32_t node);
+
+// "+-+..." from the root to the node (positive child = '+').
+std::string node_path(const PspTree& t, std::int32_t node);
+
+}  // namespace psp
