@@ -34,8 +34,10 @@ case "${1:-run}" in
   deps) install_missing ;;
   build) install_missing; build ;;
   run)
+    # The main job: a small run of the paper's experiment (about a minute on
+    # two cores): CSV, fits and plots in ./results.
     install_missing; build
-    ./build/cli/psp build --random 8 --seed 1
+    ./build/cli/psp experiment --max-n 7 --scenes 10 --out results
     ;;
   test)
     install_missing; build

@@ -1,20 +1,36 @@
 // psp_bench: prints measured numbers (it never fails on a slow machine).
 //
-//   psp_bench [--max-n 10] [--seeds 3] [--backends simplex,cgal]
+//   psp_bench [--sections lp,tree,cut,dd] [--max-n 10] [--seeds 3]
+//             [--backends simplex,cgal]
 //
-// Section "lp": for random scenes of n = 1..max-n triangles, the median build
-// time, leaves and exact LP solves per backend.
+//   lp    issue 2: median build time, leaves and LP solves per LP backend
+//         (the LP cut test, no leaf analysis).
+//   tree  issue 3: median build time with the ray cut test and the full leaf
+//         analysis, all trims, DD steps, and peak resident memory per n.
+//   cut   the exact cut test per (cell, line): interval filter + exact
+//         fallback, exact only, our simplex, CGAL's LP.
+//   dd    one incremental double-description step (ours, PPL) and a cell
+//         from scratch (ours, cddlib, PPL), by depth.
 #include "bench/bench_util.hpp"
 #include "exact/builder.hpp"
 #include "exact/lp_cut.hpp"
+#include "exact/pipeline.hpp"
 #include "exact/random_scene.hpp"
+#include "exact/ray_engine.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
+
+#ifdef PSP_BENCH_REFERENCE_DD
+#include "bench/reference_dd_bench.hpp"
+#endif
 
 using namespace psp;
 using namespace psp::bench;
@@ -25,7 +41,16 @@ struct Options {
   int max_n = 10;
   int seeds = 3;
   std::vector<std::string> backends = {"simplex", "cgal"};
+  std::set<std::string> sections = {"lp", "tree", "cut", "dd"};
 };
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string b;
+  while (std::getline(ss, b, ',')) out.push_back(b);
+  return out;
+}
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -40,21 +65,35 @@ Options parse(int argc, char** argv) {
     };
     if (a == "--max-n") o.max_n = std::atoi(value().c_str());
     else if (a == "--seeds") o.seeds = std::atoi(value().c_str());
-    else if (a == "--backends") {
-      o.backends.clear();
-      std::stringstream ss(value());
-      std::string b;
-      while (std::getline(ss, b, ',')) o.backends.push_back(b);
+    else if (a == "--backends") o.backends = split_list(value());
+    else if (a == "--sections") {
+      auto v = split_list(value());
+      o.sections = std::set<std::string>(v.begin(), v.end());
     } else {
-      std::fprintf(stderr, "usage: psp_bench [--max-n N] [--seeds K] [--backends simplex,cgal]\n");
+      std::fprintf(stderr,
+                   "usage: psp_bench [--sections lp,tree,cut,dd] [--max-n N] [--seeds K] "
+                   "[--backends simplex,cgal]\n");
       std::exit(2);
     }
   }
   return o;
 }
 
+Scene scene(int n, int seed) {
+  RandomSceneOptions ro;
+  ro.triangles = n;
+  ro.seed = static_cast<std::uint64_t>(seed);
+  return random_scene(ro);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
 void lp_section(const Options& o) {
-  std::printf("# LP cut test: median over seeds 1..%d of SPEC §7 scenes\n", o.seeds);
+  std::printf("\n# LP cut test (issue 2): median over seeds 1..%d, no leaf analysis\n", o.seeds);
   std::printf("%-8s %3s %10s %9s %10s %12s %11s\n", "backend", "n", "build_s", "leaves",
               "lp_solves", "us_per_solve", "nodes");
   for (const auto& name : o.backends) {
@@ -63,10 +102,7 @@ void lp_section(const Options& o) {
       std::vector<double> secs, per_solve;
       std::vector<long> leaves, solves, nodes;
       for (int seed = 1; seed <= o.seeds; ++seed) {
-        RandomSceneOptions ro;
-        ro.triangles = n;
-        ro.seed = static_cast<std::uint64_t>(seed);
-        const Scene s = random_scene(ro);
+        const Scene s = scene(n, seed);
         PspTree t = empty_tree(s, default_window(s));
         LpEngine e(backend);
         const BuildTiming tm = build_depth_first(t, e);
@@ -83,10 +119,163 @@ void lp_section(const Options& o) {
   }
 }
 
+void tree_section(const Options& o) {
+  std::printf("\n# Exact build (issue 3): ray cut test + double description + complete "
+              "emptiness + 1-skeleton test,\n# all trims; median over seeds 1..%d; peak RSS "
+              "of the process after that n\n", o.seeds);
+  std::printf("%3s %10s %10s %9s %9s %9s %9s %10s %8s %9s\n", "n", "build_s", "leaf_s", "nodes",
+              "cg_nodes", "dd_steps", "us/node", "trim_s", "empty%", "rss_MB");
+  for (int n = 1; n <= o.max_n; ++n) {
+    std::vector<double> secs, leaf, per_node, trims, empty;
+    std::vector<long> nodes, cg, dd;
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      const Scene s = scene(n, seed);
+      const PipelineResult r = build_tree(s, default_window(s), PipelineOptions{});
+      double trim_s = 0;
+      long cg_nodes = 0;
+      for (Trim m : {Trim::C, Trim::G, Trim::CG}) {
+        const TrimResult t = timed_trim(r.tree, m);
+        trim_s += t.seconds;
+        if (m == Trim::CG) cg_nodes = t.tree.stats().nodes;
+      }
+      const TreeStats st = r.tree.stats();
+      secs.push_back(r.build_seconds);
+      leaf.push_back(r.leaves.seconds);
+      nodes.push_back(st.nodes);
+      cg.push_back(cg_nodes);
+      dd.push_back(r.dd_steps);
+      per_node.push_back(1e6 * r.build_seconds / static_cast<double>(st.nodes));
+      trims.push_back(trim_s);
+      empty.push_back(100.0 * static_cast<double>(r.leaves.empty_leaves) / static_cast<double>(st.leaves));
+    }
+    std::printf("%3d %10.4f %10.4f %9ld %9ld %9ld %9.1f %10.4f %8.1f %9.1f\n", n, median(secs),
+                median(leaf), median(nodes), median(cg), median(dd), median(per_node),
+                median(trims), median(empty), peak_rss_mb());
+    std::fflush(stdout);
+  }
+}
+
+// Cells from scratch at every k-th node of a tree, with their depth.
+struct SampledCell {
+  int node, depth;
+  Cone<Int> cone;
+};
+std::vector<SampledCell> sample_cells(const PspTree& t, size_t count) {
+  std::vector<SampledCell> out;
+  const size_t step = std::max<size_t>(1, t.nodes.size() / count);
+  for (size_t v = 0; v < t.nodes.size(); v += step)
+    out.push_back({static_cast<int>(v), t.nodes[v].depth, node_cone(t, static_cast<int>(v))});
+  return out;
+}
+
+void cut_section(const Options& o) {
+  const int n = std::min(o.max_n, 8);
+  std::printf("\n# Exact cut test per (cell, line), cells sampled from the tree of n=%d seed 1\n", n);
+  const Scene s = scene(n, 1);
+  PspTree t = empty_tree(s, default_window(s));
+  RayEngine e(LeafAnalysisOptions{false, false});
+  build_depth_first(t, e);
+  const auto cells = sample_cells(t, 300);
+  std::vector<Hyperplane<Int>> planes;
+  for (const auto& h : t.normals) planes.emplace_back(h);
+  auto time_rays = [&]() {
+    long tests = 0;
+    Stopwatch w;
+    for (int rep = 0; rep < 20; ++rep)
+      for (const auto& c : cells)
+        for (const auto& p : planes) {
+          classify(c.cone, p);
+          ++tests;
+        }
+    return 1e6 * w.seconds() / static_cast<double>(tests);
+  };
+  // The filter is a property of the store: rebuild the cells with it off.
+  const double filtered = time_rays();
+  std::vector<SampledCell> unfiltered;
+  for (const auto& c : cells) {
+    Cone<Int> x = whole_space<Int>(std::make_shared<VectorStore<Int>>(false));
+    for (const auto& a : node_constraints(t, c.node)) add_halfspace(x, a);
+    unfiltered.push_back({c.node, c.depth, x});
+  }
+  long tests = 0;
+  Stopwatch w;
+  for (int rep = 0; rep < 20; ++rep)
+    for (const auto& c : unfiltered)
+      for (const auto& p : planes) {
+        classify(c.cone, p);
+        ++tests;
+      }
+  const double exact_only = 1e6 * w.seconds() / static_cast<double>(tests);
+  // The LPs on the same (cell, line) pairs, fewer of them.
+  auto time_lp = [&](LpBackend b, size_t limit) {
+    long calls = 0;
+    Stopwatch lw;
+    for (size_t i = 0; i < cells.size() && i < limit; ++i) {
+      const auto cons = node_constraints(t, cells[i].node);
+      for (const auto& h : t.normals) {
+        lp_cut_test(cons, h, b);
+        ++calls;
+      }
+    }
+    return 1e6 * lw.seconds() / static_cast<double>(calls);
+  };
+  const double simplex = time_lp(LpBackend::Simplex, 100);
+  const double cgal = time_lp(LpBackend::Cgal, 15);
+  double rays = 0;
+  for (const auto& c : cells) rays += static_cast<double>(c.cone.ray_count());
+  std::printf("cells %zu (mean %.1f rays), lines %zu\n", cells.size(), rays / cells.size(),
+              planes.size());
+  std::printf("%-34s %12s %12s\n", "method", "us/test", "vs filtered");
+  std::printf("%-34s %12.3f %12.1f\n", "rays: interval filter + exact", filtered, 1.0);
+  std::printf("%-34s %12.3f %12.1f\n", "rays: exact GMP only", exact_only, exact_only / filtered);
+  std::printf("%-34s %12.3f %12.1f\n", "LP: our exact simplex (2 LPs)", simplex, simplex / filtered);
+  std::printf("%-34s %12.3f %12.1f\n", "LP: CGAL exact, Bland (2 LPs)", cgal, cgal / filtered);
+  std::fflush(stdout);
+}
+
+void dd_section(const Options& o) {
+  std::printf("\n# One incremental double-description step (a split: both halves), ours\n");
+  std::printf("%6s %8s %12s %12s\n", "depth", "cells", "us/split", "rays/cell");
+  std::map<int, std::vector<double>> per_depth;
+  std::map<int, std::vector<double>> rays_at;
+  for (int n = std::max(1, o.max_n - 4); n <= o.max_n; ++n) {
+    const Scene s = scene(n, 1);
+    PspTree t = empty_tree(s, default_window(s));
+    RayEngine e(LeafAnalysisOptions{false, false});
+    build_depth_first(t, e);
+    for (const auto& c : sample_cells(t, 200)) {
+      const Node& node = t.nodes[static_cast<size_t>(c.node)];
+      if (node.is_leaf()) continue;
+      const Hyperplane<Int> h(t.normals[static_cast<size_t>(node.split)]);
+      const int reps = 50;
+      Stopwatch w;
+      for (int r = 0; r < reps; ++r) {
+        const size_t m = c.cone.store->mark();
+        Cone<Int> a, b;
+        split_cone(c.cone, h, a, b);
+        c.cone.store->rollback(m);
+      }
+      const int bucket = std::min(30, (c.depth / 5) * 5);
+      per_depth[bucket].push_back(1e6 * w.seconds() / reps);
+      rays_at[bucket].push_back(static_cast<double>(c.cone.ray_count()));
+    }
+  }
+  for (const auto& [d, v] : per_depth)
+    std::printf("%6d %8zu %12.2f %12.1f\n", d, v.size(), median(v), median(rays_at[d]));
+#ifdef PSP_BENCH_REFERENCE_DD
+  reference_dd_section(o.max_n);
+#else
+  std::printf("(cddlib/PPL timings: build with PSP_WITH_CDD and PSP_WITH_PPL)\n");
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
-  lp_section(o);
+  if (o.sections.count("lp")) lp_section(o);
+  if (o.sections.count("tree")) tree_section(o);
+  if (o.sections.count("cut")) cut_section(o);
+  if (o.sections.count("dd")) dd_section(o);
   return 0;
 }

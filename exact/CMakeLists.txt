@@ -15,6 +15,7 @@ add_library(psp_exact
   json_read.cpp
   ray_engine.cpp
   leaf_analysis.cpp
+  gram.cpp
   trim.cpp
   pipeline.cpp
   experiment.cpp

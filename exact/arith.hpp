@@ -37,6 +37,18 @@ struct Arith<Int> {
   }
   // A canonical positive multiple: the primitive integer vector.
   static void normalize(Vec6<Int>& v) { make_primitive(v); }
+  // out = cu * v - cv * u, in place (out's limbs are reused).
+  static void combine(Vec6<Int>& out, const Int& cu, const Vec6<Int>& v, const Int& cv,
+                      const Vec6<Int>& u) {
+    for (int k = 0; k < 6; ++k) {
+      mpz_mul(out[k].get_mpz_t(), cu.get_mpz_t(), v[k].get_mpz_t());
+      mpz_submul(out[k].get_mpz_t(), cv.get_mpz_t(), u[k].get_mpz_t());
+    }
+  }
+  static void dot_into(Int& out, const Vec6<Int>& a, const Vec6<Int>& b) {
+    mpz_mul(out.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
+    for (int k = 1; k < 6; ++k) mpz_addmul(out.get_mpz_t(), a[k].get_mpz_t(), b[k].get_mpz_t());
+  }
 };
 
 template <>
@@ -57,6 +69,13 @@ struct Arith<double> {
     for (double c : v) m = std::max(m, std::fabs(c));
     if (m > 0)
       for (double& c : v) c /= m;
+  }
+  static void combine(Vec6<double>& out, double cu, const Vec6<double>& v, double cv,
+                      const Vec6<double>& u) {
+    for (int k = 0; k < 6; ++k) out[k] = cu * v[k] - cv * u[k];
+  }
+  static void dot_into(double& out, const Vec6<double>& a, const Vec6<double>& b) {
+    out = dot(a, b);
   }
 };
 

@@ -19,6 +19,7 @@
 //   Side decide(Cell&, int line);                // cut, or which side
 //   void split(const Cell&, int line, Cell& positive, Cell& negative);
 //   void at_leaf(Cell&, PspTree&, int node);     // e.g. emptiness
+//   size_t mark(); void rollback(size_t);         // scratch reuse on backtrack
 #pragma once
 
 #include "exact/tree.hpp"
@@ -108,12 +109,16 @@ class DepthFirstBuilder {
       report();
     } else {
       const std::int32_t c0 = detail::add_children(t_, v, split);
+      const size_t before = engine_.mark();
       Cell positive, negative;
       engine_.split(cell, split, positive, negative);
+      const size_t after = engine_.mark();
       sign_[static_cast<size_t>(split)] = 1;
       grow(c0, positive, passed);
+      engine_.rollback(after);  // what the positive subtree made is dead now
       sign_[static_cast<size_t>(split)] = -1;
       grow(c0 + 1, negative, passed);
+      engine_.rollback(before);
       sign_[static_cast<size_t>(split)] = 0;
     }
     for (const auto& r : t_.nodes[static_cast<size_t>(v)].records)

@@ -5,7 +5,9 @@
 //   H: its facets, the non-redundant inequalities a . x >= 0;
 //   V: a basis of its lineality space L and its extreme rays modulo L, each
 //      with the set of facets tight at it.
-// Every facet vanishes on L, so "tight" is well defined modulo L.
+// Every facet vanishes on L, so "tight" is well defined modulo L. Rays and
+// facet normals live in a VectorStore shared by a cone and its descendants
+// (cones hold their ids), so a split copies ids, not integers.
 //
 // The step C -> C ∩ {a >= 0} (and the split into both sides) is the
 // double-description step of Motzkin et al.; proofs-notes/double-description.md
@@ -15,7 +17,9 @@
 #include "exact/arith.hpp"
 #include "exact/facet_set.hpp"
 #include "exact/tree.hpp"
+#include "exact/vector_store.hpp"
 
+#include <memory>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -24,27 +28,45 @@ namespace psp {
 
 template <class T>
 struct Cone {
-  std::vector<Vec6<T>> facets;
+  std::shared_ptr<VectorStore<T>> store;
+  std::vector<int> facet_ids;
   std::vector<Vec6<T>> lineality;
-  std::vector<Vec6<T>> rays;
-  std::vector<FacetSet> tight;  // tight[i]: facets tight at rays[i]
+  std::vector<int> ray_ids;
+  std::vector<FacetSet> tight;  // tight[i]: facets tight at ray i
 
+  size_t ray_count() const { return ray_ids.size(); }
+  const Vec6<T>& ray(size_t i) const { return store->vec(ray_ids[i]); }
+  size_t facet_count() const { return facet_ids.size(); }
+  const Vec6<T>& facet(size_t f) const { return store->vec(facet_ids[f]); }
+  std::vector<Vec6<T>> rays() const {
+    std::vector<Vec6<T>> out;
+    for (size_t i = 0; i < ray_count(); ++i) out.push_back(ray(i));
+    return out;
+  }
+  std::vector<Vec6<T>> facets() const {
+    std::vector<Vec6<T>> out;
+    for (size_t f = 0; f < facet_count(); ++f) out.push_back(facet(f));
+    return out;
+  }
   int pointed_dimension() const { return 6 - static_cast<int>(lineality.size()); }
   bool pointed() const { return lineality.empty(); }
 };
 
-// Sign of dot(a, x) in T's arithmetic (exact for Int).
+// A hyperplane normal with its enclosure, to test against many cones.
 template <class T>
-int dot_sign(const Vec6<T>& a, const Vec6<T>& x, double tolerance = 0) {
-  return Arith<T>::sign(dot(a, x), tolerance);
-}
+struct Hyperplane {
+  Vec6<T> normal;
+  typename Filter<T>::Approx approx;
+  explicit Hyperplane(const Vec6<T>& n) : normal(n), approx(Filter<T>::approx(n)) {}
+};
 
 // All of R^6: lineality = the unit vectors, no rays, no facets.
 template <class T>
-Cone<T> whole_space() {
+Cone<T> whole_space(std::shared_ptr<VectorStore<T>> store = nullptr) {
   Cone<T> c;
+  c.store = store ? std::move(store) : std::make_shared<VectorStore<T>>();
   for (int i = 0; i < 6; ++i) {
-    Vec6<T> e{};
+    Vec6<T> e;
     for (auto& x : e) x = 0;
     e[i] = 1;
     c.lineality.push_back(e);
@@ -56,12 +78,12 @@ Cone<T> whole_space() {
 // generators: a lineality vector off the hyperplane, or rays on both strict
 // sides, mean a cut (proofs-notes/cut-from-rays.md).
 template <class T>
-Side classify(const Cone<T>& c, const Vec6<T>& h, double tolerance = 0) {
+Side classify(const Cone<T>& c, const Hyperplane<T>& h) {
   for (const auto& l : c.lineality)
-    if (dot_sign(h, l, tolerance) != 0) return Side::Cut;
+    if (Arith<T>::sign(dot(h.normal, l), c.store->tolerance()) != 0) return Side::Cut;
   bool pos = false, neg = false;
-  for (const auto& r : c.rays) {
-    const int s = dot_sign(h, r, tolerance);
+  for (int id : c.ray_ids) {
+    const int s = c.store->dot_sign(id, h.normal, h.approx);
     pos = pos || s > 0;
     neg = neg || s < 0;
     if (pos && neg) return Side::Cut;
@@ -73,74 +95,101 @@ Side classify(const Cone<T>& c, const Vec6<T>& h, double tolerance = 0) {
 
 namespace dd_detail {
 
-// (x . a_u) v - (x . a_v) u style combination: s_u * v - s_v * u, normalised.
 template <class T>
-Vec6<T> combine(const T& cu, const Vec6<T>& v, const T& cv, const Vec6<T>& u) {
-  Vec6<T> w;
-  for (int k = 0; k < 6; ++k) w[k] = cu * v[k] - cv * u[k];
-  Arith<T>::normalize(w);
-  return w;
+int lineality_off(const Cone<T>& c, const Vec6<T>& a) {
+  for (size_t i = 0; i < c.lineality.size(); ++i)
+    if (Arith<T>::sign(dot(a, c.lineality[i]), c.store->tolerance()) != 0)
+      return static_cast<int>(i);
+  return -1;
 }
 
-// The half of a cone with a lineality vector off the hyperplane (case 1):
-// l0 (oriented into the halfspace) becomes a ray, every other generator is
-// moved along l0 onto the hyperplane. orient = +1 keeps a . x >= 0, -1 keeps <= 0.
+// Case 1: a lineality vector l0 lies off the hyperplane. Every other
+// generator is moved along l0 onto the hyperplane (the same for both
+// halves); l0, oriented into a half, becomes that half's new ray.
 template <class T>
-void lineality_half(const Cone<T>& c, const Vec6<T>& a, size_t l0, int orient, Cone<T>& out) {
+struct LinealityPlan {
+  std::vector<Vec6<T>> lineality;  // the new lineality basis
+  std::vector<int> projected;      // ids of the moved rays
+  int along_plus = -1, along_minus = -1;  // ids of +-l0 oriented into a >= 0 / a <= 0
+};
+
+template <class T>
+LinealityPlan<T> plan_lineality(const Cone<T>& c, const Vec6<T>& a, size_t l0) {
+  LinealityPlan<T> p;
+  VectorStore<T>& store = *c.store;
   const Vec6<T>& l = c.lineality[l0];
   const T al = dot(a, l);
-  const int al_sign = Arith<T>::sign(al);
+  const int al_sign = Arith<T>::sign(al, store.tolerance());
   const T al_abs = al_sign < 0 ? T(-al) : al;
   // r - (a.r / a.l) l, scaled by |a.l| > 0 so that r keeps its direction.
-  auto onto_hyperplane = [&](const Vec6<T>& r) {
-    const T ar = dot(a, r);
-    return combine(al_abs, r, al_sign < 0 ? T(-ar) : ar, l);
+  auto onto_hyperplane = [&](const Vec6<T>& r, Vec6<T>& out) {
+    T ar = dot(a, r);
+    if (al_sign < 0) ar = -ar;
+    Arith<T>::combine(out, al_abs, r, ar, l);
   };
-  out.facets = c.facets;
-  Vec6<T> facet = a;
-  if (orient < 0) facet = negated(facet);
-  out.facets.push_back(facet);
-  const int fresh = static_cast<int>(out.facets.size()) - 1;
-  FacetSet::check(fresh);
-  out.lineality.clear();
   for (size_t i = 0; i < c.lineality.size(); ++i)
-    if (i != l0) out.lineality.push_back(onto_hyperplane(c.lineality[i]));
-  out.rays.clear();
+    if (i != l0) {
+      Vec6<T> v;
+      onto_hyperplane(c.lineality[i], v);
+      Arith<T>::normalize(v);
+      p.lineality.push_back(v);
+    }
+  for (int id : c.ray_ids)
+    p.projected.push_back(store.emplace([&](Vec6<T>& out) { onto_hyperplane(store.vec(id), out); }));
+  Vec6<T> up = l;
+  if (al_sign < 0) up = negated(up);
+  Arith<T>::normalize(up);
+  p.along_plus = store.add(up);
+  p.along_minus = store.add(negated(up));
+  return p;
+}
+
+template <class T>
+void lineality_half(const Cone<T>& c, const LinealityPlan<T>& p, int facet_id, int along_id,
+                    Cone<T>& out) {
+  out.store = c.store;
+  out.facet_ids = c.facet_ids;
+  out.facet_ids.push_back(facet_id);
+  const int fresh = static_cast<int>(out.facet_ids.size()) - 1;
+  FacetSet::check(fresh);
+  out.lineality = p.lineality;
+  out.ray_ids = p.projected;
   out.tight.clear();
-  for (size_t i = 0; i < c.rays.size(); ++i) {
-    out.rays.push_back(onto_hyperplane(c.rays[i]));
+  for (size_t i = 0; i < c.ray_ids.size(); ++i) {
     FacetSet z = c.tight[i];
     z.set(fresh);
     out.tight.push_back(z);
   }
-  // The new ray: l0 pointing into the kept side; tight at every old facet.
-  Vec6<T> r = l;
-  if (al_sign * orient < 0) r = negated(r);
-  Arith<T>::normalize(r);
-  FacetSet all;
+  FacetSet all;  // l0 is tight at every old facet, not at the new one
   for (int f = 0; f < fresh; ++f) all.set(f);
-  out.rays.push_back(r);
+  out.ray_ids.push_back(along_id);
   out.tight.push_back(all);
 }
 
-// The data both halves of a pointed-direction split (case 2) share.
+// Case 2: the hyperplane contains L. The data both halves share.
 template <class T>
 struct SplitPlan {
   std::vector<int> sign;          // sign(a . r) per ray
-  std::vector<Vec6<T>> fresh;     // new rays on the hyperplane
+  std::vector<int> fresh;         // ids of the new rays on the hyperplane
   std::vector<FacetSet> fresh_z;  // their tight sets (old facet indices)
 };
 
 template <class T>
-SplitPlan<T> plan_split(const Cone<T>& c, const Vec6<T>& a, double tolerance) {
+SplitPlan<T> plan_split(const Cone<T>& c, const Hyperplane<T>& a) {
   SplitPlan<T> p;
-  const size_t n = c.rays.size();
+  VectorStore<T>& store = *c.store;
+  const size_t n = c.ray_ids.size();
   p.sign.resize(n);
+  for (size_t i = 0; i < n; ++i) p.sign[i] = store.dot_sign(c.ray_ids[i], a.normal, a.approx);
   std::vector<T> value(n);
-  for (size_t i = 0; i < n; ++i) {
-    value[i] = dot(a, c.rays[i]);
-    p.sign[i] = Arith<T>::sign(value[i], tolerance);
-  }
+  std::vector<char> have(n, 0);
+  auto exact_value = [&](size_t i) -> const T& {
+    if (!have[i]) {
+      Arith<T>::dot_into(value[i], a.normal, c.ray(i));
+      have[i] = 1;
+    }
+    return value[i];
+  };
   const int need = c.pointed_dimension() - 2;  // a 2-face needs this many tight facets
   for (size_t i = 0; i < n; ++i) {
     if (p.sign[i] <= 0) continue;
@@ -153,7 +202,12 @@ SplitPlan<T> plan_split(const Cone<T>& c, const Vec6<T>& a, double tolerance) {
       for (size_t t = 0; t < n && adjacent; ++t)
         if (t != i && t != j && z.subset_of(c.tight[t])) adjacent = false;
       if (!adjacent) continue;
-      p.fresh.push_back(combine(value[i], c.rays[j], value[j], c.rays[i]));
+      const T& vi = exact_value(i);
+      const T& vj = exact_value(j);
+      // (a.r_i) r_j - (a.r_j) r_i: both coefficients positive, on the hyperplane.
+      p.fresh.push_back(store.emplace([&](Vec6<T>& out) {
+        Arith<T>::combine(out, vi, store.vec(c.ray_ids[j]), vj, store.vec(c.ray_ids[i]));
+      }));
       p.fresh_z.push_back(z);
     }
   }
@@ -161,24 +215,25 @@ SplitPlan<T> plan_split(const Cone<T>& c, const Vec6<T>& a, double tolerance) {
 }
 
 template <class T>
-void pointed_half(const Cone<T>& c, const Vec6<T>& a, const SplitPlan<T>& p, int orient,
+void pointed_half(const Cone<T>& c, const SplitPlan<T>& p, int facet_id, int orient,
                   Cone<T>& out) {
   // An old facet stays a facet iff one of its rays lies strictly on the kept side.
-  const int nf = static_cast<int>(c.facets.size());
+  const int nf = static_cast<int>(c.facet_ids.size());
   std::vector<int> remap(static_cast<size_t>(nf), -1);
-  out.facets.clear();
+  out.store = c.store;
+  out.facet_ids.clear();
   for (int f = 0; f < nf; ++f) {
     bool keep = false;
-    for (size_t i = 0; i < c.rays.size() && !keep; ++i)
+    for (size_t i = 0; i < c.ray_ids.size() && !keep; ++i)
       keep = p.sign[i] * orient > 0 && c.tight[i].test(f);
     if (keep) {
-      remap[static_cast<size_t>(f)] = static_cast<int>(out.facets.size());
-      out.facets.push_back(c.facets[static_cast<size_t>(f)]);
+      remap[static_cast<size_t>(f)] = static_cast<int>(out.facet_ids.size());
+      out.facet_ids.push_back(c.facet_ids[static_cast<size_t>(f)]);
     }
   }
-  const int fresh_facet = static_cast<int>(out.facets.size());
+  const int fresh_facet = static_cast<int>(out.facet_ids.size());
   FacetSet::check(fresh_facet);
-  out.facets.push_back(orient > 0 ? a : negated(a));
+  out.facet_ids.push_back(facet_id);
   auto translate = [&](const FacetSet& z) {
     FacetSet r;
     for (int f = 0; f < nf; ++f)
@@ -186,64 +241,67 @@ void pointed_half(const Cone<T>& c, const Vec6<T>& a, const SplitPlan<T>& p, int
     return r;
   };
   out.lineality = c.lineality;
-  out.rays.clear();
+  out.ray_ids.clear();
   out.tight.clear();
-  for (size_t i = 0; i < c.rays.size(); ++i) {
+  for (size_t i = 0; i < c.ray_ids.size(); ++i) {
     if (p.sign[i] * orient < 0) continue;
-    out.rays.push_back(c.rays[i]);
+    out.ray_ids.push_back(c.ray_ids[i]);
     FacetSet z = translate(c.tight[i]);
     if (p.sign[i] == 0) z.set(fresh_facet);
     out.tight.push_back(z);
   }
   for (size_t k = 0; k < p.fresh.size(); ++k) {
-    out.rays.push_back(p.fresh[k]);
+    out.ray_ids.push_back(p.fresh[k]);
     FacetSet z = translate(p.fresh_z[k]);
     z.set(fresh_facet);
     out.tight.push_back(z);
   }
 }
 
-template <class T>
-int lineality_off(const Cone<T>& c, const Vec6<T>& a, double tolerance) {
-  for (size_t i = 0; i < c.lineality.size(); ++i)
-    if (dot_sign(a, c.lineality[i], tolerance) != 0) return static_cast<int>(i);
-  return -1;
-}
-
 }  // namespace dd_detail
 
 // Both halves of a cone that the hyperplane a . x = 0 cuts.
 template <class T>
-void split_cone(const Cone<T>& c, const Vec6<T>& a, Cone<T>& positive, Cone<T>& negative,
-                double tolerance = 0) {
+void split_cone(const Cone<T>& c, const Hyperplane<T>& a, Cone<T>& positive, Cone<T>& negative) {
   using namespace dd_detail;
-  const int l0 = lineality_off(c, a, tolerance);
+  VectorStore<T>& store = *c.store;
+  const int plus = store.add(a.normal);
+  const int minus = store.add(negated(a.normal));
+  const int l0 = lineality_off(c, a.normal);
   if (l0 >= 0) {
-    lineality_half(c, a, static_cast<size_t>(l0), +1, positive);
-    lineality_half(c, a, static_cast<size_t>(l0), -1, negative);
+    const LinealityPlan<T> p = plan_lineality(c, a.normal, static_cast<size_t>(l0));
+    lineality_half(c, p, plus, p.along_plus, positive);
+    lineality_half(c, p, minus, p.along_minus, negative);
     return;
   }
-  const SplitPlan<T> p = plan_split(c, a, tolerance);
-  pointed_half(c, a, p, +1, positive);
-  pointed_half(c, a, p, -1, negative);
+  const SplitPlan<T> p = plan_split(c, a);
+  pointed_half(c, p, plus, +1, positive);
+  pointed_half(c, p, minus, -1, negative);
+}
+
+template <class T>
+void split_cone(const Cone<T>& c, const Vec6<T>& a, Cone<T>& positive, Cone<T>& negative) {
+  split_cone(c, Hyperplane<T>(a), positive, negative);
 }
 
 // C ∩ {a . x >= 0} in place, for any a: a redundant halfspace changes
 // nothing. Throws if the result would not be full-dimensional.
 template <class T>
-void add_halfspace(Cone<T>& c, const Vec6<T>& a, double tolerance = 0) {
+void add_halfspace(Cone<T>& c, const Vec6<T>& a) {
   using namespace dd_detail;
-  const int l0 = lineality_off(c, a, tolerance);
+  const Hyperplane<T> h(a);
   Cone<T> out;
+  const int l0 = lineality_off(c, a);
   if (l0 >= 0) {
-    lineality_half(c, a, static_cast<size_t>(l0), +1, out);
+    const LinealityPlan<T> p = plan_lineality(c, a, static_cast<size_t>(l0));
+    lineality_half(c, p, c.store->add(a), p.along_plus, out);
   } else {
-    const Side s = classify(c, a, tolerance);
+    const Side s = classify(c, h);
     if (s == Side::Positive) return;  // redundant
     if (s == Side::Negative)
       throw std::invalid_argument("the halfspace leaves a lower-dimensional cone");
-    const SplitPlan<T> p = plan_split(c, a, tolerance);
-    pointed_half(c, a, p, +1, out);
+    const SplitPlan<T> p = plan_split(c, h);
+    pointed_half(c, p, c.store->add(a), +1, out);
   }
   c = std::move(out);
 }
@@ -252,7 +310,7 @@ void add_halfspace(Cone<T>& c, const Vec6<T>& a, double tolerance = 0) {
 template <class T>
 std::vector<std::pair<int, int>> ray_edges(const Cone<T>& c) {
   std::vector<std::pair<int, int>> out;
-  const int n = static_cast<int>(c.rays.size());
+  const int n = static_cast<int>(c.ray_count());
   const int need = c.pointed_dimension() - 2;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {

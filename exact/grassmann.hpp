@@ -15,6 +15,7 @@
 
 #include "exact/cone.hpp"
 #include "exact/connected_subsets.hpp"
+#include "exact/gram.hpp"
 #include "exact/small_linear.hpp"
 
 #include <optional>
@@ -29,104 +30,109 @@ struct EmptinessResult {
   bool touches = false;   // Empty, and Q = 0 at a nonzero point of the cone
   std::optional<Vec6<F>> positive, negative, zero;  // points of the closed cone
   long subsets = 0;       // index sets examined by the copositivity search
+  long exact_fallbacks = 0;  // of the interval filter (exact build)
 };
 
 namespace grassmann_detail {
 
 template <class T>
-std::vector<Vec6<T>> generators(const Cone<T>& c) {
-  std::vector<Vec6<T>> g = c.rays;
+Generators<T> generators(const Cone<T>& c) {
+  Generators<T> g;
+  for (size_t i = 0; i < c.ray_count(); ++i) g.add(c.ray(i));
   for (const auto& l : c.lineality) {
-    g.push_back(l);
-    g.push_back(negated(l));
+    g.add(l);
+    g.add_owned(negated(l));
   }
   return g;
 }
 
-template <class T>
-Vec6<typename Arith<T>::Field> combination(const std::vector<Vec6<T>>& g,
-                                            const std::vector<int>& index,
-                                            const std::vector<typename Arith<T>::Field>& x) {
-  using F = typename Arith<T>::Field;
+template <class Gram, class F>
+Vec6<F> combination(const Gram& m, const std::vector<int>& index, const std::vector<F>& x) {
   Vec6<F> y;
   for (auto& c : y) c = 0;
-  for (size_t j = 0; j < index.size(); ++j)
-    for (int k = 0; k < 6; ++k) y[k] += x[j] * F(g[static_cast<size_t>(index[j])][k]);
+  for (size_t j = 0; j < index.size(); ++j) {
+    const Vec6<F> g = m.generator(index[j]);
+    for (int k = 0; k < 6; ++k) y[k] += x[j] * g[k];
+  }
   return y;
 }
 
-template <class T>
-std::vector<std::vector<int>> negative_graph(const Matrix<T>& m, double tol) {
-  const size_t n = m.size();
-  std::vector<std::vector<int>> adj(n);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j)
-      if (i != j && Arith<T>::sign(m[i][j], tol) < 0) adj[i].push_back(static_cast<int>(j));
+template <class Gram>
+std::vector<std::vector<int>> negative_graph(Gram& m, int sigma) {
+  const int n = m.size();
+  std::vector<std::vector<int>> adj(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (m.sign(i, j, sigma) < 0) {
+        adj[static_cast<size_t>(i)].push_back(j);
+        adj[static_cast<size_t>(j)].push_back(i);
+      }
   return adj;
 }
 
-// A point of the cone where x^T M x < 0 (M = sigma * Gram), if any.
-template <class T>
-std::optional<Vec6<typename Arith<T>::Field>> find_negative(const std::vector<Vec6<T>>& g,
-                                                            const Matrix<T>& m, long& subsets,
-                                                            double tol) {
-  using F = typename Arith<T>::Field;
-  std::optional<Vec6<F>> found;
-  // A minimal witness set has at most 4 elements (signature argument).
-  for_each_connected_subset(negative_graph(m, tol), 4, [&](const std::vector<int>& j) {
+// A point of the cone where x^T M x < 0, if any. A minimal witness set has
+// at most 4 elements (the signature argument of proofs-notes/copositivity.md).
+template <class Gram>
+std::optional<Vec6<typename Gram::F>> find_negative(Gram& m, int sigma, long& subsets) {
+  std::optional<Vec6<typename Gram::F>> found;
+  for_each_connected_subset(negative_graph(m, sigma), 4, [&](const std::vector<int>& j) {
     if (j.size() < 2) return false;
     ++subsets;
-    Matrix<F> a(j.size(), std::vector<F>(j.size()));
-    for (size_t r = 0; r < j.size(); ++r)
-      for (size_t c = 0; c < j.size(); ++c)
-        a[r][c] = F(m[static_cast<size_t>(j[r])][static_cast<size_t>(j[c])]);
-    std::vector<F> x;
-    if (!solve_square(a, std::vector<F>(j.size(), F(-1)), x, tol)) return false;
-    for (const auto& v : x)
-      if (Arith<F>::sign(v, tol) <= 0) return false;
-    found = combination(g, j, x);
+    std::vector<typename Gram::F> x;
+    if (!m.negative_point(j, sigma, x)) return false;
+    found = combination(m, j, x);
     return true;
   });
   return found;
 }
 
 // A nonzero point of the cone where x^T M x = 0, given that M is copositive
-// on the generators and no generator is a zero.
-template <class T>
-std::optional<Vec6<typename Arith<T>::Field>> find_zero(const std::vector<Vec6<T>>& g,
-                                                        const Matrix<T>& m, long& subsets,
-                                                        double tol) {
-  using F = typename Arith<T>::Field;
-  std::optional<Vec6<F>> found;
-  // A minimal zero has at most 3 generators (signature argument).
-  for_each_connected_subset(negative_graph(m, tol), 3, [&](const std::vector<int>& j) {
+// on the generators and no generator is such a point. A minimal one has at
+// most 3 generators.
+template <class Gram>
+std::optional<Vec6<typename Gram::F>> find_zero(Gram& m, int sigma, long& subsets) {
+  std::optional<Vec6<typename Gram::F>> found;
+  for_each_connected_subset(negative_graph(m, sigma), 3, [&](const std::vector<int>& j) {
     if (j.size() < 2) return false;
     ++subsets;
-    Matrix<F> gens(j.size(), std::vector<F>(6));
-    for (size_t r = 0; r < j.size(); ++r)
-      for (int k = 0; k < 6; ++k) gens[r][static_cast<size_t>(k)] = F(g[static_cast<size_t>(j[r])][k]);
-    if (rank_of(gens, tol) != static_cast<int>(j.size())) return false;  // dependent
-    Matrix<F> a(j.size(), std::vector<F>(j.size()));
-    for (size_t r = 0; r < j.size(); ++r)
-      for (size_t c = 0; c < j.size(); ++c)
-        a[r][c] = F(m[static_cast<size_t>(j[r])][static_cast<size_t>(j[c])]);
-    std::vector<F> v = unique_null_vector(a, tol);
-    if (v.empty()) return false;
-    const int s = Arith<F>::sign(v[0], tol);
-    for (const auto& c : v)
-      if (Arith<F>::sign(c, tol) != s || s == 0) return false;
-    if (s < 0)
-      for (auto& c : v) c = -c;
-    found = combination(g, j, v);
+    std::vector<typename Gram::F> v;
+    if (!m.zero_point(j, sigma, v)) return false;
+    found = combination(m, j, v);
     return true;
   });
   return found;
 }
 
+template <class T>
+PlainGram<T> make_gram(const Cone<T>& c, const Generators<T>& g) {
+  return PlainGram<T>(g, c.store->tolerance());
+}
+
+// The exact build's Gram reuses the store's enclosures of the rays.
+inline FilteredGram make_gram(const Cone<Int>& c, const Generators<Int>& g) {
+  std::vector<std::array<Interval, 6>> approx;
+  std::vector<long> bits;
+  auto bits_of = [](const Vec6<Int>& v) {
+    long b = 0;
+    for (const auto& x : v) b = std::max(b, bit_length(x));
+    return b;
+  };
+  for (size_t i = 0; i < c.ray_count(); ++i) {
+    approx.push_back(c.store->entry(c.ray_ids[i]).approx);
+    bits.push_back(bits_of(c.ray(i)));
+  }
+  for (size_t i = c.ray_count(); i < g.size(); ++i) {  // +-lineality
+    approx.push_back(Filter<Int>::approx(g[i]));
+    bits.push_back(bits_of(g[i]));
+  }
+  return FilteredGram(g, approx, bits);
+}
+
 }  // namespace grassmann_detail
 
 template <class T>
-EmptinessResult<T> decide_emptiness(const Cone<T>& c, double tol = 0) {
+EmptinessResult<T> decide_emptiness(const Cone<T>& c) {
+  const double tol = c.store->tolerance();
   using namespace grassmann_detail;
   using F = typename Arith<T>::Field;
   EmptinessResult<T> out;
@@ -147,17 +153,11 @@ EmptinessResult<T> decide_emptiness(const Cone<T>& c, double tol = 0) {
     out.verdict = Emptiness::NonEmpty;
     return out;
   }
-  Matrix<T> m(n, std::vector<T>(n));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i; j < n; ++j) m[i][j] = m[j][i] = side(g[i], g[j]);
-  auto flipped = [&]() {
-    Matrix<T> r = m;
-    for (auto& row : r)
-      for (auto& v : row) v = -v;
-    return r;
-  };
-  if (!out.negative) out.negative = find_negative(g, m, out.subsets, tol);
-  if (!out.positive) out.positive = find_negative(g, flipped(), out.subsets, tol);
+  // M = sigma * Gram: copositive iff Q has no point of sign -sigma.
+  auto gram = make_gram(c, g);
+  if (!out.negative) out.negative = find_negative(gram, +1, out.subsets);
+  if (!out.positive) out.positive = find_negative(gram, -1, out.subsets);
+  out.exact_fallbacks = gram.fallbacks;
   if (out.positive && out.negative) {
     out.verdict = Emptiness::NonEmpty;
     return out;
@@ -168,7 +168,8 @@ EmptinessResult<T> decide_emptiness(const Cone<T>& c, double tol = 0) {
   out.q_sign = out.positive ? 1 : -1;
   for (size_t i = 0; i < n && !out.zero; ++i)
     if (q[i] == 0) out.zero = to_field(g[i]);
-  if (!out.zero) out.zero = find_zero(g, out.q_sign > 0 ? m : flipped(), out.subsets, tol);
+  if (!out.zero) out.zero = find_zero(gram, out.q_sign, out.subsets);
+  out.exact_fallbacks = gram.fallbacks;
   out.touches = out.zero.has_value();
   return out;
 }
@@ -182,13 +183,15 @@ struct SkeletonResult {
   std::pair<int, int> edge{-1, -1};  // an edge that crosses or touches it
 };
 
-// Does Q(t u + (1-t) v) vanish for some t in [0, 1]? Exact sign logic on the
-// quadratic's coefficients and discriminant, no square roots.
+// Does Q(t u + (1-t) v) vanish for some t in [0, 1]? qu = Q(u), qv = Q(v).
+// Exact sign logic on the quadratic's coefficients and discriminant, no
+// square roots.
 template <class T>
-bool segment_meets_quadric(const Vec6<T>& u, const Vec6<T>& v, double tol = 0) {
-  const T qu = grassmann(u), qv = grassmann(v), s = side(u, v);
+bool segment_meets_quadric(const Vec6<T>& u, const Vec6<T>& v, const T& qu, const T& qv,
+                           double tol) {
   const int su = Arith<T>::sign(qu, tol), sv = Arith<T>::sign(qv, tol);
   if (su * sv <= 0) return true;  // an endpoint on it, or a sign change
+  const T s = side(u, v);
   // f(t) = qv + t (s - 2 qv) + t^2 (qu + qv - s); make both ends positive.
   T alpha = qu + qv - s, beta = s - 2 * qv, gamma = qv;
   if (su < 0) {
@@ -203,22 +206,33 @@ bool segment_meets_quadric(const Vec6<T>& u, const Vec6<T>& v, double tol = 0) {
 }
 
 template <class T>
-SkeletonResult skeleton_meets_quadric(const Cone<T>& c, double tol = 0) {
+bool segment_meets_quadric(const Vec6<T>& u, const Vec6<T>& v, double tol = 0) {
+  return segment_meets_quadric(u, v, T(grassmann(u)), T(grassmann(v)), tol);
+}
+
+template <class T>
+SkeletonResult skeleton_meets_quadric(const Cone<T>& c) {
+  const double tol = c.store->tolerance();
   SkeletonResult r;
   if (!c.pointed()) return r;
   r.applicable = true;
-  for (size_t i = 0; i < c.rays.size(); ++i)
-    if (Arith<T>::sign(grassmann(c.rays[i]), tol) == 0) {
+  std::vector<T> q(c.ray_count());
+  for (size_t i = 0; i < c.ray_count(); ++i) {
+    q[i] = grassmann(c.ray(i));
+    if (Arith<T>::sign(q[i], tol) == 0) {
       r.meets = true;
       r.ray = static_cast<int>(i);
       return r;
     }
-  for (const auto& [i, j] : ray_edges(c))
-    if (segment_meets_quadric(c.rays[static_cast<size_t>(i)], c.rays[static_cast<size_t>(j)], tol)) {
+  }
+  for (const auto& [i, j] : ray_edges(c)) {
+    const auto a = static_cast<size_t>(i), b = static_cast<size_t>(j);
+    if (segment_meets_quadric(c.ray(a), c.ray(b), q[a], q[b], tol)) {
       r.meets = true;
       r.edge = {i, j};
       return r;
     }
+  }
   return r;
 }
 

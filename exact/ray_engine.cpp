@@ -44,17 +44,22 @@ std::string node_path(const PspTree& t, std::int32_t node) {
 
 RayEngine::Cell RayEngine::root(const PspTree& t) {
   tree_ = &t;
-  return header_cone(t.window);
+  store_ = std::make_shared<VectorStore<Int>>(filter);
+  planes_.clear();
+  for (const auto& n : t.normals) planes_.emplace_back(n);
+  Cone<Int> c = whole_space<Int>(store_);
+  for (const auto& h : header_normals(t.window)) add_halfspace(c, h);
+  return c;
 }
 
 Side RayEngine::decide(Cell& cell, int line) {
   ++cut_tests;
-  return classify(cell, tree_->normals[static_cast<size_t>(line)]);
+  return classify(cell, planes_[static_cast<size_t>(line)]);
 }
 
 void RayEngine::split(const Cell& parent, int line, Cell& positive, Cell& negative) {
   ++dd_steps;
-  split_cone(parent, tree_->normals[static_cast<size_t>(line)], positive, negative);
+  split_cone(parent, planes_[static_cast<size_t>(line)], positive, negative);
 }
 
 }  // namespace psp

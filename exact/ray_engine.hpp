@@ -22,13 +22,20 @@ class RayEngine {
   Side decide(Cell& cell, int line);
   void split(const Cell& parent, int line, Cell& positive, Cell& negative);
   void at_leaf(Cell& cell, PspTree& tree, int node) { leaves.analyse(cell, tree, node); }
+  // The store is reused stack-wise as the depth-first build backtracks.
+  size_t mark() const { return store_->mark(); }
+  void rollback(size_t m) { store_->rollback(m); }
+  const SignCounters& sign_counters() const { return store_->counters; }
 
   long cut_tests = 0;
   long dd_steps = 0;
   LeafAnalysis leaves;
+  bool filter = true;  // interval filter in front of every exact sign
 
  private:
   const PspTree* tree_ = nullptr;
+  std::shared_ptr<VectorStore<Int>> store_;
+  std::vector<Hyperplane<Int>> planes_;  // the lines' normals with enclosures
 };
 
 // The header cone of a window, by double description from R^6.

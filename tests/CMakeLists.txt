@@ -13,8 +13,21 @@ add_executable(psp_tests
   test_simplex.cpp
   test_tree.cpp
   test_oracle.cpp
+  test_interval.cpp
+  test_cone.cpp
+  test_grassmann.cpp
 )
 target_link_libraries(psp_tests PRIVATE psp_exact psp_cli Catch2::Catch2 CGAL::CGAL)
+# Our double description against cddlib's (GMP rationals). GMPRATIONAL
+# changes cdd's types, so it is defined for the one file that includes cdd.
+if(PSP_WITH_CDD)
+  find_library(CDDGMP_LIBRARY cddgmp REQUIRED)
+  find_path(CDD_INCLUDE_DIR cdd.h PATH_SUFFIXES cdd cddlib REQUIRED)  # /usr/include/cdd
+  target_sources(psp_tests PRIVATE reference_cdd.cpp reference_dd_compare.cpp test_dd_reference.cpp)
+  set_source_files_properties(reference_cdd.cpp PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
+  target_include_directories(psp_tests PRIVATE ${CDD_INCLUDE_DIR})
+  target_link_libraries(psp_tests PRIVATE ${CDDGMP_LIBRARY})
+endif()
 target_compile_definitions(psp_tests PRIVATE
   PSP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # One CTest per test case, with a fixed seed so failures replay.

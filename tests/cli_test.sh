@@ -18,8 +18,10 @@ check() {  # check NAME CONDITION...
 check "gen writes a file" test -s "$TMP/s.off"
 out=$("$PSP" build "$TMP/s.off" --json --quiet)
 rnd=$("$PSP" build --random 3 --seed 4 --json --quiet)
-strip() { sed -E 's/"scene": "[^"]*", //; s/"build_seconds": [^,]*, //'; }
-check "file and --random give the same tree" test "$(echo "$out" | strip)" = "$(echo "$rnd" | strip)"
+# The counts that define a tree (timings and names differ between runs).
+counts() { grep -oE '"(faces|lines_inserted|leaves|transparent_leaves|nodes|height|empty_leaves|window)": ("[^"]*"|[0-9]+)' | tr '\n' ' '; }
+check "file and --random give the same tree" test "$(echo "$out" | counts)" = "$(echo "$rnd" | counts)"
+check "counts extracted" grep -q '"nodes": ' <<<"$(echo "$out" | counts)"
 for key in faces lines_inserted leaves transparent_leaves nodes height build_seconds; do
   check "json has $key" grep -q "\"$key\": " <<<"$out"
 done
@@ -27,15 +29,44 @@ done
 # --opt=value works as well as --opt value, negative rational windows too.
 a=$("$PSP" build --random=2 --seed=3 --window=-3/2,1/3,70000,65536,-1/2 --json --quiet)
 b=$("$PSP" build --random 2 --seed 3 --window -3/2,1/3,70000,65536,-1/2 --json --quiet)
-check "--opt=value equals --opt value" test "$(echo "$a" | strip)" = "$(echo "$b" | strip)"
+check "--opt=value equals --opt value" test "$(echo "$a" | counts)" = "$(echo "$b" | counts)"
 check "window echoed exactly" grep -q '"window": "-3/2,1/3,70000,65536,-1/2"' <<<"$a"
 
-# The LP backend does not change the tree.
-counts() { grep -oE '"(faces|lines_inserted|leaves|transparent_leaves|nodes|height)": [0-9]+' | tr '\n' ' '; }
-c=$("$PSP" build --random 3 --seed 2 --lp cgal --json --quiet | counts)
-d=$("$PSP" build --random 3 --seed 2 --lp simplex --json --quiet | counts)
+# The cut test and LP backend do not change the tree.
+c=$("$PSP" build --random 3 --seed 2 --cut lp --lp cgal --json --quiet | counts)
+d=$("$PSP" build --random 3 --seed 2 --cut lp --lp simplex --json --quiet | counts)
+r=$("$PSP" build --random 3 --seed 2 --cut rays --json --quiet | counts)
 check "backends agree" test "$c" = "$d"
-check "counts extracted" grep -q '"nodes": ' <<<"$c"
+check "rays agree with LP" test "$r" = "$d"
+
+# Trims: the JSON keeps the untrimmed counts and reports the trimmed ones.
+t=$("$PSP" build "$DATA/vectors/tetra.off" --window 0,0,4,4,0 --trim cg --json --quiet)
+check "trim named" grep -q '"trim": "CG"' <<<"$t"
+check "CG nodes of tetra" grep -q '"nodes": 63,' <<<"$t"
+check "untrimmed kept" grep -q '"untrimmed": {"leaves": 56, "transparent_leaves": 24, "nodes": 111, "height": 6}' <<<"$t"
+check "skeleton disagreements reported" grep -qE '"skeleton_disagreements": [0-9]+' <<<"$t"
+"$PSP" build --random 2 --trim bogus 2>"$TMP/err"; rc=$?
+check "bad trim exits 2" test "$rc" -eq 2
+"$PSP" build "$DATA/vectors/mesh2.off" --window 0,0,4,4,0 --disagreements "$TMP/dis" --quiet >/dev/null
+check "disagreements written" test -s "$TMP/dis/disagreements.jsonl" -a -s "$TMP/dis/scene.off"
+check "disagreement has path and reason" grep -q '"path": "[+-]*", "reason": "boundary-only-incidence"' "$TMP/dis/disagreements.jsonl"
+
+# The experiment: CSV, resume, shards and merge, summary and fits.
+"$PSP" experiment --max-n 3 --scenes 2 --out "$TMP/exp" --no-plots --quiet >/dev/null 2>&1
+check "experiment CSV has header and 6 rows" test "$(wc -l < "$TMP/exp/scenes.csv")" -eq 7
+check "fits table written" grep -q "| none |" "$TMP/exp/fits.md"
+before=$(cat "$TMP/exp/scenes.csv")
+"$PSP" experiment --max-n 3 --scenes 2 --out "$TMP/exp" --no-plots --quiet 2>"$TMP/resume" >/dev/null
+check "resume builds nothing new" grep -q "0 scenes to build (6 already" "$TMP/resume"
+check "resume keeps rows" test "$before" = "$(cat "$TMP/exp/scenes.csv")"
+head -c -20 "$TMP/exp/scenes.csv" > "$TMP/torn.csv" && mkdir -p "$TMP/exp2" && cp "$TMP/torn.csv" "$TMP/exp2/scenes.csv"
+"$PSP" experiment --max-n 3 --scenes 2 --out "$TMP/exp2" --no-plots --quiet 2>"$TMP/resume2" >/dev/null
+check "a torn last row is rebuilt" grep -q "1 scenes to build (5 already" "$TMP/resume2"
+for i in 1 2; do "$PSP" experiment --max-n 3 --scenes 2 --out "$TMP/sh" --shard $i/2 --no-plots --quiet >/dev/null 2>&1; done
+"$PSP" experiment --merge --out "$TMP/sh" --no-plots >/dev/null 2>&1
+check "shards merge to all scenes" test "$(wc -l < "$TMP/sh/merged-scenes.csv")" -eq 7
+"$PSP" experiment --shard 3/2 --out "$TMP/x" 2>"$TMP/err"; rc=$?
+check "bad shard exits 2" test "$rc" -eq 2
 
 # A malformed file: exit 2, the message names file and line, nothing on stdout.
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n1 0 zz\n3 0 1 2\n' > "$TMP/bad.off"

@@ -5,6 +5,8 @@
 #include "exact/builder.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/random_scene.hpp"
+#include "exact/ray_engine.hpp"
+#include "exact/trim.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -101,5 +103,51 @@ TEST_CASE("degenerate scenes pass the same oracle", "[exact][oracle][degenerate]
     const PspTree t = build(s, w);
     const auto r = run_oracle(t, s, 3, 1500);
     CHECK(r.located > 1000);
+  }
+}
+
+TEST_CASE("trimmed trees answer sampled real lines like exact 3-D intersection",
+          "[exact][oracle][trim]") {
+  std::vector<std::pair<Scene, Window>> cases;
+  for (const auto& v : load_vectors()) cases.emplace_back(v.scene, v.window);
+  for (int n = 2; n <= 5; ++n) {
+    RandomSceneOptions o;
+    o.triangles = n;
+    o.seed = static_cast<std::uint64_t>(30 + n);
+    Scene s = random_scene(o);
+    const Window w = default_window(s);
+    cases.emplace_back(std::move(s), w);
+  }
+  for (const auto& [s, w] : cases) {
+    PspTree t = empty_tree(s, w);
+    RayEngine e;
+    build_depth_first(t, e);
+    const PspTree trimmed[3] = {trim(t, Trim::C), trim(t, Trim::G), trim(t, Trim::CG)};
+    SplitMix64 rng(9);
+    int located = 0;
+    for (int i = 0; i < 800; ++i) {
+      const TestLine tl = random_window_line(rng, w);
+      const Vec6<Int> l = plucker_integer(tl.p, tl.q);
+      bool degenerate = false;
+      for (const auto& e2 : t.lines) degenerate = degenerate || sign(side(l, e2.plucker)) == 0;
+      if (degenerate) continue;
+      const auto leaf = locate_leaf(t, l);
+      REQUIRE(leaf);
+      // A real line in a leaf's open cell: that leaf cannot be empty.
+      REQUIRE(t.nodes[static_cast<size_t>(*leaf)].emptiness == Emptiness::NonEmpty);
+      std::vector<Stab> expected;
+      for (int k = 0; k < static_cast<int>(s.polygons.size()); ++k)
+        if (cgal_line_meets_polygon(tl.p, tl.q, s.polygons[static_cast<size_t>(k)]))
+          expected.push_back(Stab{k, static_cast<std::int8_t>(sign(
+                                         side(l, t.lines[static_cast<size_t>(t.polygon_first_line[k])].plucker)))});
+      CAPTURE(i, tl.p, tl.q);
+      for (const auto& u : trimmed) {
+        const auto at = locate_leaf(u, l);
+        REQUIRE(at);
+        REQUIRE(u.nodes[static_cast<size_t>(*at)].stabs == expected);
+      }
+      ++located;
+    }
+    CHECK(located > 700);
   }
 }

@@ -1,6 +1,8 @@
 #include "exact/builder.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/random_scene.hpp"
+#include "exact/ray_engine.hpp"
+#include "exact/trim.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -193,4 +195,98 @@ TEST_CASE("witness reuse changes the LP count but not the tree", "[exact][tree][
     CHECK(on.decided_by_witnesses > 0);
     CHECK(off.decided_by_witnesses == 0);
   }
+}
+
+TEST_CASE("the ray cut test and the exact simplex build the same tree", "[exact][tree][dd]") {
+  for (const auto& v : load_vectors()) {
+    PspTree a = empty_tree(v.scene, v.window), b = empty_tree(v.scene, v.window);
+    RayEngine rays(LeafAnalysisOptions{false, false});
+    LpEngine lp(LpBackend::Simplex);
+    build_depth_first(a, rays);
+    build_depth_first(b, lp);
+    CAPTURE(v.name);
+    CHECK(first_difference(a, b) == "");
+  }
+  for (int n = 1; n <= 5; ++n)
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Scene s = random(n, seed);
+      const Window w = default_window(s);
+      PspTree a = empty_tree(s, w), b = empty_tree(s, w);
+      RayEngine rays(LeafAnalysisOptions{false, false});
+      LpEngine lp(LpBackend::Simplex);
+      build_depth_first(a, rays);
+      build_depth_first(b, lp);
+      CAPTURE(n, seed);
+      CHECK(first_difference(a, b) == "");
+    }
+}
+
+TEST_CASE("the interval filter changes no decision", "[exact][tree][filter][skip]") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Scene s = random(5, seed);
+    const Window w = default_window(s);
+    PspTree a = empty_tree(s, w), b = empty_tree(s, w);
+    RayEngine on, off;
+    off.filter = false;
+    build_depth_first(a, on);
+    build_depth_first(b, off);
+    CAPTURE(seed);
+    CHECK(first_difference(a, b) == "");
+    for (size_t i = 0; i < a.nodes.size(); ++i)
+      REQUIRE(a.nodes[i].emptiness == b.nodes[i].emptiness);
+    CHECK(on.sign_counters().filtered > 10 * on.sign_counters().exact);
+    CHECK(off.sign_counters().filtered == 0);
+  }
+}
+
+TEST_CASE("trimmed trees of the shared vectors match the independent implementation",
+          "[exact][tree][trim][vectors]") {
+  for (const auto& v : load_vectors()) {
+    CAPTURE(v.name);
+    PspTree t = empty_tree(v.scene, v.window);
+    RayEngine e;
+    build_depth_first(t, e);
+    const TreeStats c = trim(t, Trim::C).stats(), g = trim(t, Trim::G).stats(),
+                    cg = trim(t, Trim::CG).stats();
+    CHECK(c.leaves == v.c_leaves);
+    CHECK(c.nodes == v.c_nodes);
+    CHECK(g.leaves == v.g_leaves);
+    CHECK(g.nodes == v.g_nodes);
+    CHECK(cg.leaves == v.cg_leaves);
+    CHECK(cg.nodes == v.cg_nodes);
+    // The same through the LP cut test and leaf cones from scratch.
+    PspTree u = empty_tree(v.scene, v.window);
+    LpEngine lp(LpBackend::Simplex, true, LeafAnalysisOptions{true, false});
+    build_depth_first(u, lp);
+    CHECK(trim(u, Trim::CG).stats().nodes == v.cg_nodes);
+  }
+}
+
+TEST_CASE("C trimming merges only equal single labels and G removes only empty leaves",
+          "[exact][tree][trim]") {
+  const Scene s = random(5, 4);
+  PspTree t = empty_tree(s, default_window(s));
+  RayEngine e;
+  build_depth_first(t, e);
+  const PspTree c = trim(t, Trim::C);
+  // Every C leaf's label is the label of some untrimmed leaf below it; no
+  // two sibling leaves of the C tree could still merge.
+  for (const auto& n : c.nodes) {
+    if (n.is_leaf()) continue;
+    const Node& a = c.nodes[static_cast<size_t>(n.child[0])];
+    const Node& b = c.nodes[static_cast<size_t>(n.child[1])];
+    if (a.is_leaf() && b.is_leaf()) {
+      const bool both_clear = a.stabs.empty() && b.stabs.empty();
+      const bool same_one = a.stabs.size() == 1 && b.stabs.size() == 1 && a.stabs[0] == b.stabs[0];
+      CHECK_FALSE((both_clear || same_one));
+    }
+  }
+  const PspTree g = trim(t, Trim::G);
+  long empty = 0;
+  for (const auto& n : t.nodes) empty += n.is_leaf() && n.emptiness == Emptiness::Empty;
+  REQUIRE(empty > 0);
+  CHECK(g.stats().leaves == t.stats().leaves - empty);
+  for (const auto& n : g.nodes)
+    if (n.is_leaf()) CHECK(n.emptiness == Emptiness::NonEmpty);
+  CHECK(g.stats().nodes == 2 * g.stats().leaves - 1);
 }
