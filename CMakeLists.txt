@@ -17,6 +17,12 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O2)
 endif()
+# The facet sets count bits in the double description's inner loop.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mpopcnt PSP_HAVE_POPCNT)
+if(PSP_HAVE_POPCNT AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-mpopcnt)
+endif()
 
 option(PSP_WITH_CGAL "Build the CGAL-backed pieces (LP second opinion, exact disjointness)" ON)
 option(PSP_WITH_CDD "Build the cddlib cross-check of the double description" ON)

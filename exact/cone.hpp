@@ -217,29 +217,21 @@ SplitPlan<T> plan_split(const Cone<T>& c, const Hyperplane<T>& a) {
 template <class T>
 void pointed_half(const Cone<T>& c, const SplitPlan<T>& p, int facet_id, int orient,
                   Cone<T>& out) {
-  // An old facet stays a facet iff one of its rays lies strictly on the kept side.
+  // An old facet stays a facet iff one of its rays lies strictly on the kept
+  // side: the kept facets are the union of those rays' tight sets.
   const int nf = static_cast<int>(c.facet_ids.size());
-  std::vector<int> remap(static_cast<size_t>(nf), -1);
+  FacetSet kept;
+  for (size_t i = 0; i < c.ray_ids.size(); ++i)
+    if (p.sign[i] * orient > 0) kept |= c.tight[i];
+  const bool all_kept = kept == FacetSet::first(nf);
   out.store = c.store;
   out.facet_ids.clear();
-  for (int f = 0; f < nf; ++f) {
-    bool keep = false;
-    for (size_t i = 0; i < c.ray_ids.size() && !keep; ++i)
-      keep = p.sign[i] * orient > 0 && c.tight[i].test(f);
-    if (keep) {
-      remap[static_cast<size_t>(f)] = static_cast<int>(out.facet_ids.size());
-      out.facet_ids.push_back(c.facet_ids[static_cast<size_t>(f)]);
-    }
-  }
+  for (int f = 0; f < nf; ++f)
+    if (kept.test(f)) out.facet_ids.push_back(c.facet_ids[static_cast<size_t>(f)]);
   const int fresh_facet = static_cast<int>(out.facet_ids.size());
   FacetSet::check(fresh_facet);
   out.facet_ids.push_back(facet_id);
-  auto translate = [&](const FacetSet& z) {
-    FacetSet r;
-    for (int f = 0; f < nf; ++f)
-      if (remap[static_cast<size_t>(f)] >= 0 && z.test(f)) r.set(remap[static_cast<size_t>(f)]);
-    return r;
-  };
+  auto translate = [&](const FacetSet& z) { return all_kept ? z : z.compacted(kept); };
   out.lineality = c.lineality;
   out.ray_ids.clear();
   out.tight.clear();

@@ -25,6 +25,29 @@ class FacetSet {
   }
   int count() const { return __builtin_popcountll(w_[0]) + __builtin_popcountll(w_[1]); }
   bool operator==(const FacetSet& o) const { return w_[0] == o.w_[0] && w_[1] == o.w_[1]; }
+  FacetSet& operator|=(const FacetSet& o) {
+    w_[0] |= o.w_[0];
+    w_[1] |= o.w_[1];
+    return *this;
+  }
+  // The set of the first n indices.
+  static FacetSet first(int n) {
+    FacetSet r;
+    for (int i = 0; i < n; ++i) r.set(i);
+    return r;
+  }
+  // Keeps the members of `keep` only, renumbered 0, 1, ... in order.
+  FacetSet compacted(const FacetSet& keep) const {
+    FacetSet r;
+    int to = 0;
+    for (int word = 0; word < 2; ++word)
+      for (std::uint64_t k = keep.w_[word]; k; k &= k - 1) {
+        const int bit = __builtin_ctzll(k);
+        if ((w_[word] >> bit) & 1u) r.set(to);
+        ++to;
+      }
+    return r;
+  }
   static void check(int i) {
     if (i < 0 || i >= kCapacity)
       throw std::length_error("a cell has more than 128 facets (FacetSet::kCapacity)");

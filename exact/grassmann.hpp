@@ -118,11 +118,11 @@ inline FilteredGram make_gram(const Cone<Int>& c, const Generators<Int>& g) {
     return b;
   };
   for (size_t i = 0; i < c.ray_count(); ++i) {
-    approx.push_back(c.store->entry(c.ray_ids[i]).approx);
+    approx.push_back(Filter<Int>::enclosure(c.store->approx(c.ray_ids[i])));
     bits.push_back(bits_of(c.ray(i)));
   }
   for (size_t i = c.ray_count(); i < g.size(); ++i) {  // +-lineality
-    approx.push_back(Filter<Int>::approx(g[i]));
+    approx.push_back(Filter<Int>::enclosure(Filter<Int>::approx(g[i])));
     bits.push_back(bits_of(g[i]));
   }
   return FilteredGram(g, approx, bits);

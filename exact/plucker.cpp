@@ -14,8 +14,11 @@ Vec6<Rat> plucker_rational(const Point3& p, const Point3& q) {
 void make_primitive(Vec6<Int>& v) {
   thread_local Int g;  // reused: no allocation per call
   g = 0;
-  for (const auto& c : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
-  if (g == 0 || g == 1) return;
+  for (const auto& c : v) {
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
+    if (mpz_cmp_ui(g.get_mpz_t(), 1) == 0) return;  // already primitive
+  }
+  if (g == 0) return;
   for (auto& c : v) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
 }
 

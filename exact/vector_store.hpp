@@ -8,7 +8,9 @@
 #include "exact/interval.hpp"
 
 #include <array>
+#include <cmath>
 #include <deque>
+#include <vector>
 
 namespace psp {
 
@@ -20,20 +22,43 @@ struct Filter;
 template <>
 struct Filter<Int> {
   // Each vector scaled by its own power of 2 (signs of dot products do not
-  // change under positive scaling of either factor).
-  using Approx = std::array<Interval, 6>;
-  static Approx approx(const Vec6<Int>& v) {
+  // change under positive scaling of either factor) and rounded to double:
+  // every coordinate within a relative 2^-52 of the scaled exact one.
+  struct Approx {
+    std::array<double, 6> v;
+  };
+  static Approx approx(const Vec6<Int>& x) {
     long bits = 0;
-    for (const auto& c : v) bits = std::max(bits, bit_length(c));
+    for (const auto& c : x) bits = std::max(bits, bit_length(c));
     Approx a;
-    for (int k = 0; k < 6; ++k) a[k] = to_interval(v[k], bits);
+    for (int k = 0; k < 6; ++k) {
+      long e = 0;
+      const double m = mpz_get_d_2exp(&e, x[k].get_mpz_t());
+      a.v[k] = std::ldexp(m, static_cast<int>(std::max(e - bits, -1100L)));
+    }
     return a;
   }
-  // +-1 when certain, 0 when the enclosure contains zero.
+  // A static error bound (proofs-notes/interval-filter.md): the computed dot
+  // product is within 2^-47 of the sum of |products| (plus an absolute term
+  // for underflow) of the exact one. +-1 when that decides, 0 otherwise.
   static int certain_dot_sign(const Approx& a, const Approx& b) {
-    Interval s = a[0] * b[0];
-    for (int k = 1; k < 6; ++k) s += a[k] * b[k];
-    return s.certain_sign();
+    double s = 0, m = 0;
+    for (int k = 0; k < 6; ++k) {
+      const double p = a.v[k] * b.v[k];
+      s += p;
+      m += std::fabs(p);
+    }
+    const double bound = m * 0x1p-47 + 0x1p-1000;
+    return s > bound ? 1 : s < -bound ? -1 : 0;
+  }
+  // Intervals enclosing the scaled exact coordinates.
+  static std::array<Interval, 6> enclosure(const Approx& a) {
+    std::array<Interval, 6> out;
+    for (int k = 0; k < 6; ++k) {
+      const double r = std::fabs(a.v[k]) * 0x1p-51 + 0x1p-1074;
+      out[k] = {a.v[k] - r, a.v[k] + r};
+    }
+    return out;
   }
 };
 
@@ -53,10 +78,7 @@ struct SignCounters {
 template <class T>
 class VectorStore {
  public:
-  struct Entry {
-    Vec6<T> v;
-    typename Filter<T>::Approx approx;
-  };
+  using Approx = typename Filter<T>::Approx;
   // filter: use the enclosures to decide signs (the exact build may turn it
   // off to measure it; the float build has none). tolerance: float build only.
   explicit VectorStore(bool filter = Arith<T>::exact, double tolerance = 0)
@@ -64,30 +86,28 @@ class VectorStore {
 
   // A new slot holding v.
   int add(const Vec6<T>& v) {
-    Entry& e = next_slot();
-    e.v = v;
-    e.approx = Filter<T>::approx(e.v);
-    return static_cast<int>(size_++);
+    Vec6<T>& slot = next_slot();
+    slot = v;
+    return finish(slot);
   }
   // A new slot filled in place by fill(Vec6<T>&), then normalised.
   template <class Fill>
   int emplace(Fill&& fill) {
-    Entry& e = next_slot();
-    fill(e.v);
-    Arith<T>::normalize(e.v);
-    e.approx = Filter<T>::approx(e.v);
-    return static_cast<int>(size_++);
+    Vec6<T>& slot = next_slot();
+    fill(slot);
+    Arith<T>::normalize(slot);
+    return finish(slot);
   }
 
-  const Vec6<T>& vec(int id) const { return slots_[static_cast<size_t>(id)].v; }
-  const Entry& entry(int id) const { return slots_[static_cast<size_t>(id)]; }
+  const Vec6<T>& vec(int id) const { return exact_[static_cast<size_t>(id)]; }
+  const Approx& approx(int id) const { return approx_[static_cast<size_t>(id)]; }
   size_t mark() const { return size_; }
   void rollback(size_t m) { size_ = m; }
 
   // sign(a . b) for a stored vector and a given one with its enclosure.
-  int dot_sign(int id, const Vec6<T>& b, const typename Filter<T>::Approx& ba) {
+  int dot_sign(int id, const Vec6<T>& b, const Approx& ba) {
     if (filter_) {
-      const int s = Filter<T>::certain_dot_sign(entry(id).approx, ba);
+      const int s = Filter<T>::certain_dot_sign(approx_[static_cast<size_t>(id)], ba);
       if (s != 0) {
         ++counters.filtered;
         return s;
@@ -102,11 +122,19 @@ class VectorStore {
   SignCounters counters;
 
  private:
-  Entry& next_slot() {
-    if (size_ == slots_.size()) slots_.emplace_back();
-    return slots_[size_];
+  Vec6<T>& next_slot() {
+    if (size_ == exact_.size()) {
+      exact_.emplace_back();
+      approx_.emplace_back();
+    }
+    return exact_[size_];
   }
-  std::deque<Entry> slots_;  // a deque: slots never move
+  int finish(const Vec6<T>& slot) {
+    approx_[size_] = Filter<T>::approx(slot);
+    return static_cast<int>(size_++);
+  }
+  std::deque<Vec6<T>> exact_;   // a deque: slots never move
+  std::vector<Approx> approx_;  // contiguous, for fast scans (read by index only)
   size_t size_ = 0;
   bool filter_;
   double tolerance_;

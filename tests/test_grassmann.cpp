@@ -120,7 +120,7 @@ TEST_CASE("the copositivity search agrees with brute force over all index sets u
     std::vector<std::array<Interval, 6>> approx;
     std::vector<long> bits;
     for (size_t i = 0; i < gens.size(); ++i) {
-      approx.push_back(Filter<Int>::approx(gens[i]));
+      approx.push_back(Filter<Int>::enclosure(Filter<Int>::approx(gens[i])));
       long b = 0;
       for (const auto& x : gens[i]) b = std::max(b, bit_length(x));
       bits.push_back(b);
