@@ -7,6 +7,9 @@
 #include "exact/atomic_file.hpp"
 #include "exact/pipeline.hpp"
 #include "exact/ray_engine.hpp"
+#include "exact/tree_io.hpp"
+
+#include <fstream>
 
 #include <cstdio>
 #include <iostream>
@@ -25,11 +28,15 @@ JsonObject counts(const TreeStats& s) {
   return j;
 }
 
+void make_directory(const std::string& dir) {
+  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+    throw std::runtime_error(dir + ": cannot create the directory");
+}
+
 // Writes DIR/scene.off and DIR/disagreements.jsonl (one leaf per line).
 void write_disagreements(const std::string& dir, const Scene& scene, const Window& window,
                          const PipelineResult& r) {
-  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
-    throw std::runtime_error(dir + ": cannot create the directory");
+  make_directory(dir);
   write_file_atomically(dir + "/scene.off", to_off(scene, &window));
   std::string lines;
   for (const auto& d : r.leaves.disagreements) {
@@ -54,6 +61,7 @@ int cmd_build(int argc, char** argv) {
       {"no-witness-reuse", false, "--cut lp: solve every LP"},
       {"no-skeleton", false, "skip the paper's 1-skeleton test at the leaves"},
       {"disagreements", true, "write the scene and every skeleton disagreement to DIR"},
+      {"certify", true, "write DIR/scene.off, DIR/tree.psptree and DIR/certificate.pspcert"},
       {"quiet", false, "no progress on stderr"},
       {"help", false, "this help"},
   });
@@ -84,9 +92,28 @@ int cmd_build(int argc, char** argv) {
   o.progress = [&](long nodes, double fraction) {
     progress.update(fraction, std::to_string(nodes) + " nodes");
   };
+  // Certificates stream into a temporary file, renamed when complete.
+  const std::string cert_dir = args.get("certify");
+  std::ofstream cert_out;
+  std::string cert_tmp;
+  if (!cert_dir.empty()) {
+    make_directory(cert_dir);
+    cert_tmp = cert_dir + "/certificate.pspcert.tmp";
+    cert_out.open(cert_tmp, std::ios::binary | std::ios::trunc);
+    if (!cert_out) throw std::runtime_error(cert_tmp + ": cannot create the file");
+    o.certificate = &cert_out;
+  }
   const PipelineResult r = build_tree(scene, window, o);
   progress.finish();
   const TrimResult t = timed_trim(r.tree, mode);
+  if (!cert_dir.empty()) {
+    cert_out.close();
+    if (!cert_out) throw std::runtime_error(cert_tmp + ": write failed");
+    write_file_atomically(cert_dir + "/scene.off", to_off(scene, &window));
+    write_file_atomically(cert_dir + "/tree.psptree", tree_text(t.tree, mode, mode == Trim::None));
+    if (std::rename(cert_tmp.c_str(), (cert_dir + "/certificate.pspcert").c_str()) != 0)
+      throw std::runtime_error(cert_dir + ": cannot move the certificate into place");
+  }
   const TreeStats before = r.tree.stats(), after = t.tree.stats();
   if (args.has("disagreements")) write_disagreements(args.get("disagreements"), scene, window, r);
 
@@ -113,6 +140,23 @@ int cmd_build(int argc, char** argv) {
         .add("skeleton_disagreements", static_cast<long>(r.leaves.disagreements.size()))
         .add("skeleton_not_applicable", r.leaves.skeleton_not_applicable)
         .add("leaf_analysis_seconds", r.leaves.seconds);
+    if (!cert_dir.empty()) {
+      JsonObject c;
+      c.add("dir", cert_dir)
+          .add("cut", r.certificate.cut)
+          .add("side", r.certificate.side)
+          .add("drop", r.certificate.drop)
+          .add("nonempty", r.certificate.nonempty)
+          .add("empty", r.certificate.empty)
+          .add("empty_splits", r.certificate.empty_splits)
+          .add("zero", r.certificate.zero)
+          .add("uncertified", r.certificate.uncertified)
+          .add("uncertified_lines", r.certificate.uncertified_lines)
+          .add("uncertified_farkas", r.certificate.uncertified_farkas)
+          .add("uncertified_empty", r.certificate.uncertified_empty)
+          .add("seconds", r.certificate.seconds);
+      j.add("certificate", c);
+    }
     if (o.cut == CutMethod::Lp)
       j.add("lp_backend", to_string(o.lp)).add("cuts_decided_by_witnesses", r.cuts_decided_by_witnesses);
     std::cout << j.str() << std::endl;
@@ -133,6 +177,12 @@ int cmd_build(int argc, char** argv) {
                   r.leaves.disagreements.size());
     std::printf("build   %.3f s (%s cut test: %ld tests, %ld LP solves, %ld DD steps)\n",
                 r.build_seconds, to_string(o.cut).c_str(), r.cut_tests, r.lp_calls, r.dd_steps);
+    if (!cert_dir.empty())
+      std::printf("certify %s/: %ld cut, %ld side, %ld drop, %ld nonempty, %ld empty facts "
+                  "(%ld uncertified), %.3f s\n",
+                  cert_dir.c_str(), r.certificate.cut, r.certificate.side, r.certificate.drop,
+                  r.certificate.nonempty, r.certificate.empty, r.certificate.uncertified,
+                  r.certificate.seconds);
   }
   return 0;
 }

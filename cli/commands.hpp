@@ -6,5 +6,7 @@ namespace psp::cli {
 int cmd_gen(int argc, char** argv);
 int cmd_build(int argc, char** argv);
 int cmd_experiment(int argc, char** argv);
+int cmd_audit(int argc, char** argv);
+int cmd_query(int argc, char** argv);
 
 }  // namespace psp::cli

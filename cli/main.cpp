@@ -1,5 +1,6 @@
 // psp: exact Plücker space partition trees. See README.md.
 #include "cli/args.hpp"
+#include "checker/report.hpp"
 #include "cli/commands.hpp"
 #include "exact/scene.hpp"
 
@@ -14,7 +15,10 @@ const char* kUsage =
     "\n"
     "  gen      write a random scene of SPEC §7 as OFF\n"
     "  build    build the exact PSP tree of a scene and print its statistics\n"
-    "  experiment  the paper's Section 4 experiments: CSV, fits, plots\n";
+    "  experiment  the paper's Section 4 experiments: CSV, fits, plots\n"
+    "  check    verify a tree and its certificate with the independent checker\n"
+    "  audit    report every wrong node of a tree that has no certificate\n"
+    "  query    the oracle: leaf, stabbed polygons and the visible one of a line\n";
 
 }  // namespace
 
@@ -29,6 +33,9 @@ int main(int argc, char** argv) {
     if (command == "gen") return cmd_gen(argc, argv);
     if (command == "build") return cmd_build(argc, argv);
     if (command == "experiment") return cmd_experiment(argc, argv);
+    if (command == "audit") return cmd_audit(argc, argv);
+    if (command == "query") return cmd_query(argc, argv);
+    if (command == "check") return psp::check::main_with_args("psp check", argc, argv, 2);
     std::cerr << "psp: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const UsageError& e) {

@@ -20,6 +20,8 @@
 //   void split(const Cell&, int line, Cell& positive, Cell& negative);
 //   void at_leaf(Cell&, PspTree&, int node);     // e.g. emptiness
 //   size_t mark(); void rollback(size_t);         // scratch reuse on backtrack
+//   void begin_node(int node);                    // before a node's tests
+//   void end_node(Cell&, PspTree&, int node);     // after an internal node's subtree
 #pragma once
 
 #include "exact/tree.hpp"
@@ -87,6 +89,7 @@ class DepthFirstBuilder {
 
  private:
   void grow(std::int32_t v, Cell& cell, const std::vector<int>& candidates) {
+    engine_.begin_node(v);
     std::vector<int> passed;
     std::int32_t split = -1;
     for (int e : candidates) {
@@ -120,6 +123,7 @@ class DepthFirstBuilder {
       grow(c0 + 1, negative, passed);
       engine_.rollback(before);
       sign_[static_cast<size_t>(split)] = 0;
+      engine_.end_node(cell, t_, v);
     }
     for (const auto& r : t_.nodes[static_cast<size_t>(v)].records)
       sign_[static_cast<size_t>(r.line)] = 0;

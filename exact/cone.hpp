@@ -30,6 +30,11 @@ template <class T>
 struct Cone {
   std::shared_ptr<VectorStore<T>> store;
   std::vector<int> facet_ids;
+  // facet_tags[f]: which of the defining halfspaces facet f is, counting in
+  // the order they were added (for a tree node: the four header halfspaces,
+  // then one per edge of its path). constraint_count: how many were added.
+  std::vector<int> facet_tags;
+  int constraint_count = 0;
   std::vector<Vec6<T>> lineality;
   std::vector<int> ray_ids;
   std::vector<FacetSet> tight;  // tight[i]: facets tight at ray i
@@ -150,6 +155,9 @@ void lineality_half(const Cone<T>& c, const LinealityPlan<T>& p, int facet_id, i
   out.store = c.store;
   out.facet_ids = c.facet_ids;
   out.facet_ids.push_back(facet_id);
+  out.facet_tags = c.facet_tags;
+  out.facet_tags.push_back(c.constraint_count);
+  out.constraint_count = c.constraint_count + 1;
   const int fresh = static_cast<int>(out.facet_ids.size()) - 1;
   FacetSet::check(fresh);
   out.lineality = p.lineality;
@@ -226,11 +234,17 @@ void pointed_half(const Cone<T>& c, const SplitPlan<T>& p, int facet_id, int ori
   const bool all_kept = kept == FacetSet::first(nf);
   out.store = c.store;
   out.facet_ids.clear();
+  out.facet_tags.clear();
   for (int f = 0; f < nf; ++f)
-    if (kept.test(f)) out.facet_ids.push_back(c.facet_ids[static_cast<size_t>(f)]);
+    if (kept.test(f)) {
+      out.facet_ids.push_back(c.facet_ids[static_cast<size_t>(f)]);
+      out.facet_tags.push_back(c.facet_tags[static_cast<size_t>(f)]);
+    }
   const int fresh_facet = static_cast<int>(out.facet_ids.size());
   FacetSet::check(fresh_facet);
   out.facet_ids.push_back(facet_id);
+  out.facet_tags.push_back(c.constraint_count);
+  out.constraint_count = c.constraint_count + 1;
   auto translate = [&](const FacetSet& z) { return all_kept ? z : z.compacted(kept); };
   out.lineality = c.lineality;
   out.ray_ids.clear();
@@ -289,7 +303,10 @@ void add_halfspace(Cone<T>& c, const Vec6<T>& a) {
     lineality_half(c, p, c.store->add(a), p.along_plus, out);
   } else {
     const Side s = classify(c, h);
-    if (s == Side::Positive) return;  // redundant
+    if (s == Side::Positive) {  // redundant: a constraint, not a facet
+      ++c.constraint_count;
+      return;
+    }
     if (s == Side::Negative)
       throw std::invalid_argument("the halfspace leaves a lower-dimensional cone");
     const SplitPlan<T> p = plan_split(c, h);

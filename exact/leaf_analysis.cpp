@@ -9,11 +9,13 @@ const char* to_string(SkeletonDisagreement::Kind k) {
                                                          : "boundary-only-incidence";
 }
 
-void LeafAnalysis::analyse(const Cone<Int>& cone, PspTree& tree, std::int32_t node) {
+EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>& cone, PspTree& tree,
+                                           std::int32_t node) {
   const auto start = std::chrono::steady_clock::now();
   Node& n = tree.nodes[static_cast<size_t>(node)];
+  EmptinessResult<Int> r;
   if (options.emptiness) {
-    const auto r = decide_emptiness(cone);
+    r = decide_emptiness(cone);
     ++emptiness_tests;
     n.emptiness = r.verdict;
     copositivity_subsets += r.subsets;
@@ -34,6 +36,7 @@ void LeafAnalysis::analyse(const Cone<Int>& cone, PspTree& tree, std::int32_t no
     }
   }
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
 }
 
 }  // namespace psp

@@ -35,7 +35,8 @@ struct LeafAnalysis {
   std::vector<SkeletonDisagreement> disagreements;
   double seconds = 0;
 
-  void analyse(const Cone<Int>& cone, PspTree& tree, std::int32_t node);
+  // Returns the complete test's answer (verdict Unknown when not run).
+  EmptinessResult<Int> analyse(const Cone<Int>& cone, PspTree& tree, std::int32_t node);
 };
 
 }  // namespace psp

@@ -63,6 +63,8 @@ class LpEngine {
   // The leaf's cone by double description from its constraints, when the
   // leaf analysis needs it (the paper's way: LP while building, cdd at leaves).
   void at_leaf(Cell& cell, PspTree& tree, int node);
+  void begin_node(int) {}
+  void end_node(Cell&, PspTree&, int) {}
   size_t mark() const { return 0; }  // nothing to reuse
   void rollback(size_t) {}
 

@@ -18,7 +18,16 @@ std::string to_string(CutMethod m) { return m == CutMethod::Rays ? "rays" : "lp"
 PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o) {
   PipelineResult r;
   r.tree = empty_tree(scene, window);
-  if (o.cut == CutMethod::Rays) {
+  if (o.certificate) {
+    if (o.cut != CutMethod::Rays) throw std::invalid_argument("certificates need the ray cut test");
+    CertifyingEngine e(*o.certificate, o.leaves);
+    r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
+    e.finish();
+    r.cut_tests = e.inner.cut_tests;
+    r.dd_steps = e.inner.dd_steps;
+    r.leaves = e.inner.leaves;
+    r.certificate = e.stats;
+  } else if (o.cut == CutMethod::Rays) {
     RayEngine e(o.leaves);
     r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
     r.cut_tests = e.cut_tests;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "exact/builder.hpp"
+#include "exact/certify.hpp"
 #include "exact/leaf_analysis.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/trim.hpp"
@@ -21,6 +22,7 @@ struct PipelineOptions {
   bool witness_reuse = true;          // when cut == Lp
   LeafAnalysisOptions leaves;         // emptiness (needed by G) and skeleton test
   BuildProgress progress;
+  std::ostream* certificate = nullptr;  // when set (cut == Rays): write the certificate
 };
 
 struct PipelineResult {
@@ -28,6 +30,7 @@ struct PipelineResult {
   double build_seconds = 0;
   long cut_tests = 0, lp_calls = 0, dd_steps = 0, cuts_decided_by_witnesses = 0;
   LeafAnalysis leaves;
+  CertificateStats certificate;
 };
 
 PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o);

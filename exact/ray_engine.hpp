@@ -22,6 +22,8 @@ class RayEngine {
   Side decide(Cell& cell, int line);
   void split(const Cell& parent, int line, Cell& positive, Cell& negative);
   void at_leaf(Cell& cell, PspTree& tree, int node) { leaves.analyse(cell, tree, node); }
+  void begin_node(int) {}
+  void end_node(Cell&, PspTree&, int) {}
   // The store is reused stack-wise as the depth-first build backtracks.
   size_t mark() const { return store_->mark(); }
   void rollback(size_t m) { store_->rollback(m); }

@@ -19,4 +19,28 @@ bool cgal_line_meets_polygon(const Point3& p, const Point3& q, const Polygon& po
   return false;
 }
 
+std::vector<Hit> cgal_hits(const Point3& p, const Point3& q, const Scene& scene) {
+  std::vector<Hit> out;
+  const K::Point_3 a = cg(p), b = cg(q);
+  const K::Line_3 line(a, b);
+  for (int k = 0; k < static_cast<int>(scene.polygons.size()); ++k) {
+    const auto& v = scene.polygons[static_cast<size_t>(k)].vertices;
+    for (size_t i = 1; i + 1 < v.size(); ++i) {
+      const K::Triangle_3 tri(cg(v[0]), cg(v[i]), cg(v[i + 1]));
+      const auto x = CGAL::intersection(line, tri);
+      if (!x) continue;
+      const K::Point_3* pt = boost::get<K::Point_3>(&*x);
+      if (!pt) continue;  // a segment: the line lies in the polygon's plane
+      // t along the line: from the largest coordinate of the direction.
+      const K::Vector_3 d = b - a, w = *pt - a;
+      const K::FT t = d.x() != 0 ? w.x() / d.x() : d.y() != 0 ? w.y() / d.y() : w.z() / d.z();
+      Rat exact_t(CGAL::exact(t));
+      exact_t.canonicalize();  // CGAL's value need not be in lowest terms
+      out.push_back({k, exact_t});
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace psp::test

@@ -46,7 +46,9 @@ std::vector<Vector> load_vectors() {
 namespace {
 Rat unit(SplitMix64& rng) {  // uniform in the open interval (0, 1)
   const std::int64_t den = 1 << 20;
-  return Rat(rng.uniform(1, den - 1), den);
+  Rat r(rng.uniform(1, den - 1), den);
+  r.canonicalize();  // gmpxx needs lowest terms
+  return r;
 }
 }  // namespace
 

@@ -37,6 +37,14 @@ TestLine random_window_line(SplitMix64& rng, const Window& w);
 // (convex, planar) polygon? Defined in cgal_oracle.cpp.
 bool cgal_line_meets_polygon(const Point3& p, const Point3& q, const Polygon& polygon);
 
+// Exact 3-D ray shooting with CGAL: the polygons the line pq meets, by
+// increasing index, with the parameter t of the intersection p + t (q - p).
+struct Hit {
+  int polygon;
+  Rat t;
+};
+std::vector<Hit> cgal_hits(const Point3& p, const Point3& q, const Scene& scene);
+
 // Locates the line in the tree by the signs of its sides with the splits.
 // Returns nullopt when the line lies on a split hyperplane (a boundary).
 std::optional<int> locate_leaf(const PspTree& tree, const Vec6<Int>& line);

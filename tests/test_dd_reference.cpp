@@ -20,23 +20,6 @@ using namespace psp::test;
 
 namespace {
 
-// SFINAE: mark()/rollback() when the engine has them (the builder reuses the
-// engine's scratch store on backtracking), nothing otherwise.
-template <class E>
-auto engine_mark(const E& e, int) -> decltype(static_cast<size_t>(e.mark())) {
-  return e.mark();
-}
-template <class E>
-size_t engine_mark(const E&, long) {
-  return 0;
-}
-template <class E>
-auto engine_rollback(E& e, size_t m, int) -> decltype(e.rollback(m)) {
-  e.rollback(m);
-}
-template <class E>
-void engine_rollback(E&, size_t, long) {}
-
 // The RayEngine as the depth-first builder drives it, keeping a copy of each
 // node's cell as the engine held it: the incremental cone, made by one
 // split_cone per level from the header cone. Copied at once, because the
@@ -64,8 +47,10 @@ class RecordingEngine {
     cells[node] = view_of(c);
     inner.at_leaf(c, t, node);
   }
-  size_t mark() const { return engine_mark(inner, 0); }
-  void rollback(size_t m) { engine_rollback(inner, m, 0); }
+  size_t mark() const { return inner.mark(); }
+  void rollback(size_t m) { inner.rollback(m); }
+  void begin_node(int node) { inner.begin_node(node); }
+  void end_node(Cell& c, PspTree& t, int node) { inner.end_node(c, t, node); }
 
  private:
   const PspTree* tree_ = nullptr;

@@ -1,0 +1,727 @@
+#include "checker/checker.hpp"
+
+#include "checker/linalg.hpp"
+#include "exact/window.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace psp::check {
+
+namespace {
+
+// ---------------------------------------------------------------- input ---
+
+struct Reject {
+  std::string what;
+};
+
+// Lines of a text stream, split into tokens, with their numbers.
+class Lines {
+ public:
+  Lines(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+  // The next non-empty, non-comment line; false at the end of the stream.
+  bool next(std::vector<std::string>& tokens) {
+    std::string raw;
+    while (std::getline(in_, raw)) {
+      ++number_;
+      if (auto h = raw.find('#'); h != std::string::npos) raw.erase(h);
+      std::istringstream words(raw);
+      tokens.clear();
+      std::string w;
+      while (words >> w) tokens.push_back(w);
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Reject{name_ + ":" + std::to_string(replay_ ? replay_ : number_) + ": " + what};
+  }
+  // Errors about a fact read earlier name that fact's line.
+  void replaying(int line) { replay_ = line; }
+  void expect(std::vector<std::string>& tokens, const std::string& keyword, size_t count) {
+    if (!next(tokens)) fail("file ends; expected '" + keyword + "'");
+    if (tokens[0] != keyword) fail("expected '" + keyword + "', found '" + tokens[0] + "'");
+    if (tokens.size() != count)
+      fail("'" + keyword + "' needs " + std::to_string(count - 1) + " values, found " +
+           std::to_string(tokens.size() - 1));
+  }
+  Int integer(const std::string& s) const {
+    size_t i = (s[0] == '-' || s[0] == '+') ? 1 : 0;
+    if (i == s.size() || s.find_first_not_of("0123456789", i) != std::string::npos)
+      fail("'" + s + "' is not an integer");
+    return Int(s[0] == '+' ? s.substr(1) : s);
+  }
+  long small(const std::string& s, long lo, long hi) const {
+    const Int v = integer(s);
+    if (!v.fits_slong_p() || v < lo || v > hi)
+      fail("'" + s + "' is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v.get_si();
+  }
+  Rat rational(const std::string& s) const {
+    auto r = parse_rational(s);
+    if (!r.ok) fail(r.error);
+    return r.value;
+  }
+  int number() const { return number_; }
+
+ private:
+  std::istream& in_;
+  std::string name_;
+  int number_ = 0, replay_ = 0;
+};
+
+enum class Status { Unknown, Empty, NonEmpty };
+
+struct Label {
+  std::vector<std::pair<int, int>> stabs;  // (polygon, direction)
+  bool operator==(const Label& o) const { return stabs == o.stabs; }
+};
+
+TreeFile read_tree(Lines& in) {
+  TreeFile t;
+  std::vector<std::string> tok;
+  in.expect(tok, "PSPTREE", 2);
+  if (tok[1].rfind("1.", 0) != 0) in.fail("unsupported tree format version '" + tok[1] + "' (1.x)");
+  in.expect(tok, "window", 6);
+  t.window = Window{in.rational(tok[1]), in.rational(tok[2]), in.rational(tok[3]),
+                    in.rational(tok[4]), in.rational(tok[5])};
+  if (!(t.window.x0 < t.window.x1) || !(t.window.y0 < t.window.y1)) in.fail("empty window");
+  in.expect(tok, "lines", 2);
+  t.lines = in.small(tok[1], 0, 100000000);
+  in.expect(tok, "trim", 2);
+  t.trim = tok[1];
+  if (t.trim != "none" && t.trim != "C" && t.trim != "G" && t.trim != "CG")
+    in.fail("unknown trim '" + t.trim + "' (none, C, G, CG)");
+  in.expect(tok, "nodes", 2);
+  const long n = in.small(tok[1], 1, 100000000);
+  t.nodes.resize(static_cast<size_t>(n));
+  for (long k = 0; k < n; ++k) {
+    if (!in.next(tok)) in.fail("file ends after " + std::to_string(k) + " of " + std::to_string(n) + " nodes");
+    if (tok[0] == "i") {
+      if (tok.size() != 5) in.fail("'i id split pos neg' has 4 values");
+      const long id = in.small(tok[1], 0, n - 1);
+      auto& x = t.nodes[static_cast<size_t>(id)];
+      if (x.seen) in.fail("node " + tok[1] + " given twice");
+      x.seen = true;
+      x.split = in.small(tok[2], 0, t.lines - 1);
+      x.pos = in.small(tok[3], 1, n - 1);
+      x.neg = in.small(tok[4], 1, n - 1);
+    } else if (tok[0] == "l") {
+      if (tok.size() < 4) in.fail("'l id emptiness count stabs...' is too short");
+      const long id = in.small(tok[1], 0, n - 1);
+      auto& x = t.nodes[static_cast<size_t>(id)];
+      if (x.seen) in.fail("node " + tok[1] + " given twice");
+      x.seen = true;
+      if (tok[2] != "e" && tok[2] != "n" && tok[2] != "u") in.fail("emptiness must be e, n or u");
+      x.emptiness = tok[2][0];
+      const long count = in.small(tok[3], 0, 100000000);
+      if (static_cast<long>(tok.size()) != 4 + count) in.fail("the leaf lists a wrong number of stabs");
+      for (long s = 0; s < count; ++s) {
+        const std::string& st = tok[static_cast<size_t>(4 + s)];
+        const auto colon = st.find(':');
+        if (colon == std::string::npos || colon + 2 != st.size() || (st.back() != '+' && st.back() != '-'))
+          in.fail("a stab is written polygon:+ or polygon:-, found '" + st + "'");
+        x.stabs.emplace_back(static_cast<int>(in.small(st.substr(0, colon), 0, 100000000)),
+                             st.back() == '+' ? 1 : -1);
+      }
+    } else {
+      in.fail("expected a node line 'i ...' or 'l ...', found '" + tok[0] + "'");
+    }
+  }
+  in.expect(tok, "records", 2);
+  const long r = in.small(tok[1], 0, 1000000000);
+  t.has_records = r > 0;
+  for (long k = 0; k < r; ++k) {
+    in.expect(tok, "r", 4);
+    const long node = in.small(tok[1], 0, n - 1), line = in.small(tok[2], 0, t.lines - 1);
+    if (tok[3] != "+" && tok[3] != "-") in.fail("a recorded side is + or -");
+    t.records[node][line] = tok[3] == "+" ? 1 : -1;
+  }
+  in.expect(tok, "end", 1);
+  return t;
+}
+
+// ------------------------------------------------------------ the model ---
+
+Int dot_int(const Vec6<Int>& a, const Vec6<Int>& b) {
+  Int s = 0;
+  for (int k = 0; k < 6; ++k) s += a[k] * b[k];
+  return s;
+}
+Rat dot_rat(const Vec6<Int>& a, const Vec6<Rat>& x) {
+  Rat s = 0;
+  for (int k = 0; k < 6; ++k) s += Rat(a[k]) * x[k];
+  return s;
+}
+Vec6<Int> neg(Vec6<Int> v) {
+  for (auto& c : v) c = -c;
+  return v;
+}
+// side(x, y) as a form; with y = swap(a), side(x, swap(a)) = a . x.
+Int side_int(const Vec6<Int>& a, const Vec6<Int>& b) {
+  return a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2];
+}
+
+// The tree the checker derives itself.
+struct Derived {
+  struct N {
+    long split = -1, child[2] = {-1, -1}, parent = -1;
+    int depth = 0;
+    std::map<long, int> records;
+    Label label;
+    Status status = Status::Unknown;
+    std::vector<int> facets;  // constraint indices whose halfspaces define the cell
+    bool complete = false;    // its subtree is fully derived
+  };
+  std::vector<N> nodes;
+};
+
+class Checker {
+ public:
+  Checker(const Scene& scene, const TreeFile& tree, Lines* cert)
+      : tree_(tree), cert_(cert) {
+    for (const auto& e : edge_lines(scene)) {
+      lines_.push_back(e.plucker);
+      normals_.push_back({e.plucker[3], e.plucker[4], e.plucker[5], e.plucker[0], e.plucker[1], e.plucker[2]});
+      polygon_of_.push_back(e.polygon);
+    }
+    polygons_ = static_cast<int>(scene.polygons.size());
+    for (const auto& h : header_normals(tree.window)) header_.push_back(h);
+    if (static_cast<long>(lines_.size()) != tree.lines)
+      throw Reject{"the tree has " + std::to_string(tree.lines) + " lines, the scene " +
+                   std::to_string(lines_.size())};
+  }
+
+  void run(Verdict& v) {
+    std::vector<std::string> tok;
+    cert_->expect(tok, "PSPCERT", 2);
+    if (tok[1].rfind("1.", 0) != 0) cert_->fail("unsupported certificate version '" + tok[1] + "' (1.x)");
+    cert_->expect(tok, "window", 6);
+    const Window w{cert_->rational(tok[1]), cert_->rational(tok[2]), cert_->rational(tok[3]),
+                   cert_->rational(tok[4]), cert_->rational(tok[5])};
+    if (to_string(w) != to_string(tree_.window)) cert_->fail("the certificate's window is not the tree's");
+    cert_->expect(tok, "lines", 2);
+    if (cert_->small(tok[1], 0, 100000000) != static_cast<long>(lines_.size()))
+      cert_->fail("the certificate's line count is not the scene's");
+    sign_.assign(lines_.size(), 0);
+    d_.nodes.emplace_back();
+    d_.nodes[0].facets = {0, 1, 2, 3};
+    std::vector<long> all(lines_.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<long>(i);
+    derive(0, all);
+    // Emptiness facts may follow the last node.
+    for (;;) {
+      if (unread_) {
+        tok = std::move(*unread_);
+        unread_.reset();
+      } else if (!cert_->next(tok)) {
+        cert_->fail("certificate ends without 'end'");
+      }
+      if (tok[0] == "end") break;
+      if (!queue_emptiness(tok)) cert_->fail("unexpected '" + tok[0] + "' after the last node");
+    }
+    if (tok.size() != 1) cert_->fail("'end' takes no values");
+    if (cert_->next(tok)) cert_->fail("unexpected '" + tok[0] + "' after 'end'");
+    // Emptiness facts refer to nodes by id; check them on the finished tree.
+    for (const auto& [line, fact] : emptiness_) {
+      cert_->replaying(line);
+      emptiness_fact(fact);
+    }
+    cert_->replaying(0);
+    compare(v);
+    v.facts = facts_;
+  }
+
+ private:
+  // --- constraints of a derived node: header, then its path ---
+  std::vector<Vec6<Int>> constraints(long v) const {
+    std::vector<Vec6<Int>> path;
+    for (long u = v; d_.nodes[static_cast<size_t>(u)].parent >= 0;) {
+      const long p = d_.nodes[static_cast<size_t>(u)].parent;
+      const auto& pn = d_.nodes[static_cast<size_t>(p)];
+      const Vec6<Int>& h = normals_[static_cast<size_t>(pn.split)];
+      path.push_back(pn.child[0] == u ? h : neg(h));
+      u = p;
+    }
+    std::vector<Vec6<Int>> out = header_;
+    out.insert(out.end(), path.rbegin(), path.rend());
+    return out;
+  }
+
+  // target = (1/den) sum num_i a_{tag_i}, num_i >= 0, den > 0, tags allowed.
+  void combination(const std::vector<std::string>& tok, size_t at, const Vec6<Int>& target,
+                   const std::vector<Vec6<Int>>& a, const std::set<int>* allowed,
+                   const std::string& what) {
+    if (tok.size() < at + 2) cert_->fail(what + ": missing 'den k'");
+    const Int den = cert_->integer(tok[at]);
+    if (den <= 0) cert_->fail(what + ": the denominator must be positive");
+    const long k = cert_->small(tok[at + 1], 0, 1000);
+    if (tok.size() != at + 2 + 2 * static_cast<size_t>(k)) cert_->fail(what + ": wrong number of terms");
+    Vec6<Int> sum{0, 0, 0, 0, 0, 0};
+    for (long i = 0; i < k; ++i) {
+      const long tag = cert_->small(tok[at + 2 + 2 * static_cast<size_t>(i)], 0,
+                                    static_cast<long>(a.size()) - 1);
+      if (allowed && !allowed->count(static_cast<int>(tag)))
+        cert_->fail(what + ": constraint " + std::to_string(tag) + " is not a facet here");
+      const Int num = cert_->integer(tok[at + 3 + 2 * static_cast<size_t>(i)]);
+      if (num < 0) cert_->fail(what + ": a Farkas multiplier is negative");
+      for (int c = 0; c < 6; ++c) sum[c] += num * a[static_cast<size_t>(tag)][c];
+    }
+    for (int c = 0; c < 6; ++c)
+      if (sum[c] != den * target[c])
+        cert_->fail(what + ": the multipliers do not sum to the claimed vector (coordinate " +
+                    std::to_string(c) + ": " + sum[c].get_str() + " vs " + Int(den * target[c]).get_str() + ")");
+  }
+
+  Vec6<Int> six_ints(const std::vector<std::string>& tok, size_t at) const {
+    Vec6<Int> v;
+    for (int k = 0; k < 6; ++k) v[k] = cert_->integer(tok[at + static_cast<size_t>(k)]);
+    return v;
+  }
+
+  // Reads the next structural fact, handling emptiness facts on the way.
+  void next_fact(std::vector<std::string>& tok) {
+    if (unread_) {
+      tok = std::move(*unread_);
+      unread_.reset();
+      return;
+    }
+    for (;;) {
+      if (!cert_->next(tok)) cert_->fail("certificate ends in the middle of the tree");
+      if (!queue_emptiness(tok)) return;
+    }
+  }
+  bool queue_emptiness(const std::vector<std::string>& tok) {
+    if (tok[0] != "nonempty" && tok[0] != "empty") return false;
+    emptiness_.emplace_back(cert_->number(), tok);
+    return true;
+  }
+  std::vector<std::pair<int, std::vector<std::string>>> emptiness_;
+  void unread(std::vector<std::string> tok) { unread_ = std::move(tok); }
+  std::optional<std::vector<std::string>> unread_;
+
+  void derive(long v, const std::vector<long>& tested) {
+    std::vector<std::string> tok;
+    next_fact(tok);
+    if (tok[0] != "node" || tok.size() != 2 || cert_->small(tok[1], 0, 1000000000) != v)
+      cert_->fail("expected 'node " + std::to_string(v) + "'");
+    const std::vector<Vec6<Int>> a = constraints(v);
+    auto& node = d_.nodes[static_cast<size_t>(v)];
+    if (v != 0) {
+      // The facets: the parent's, the new halfspace, minus certified drops.
+      std::vector<int> f = d_.nodes[static_cast<size_t>(node.parent)].facets;
+      f.push_back(static_cast<int>(a.size()) - 1);
+      std::vector<std::vector<std::string>> drops;
+      for (;;) {
+        next_fact(tok);
+        if (tok[0] != "drop") {
+          unread(tok);
+          break;
+        }
+        const long tag = cert_->small(tok.size() > 1 ? tok[1] : "", 0, static_cast<long>(a.size()) - 1);
+        auto it = std::find(f.begin(), f.end(), static_cast<int>(tag));
+        if (it == f.end()) cert_->fail("drop: constraint " + tok[1] + " is not a facet here");
+        f.erase(it);
+        drops.push_back(tok);
+      }
+      const std::set<int> kept(f.begin(), f.end());
+      for (const auto& dt : drops) {
+        combination(dt, 2, a[static_cast<size_t>(std::stol(dt[1]))], a, &kept,
+                    "drop of constraint " + dt[1] + " at node " + std::to_string(v));
+        ++facts_["drop"];
+      }
+      node.facets = f;
+    }
+    // One fact per tested line, in order.
+    long split = -1;
+    std::vector<long> passed;
+    std::vector<long> recorded;
+    for (size_t i = 0; i < tested.size(); ++i) {
+      next_fact(tok);
+      const long e = tested[i];
+      const std::string at = "node " + std::to_string(v) + ", line " + std::to_string(e);
+      if (tok.size() < 2 || cert_->small(tok[1], 0, static_cast<long>(lines_.size()) - 1) != e)
+        cert_->fail("expected a fact about line " + std::to_string(e) + " at node " + std::to_string(v));
+      const Vec6<Int>& h = normals_[static_cast<size_t>(e)];
+      if (tok[0] == "cut") {
+        if (tok.size() != 14) cert_->fail("'cut' needs a line and two 6-vectors");
+        const Vec6<Int> xp = six_ints(tok, 2), xn = six_ints(tok, 8);
+        for (const auto& c : a)
+          if (dot_int(c, xp) <= 0 || dot_int(c, xn) <= 0)
+            cert_->fail(at + ": a cut witness is not strictly inside the cell");
+        if (dot_int(h, xp) <= 0 || dot_int(h, xn) >= 0)
+          cert_->fail(at + ": the cut witnesses are not on opposite strict sides");
+        ++facts_["cut"];
+        if (split < 0) split = e;
+        else passed.push_back(e);
+      } else if (tok[0] == "side") {
+        if (tok.size() < 3 || (tok[2] != "+" && tok[2] != "-")) cert_->fail("'side' needs a line and + or -");
+        const int s = tok[2] == "+" ? 1 : -1;
+        combination(tok, 3, s > 0 ? h : neg(h), a, nullptr, at + ": side");
+        ++facts_["side"];
+        node.records[e] = s;
+        sign_[static_cast<size_t>(e)] = static_cast<signed char>(s);
+        recorded.push_back(e);
+      } else {
+        cert_->fail("expected 'cut' or 'side' for line " + std::to_string(e) + ", found '" + tok[0] + "'");
+      }
+    }
+    if (split < 0) {
+      for (size_t e = 0; e < sign_.size(); ++e)
+        if (sign_[e] == 0) cert_->fail("node " + std::to_string(v) + ": line " + std::to_string(e) + " has no side");
+      for (int k = 0, b = 0; k < polygons_; ++k) {
+        int e = b, s = sign_[static_cast<size_t>(b)];
+        bool same = true;
+        for (; e < static_cast<int>(polygon_of_.size()) && polygon_of_[static_cast<size_t>(e)] == k; ++e)
+          same = same && sign_[static_cast<size_t>(e)] == s;
+        if (same) node.label.stabs.emplace_back(k, s);
+        b = e;
+      }
+    } else {
+      node.split = split;  // `node` may dangle after the next two lines
+      const long c0 = static_cast<long>(d_.nodes.size());
+      d_.nodes.emplace_back();
+      d_.nodes.emplace_back();
+      for (int i = 0; i < 2; ++i) {
+        auto& c = d_.nodes[static_cast<size_t>(c0 + i)];
+        c.parent = v;
+        c.depth = d_.nodes[static_cast<size_t>(v)].depth + 1;
+        d_.nodes[static_cast<size_t>(v)].child[i] = c0 + i;
+      }
+      sign_[static_cast<size_t>(split)] = 1;
+      derive(c0, passed);
+      sign_[static_cast<size_t>(split)] = -1;
+      derive(c0 + 1, passed);
+      sign_[static_cast<size_t>(split)] = 0;
+    }
+    for (long e : recorded) sign_[static_cast<size_t>(e)] = 0;
+    d_.nodes[static_cast<size_t>(v)].complete = true;
+  }
+
+  // --- emptiness ---
+  bool emptiness_fact(const std::vector<std::string>& tok) {
+    if (tok[0] == "nonempty") {
+      if (tok.size() != 8) cert_->fail("'nonempty' needs a node and two 3-D points");
+      const long v = node_id(tok[1]);
+      const auto& n = d_.nodes[static_cast<size_t>(v)];
+      if (n.split >= 0 || !n.complete) cert_->fail("nonempty: node " + tok[1] + " is not a derived leaf");
+      const Point3 p{cert_->rational(tok[2]), cert_->rational(tok[3]), cert_->rational(tok[4])};
+      const Point3 q{cert_->rational(tok[5]), cert_->rational(tok[6]), cert_->rational(tok[7])};
+      if (p == q) cert_->fail("nonempty: the two points coincide");
+      const Vec6<Rat> line = plucker_rational(p, q);  // on the quadric by construction
+      for (const auto& c : constraints(v))
+        if (dot_rat(c, line) <= 0) cert_->fail("nonempty: the line is not strictly inside node " + tok[1]);
+      mark(v, Status::NonEmpty);
+      ++facts_["nonempty"];
+      return true;
+    }
+    if (tok[0] == "empty") {
+      if (tok.size() < 4) cert_->fail("'empty' needs a node, a sign and a split tree");
+      const long v = node_id(tok[1]);
+      if (!d_.nodes[static_cast<size_t>(v)].complete) cert_->fail("empty: node " + tok[1] + " is not derived yet");
+      if (tok[2] != "+" && tok[2] != "-") cert_->fail("empty: the sign is + or -");
+      const int tau = tok[2] == "+" ? 1 : -1;
+      size_t at = 3;
+      if (tok[at] == "zero") {
+        if (tok.size() < at + 8) cert_->fail("empty: 'zero' needs a 6-vector");
+        const Vec6<Int> x = six_ints(tok, at + 1);
+        bool nonzero = false;
+        for (const auto& c : x) nonzero = nonzero || c != 0;
+        if (!nonzero) cert_->fail("empty: the zero point is the origin");
+        if (side_int(x, x) != 0) cert_->fail("empty: the zero point is not on the quadric");
+        for (const auto& c : constraints(v))
+          if (dot_int(c, x) < 0) cert_->fail("empty: the zero point is outside the cell");
+        ++degenerate_;
+        at += 7;
+      }
+      std::vector<Vec6<Int>> region;
+      const std::vector<Vec6<Int>> all = constraints(v);
+      for (int f : d_.nodes[static_cast<size_t>(v)].facets) region.push_back(all[static_cast<size_t>(f)]);
+      split_tree(tok, at, region, tau, "empty at node " + tok[1]);
+      if (at != tok.size()) cert_->fail("empty: text after the split tree");
+      mark(v, Status::Empty);
+      ++facts_["empty"];
+      return true;
+    }
+    return false;
+  }
+
+  long node_id(const std::string& s) const {
+    const long v = cert_->small(s, 0, 1000000000);
+    if (v >= static_cast<long>(d_.nodes.size())) cert_->fail("node " + s + " does not exist (yet)");
+    return v;
+  }
+
+  void mark(long v, Status s) {
+    auto& n = d_.nodes[static_cast<size_t>(v)];
+    if (n.split >= 0) {
+      mark(n.child[0], s);
+      mark(n.child[1], s);
+      return;
+    }
+    if (n.status != Status::Unknown && n.status != s)
+      cert_->fail("leaf " + std::to_string(v) + " is certified both empty and non-empty");
+    n.status = s;
+  }
+
+  // "leaf" | "split g0..g5 tree tree" over the region's constraints.
+  void split_tree(const std::vector<std::string>& tok, size_t& at, std::vector<Vec6<Int>>& region,
+                  int tau, const std::string& what) {
+    if (at >= tok.size()) cert_->fail(what + ": the split tree is cut short");
+    if (tok[at] == "leaf") {
+      ++at;
+      rays_have_one_sign(region, tau, what);
+      return;
+    }
+    if (tok[at] != "split" || tok.size() < at + 7) cert_->fail(what + ": expected 'leaf' or 'split g'");
+    const Vec6<Int> g = six_ints(tok, at + 1);
+    at += 7;
+    ++facts_["empty_split"];
+    region.push_back(g);
+    split_tree(tok, at, region, tau, what);
+    region.back() = neg(g);
+    split_tree(tok, at, region, tau, what);
+    region.pop_back();
+  }
+
+  // tau*Q >= 0 on {a . x >= 0}: enumerate its extreme rays from every five
+  // independent constraints (complete for a pointed cone), and check that
+  // every pair has tau * side >= 0.
+  void rays_have_one_sign(const std::vector<Vec6<Int>>& a, int tau, const std::string& what) {
+    if (rank(a) < 6) cert_->fail(what + ": the cell is not pointed (unsupported)");
+    std::set<Vec6<Int>> rays;
+    const int k = static_cast<int>(a.size());
+    const Vec6<Int>* pick[5];
+    int idx[5];
+    std::function<void(int, int)> choose = [&](int from, int depth) {
+      if (depth == 5) {
+        const Vec6<Int> r = kernel_of_five(pick);
+        bool zero = true;
+        for (const auto& c : r) zero = zero && c == 0;
+        if (zero) return;
+        int s = 0;
+        for (const auto& c : a) {
+          const int t = sgn(dot_int(c, r));
+          if (t == 0) continue;
+          if (s == 0) s = t;
+          else if (t != s) return;  // not a ray of the cone
+        }
+        rays.insert(s < 0 ? neg(r) : r);
+        return;
+      }
+      for (int i = from; i < k; ++i) {
+        pick[depth] = &a[static_cast<size_t>(i)];
+        idx[depth] = i;
+        choose(i + 1, depth + 1);
+      }
+    };
+    choose(0, 0);
+    (void)idx;
+    const std::vector<Vec6<Int>> r(rays.begin(), rays.end());
+    for (size_t i = 0; i < r.size(); ++i)
+      for (size_t j = i; j < r.size(); ++j)
+        if (tau * sgn(side_int(r[i], r[j])) < 0)
+          cert_->fail(what + ": two rays of a region have side of the wrong sign");
+    facts_["empty_region"] += 1;
+  }
+
+  // --- the derived tree against the file ---
+  void compare(Verdict& v) {
+    long leaves = 0;
+    for (const auto& n : d_.nodes)
+      if (n.split < 0) {
+        ++leaves;
+        if (n.status == Status::Empty) ++v.certified_empty_leaves;
+        if (n.status == Status::NonEmpty) ++v.certified_nonempty_leaves;
+      }
+    v.nodes = static_cast<long>(d_.nodes.size());
+    v.leaves = leaves;
+    v.degenerate_incidences = degenerate_;
+    const bool needs_g = tree_.trim == "G" || tree_.trim == "CG";
+    if (needs_g)
+      for (size_t i = 0; i < d_.nodes.size(); ++i)
+        if (d_.nodes[i].split < 0 && d_.nodes[i].status == Status::Unknown)
+          throw Reject{"leaf " + std::to_string(i) + " has no emptiness certificate (needed by " +
+                       tree_.trim + ")"};
+    // The tree the file should hold: the derived one, trimmed as it says.
+    Shape expected = shape_of(0);
+    if (needs_g) expected = trim_g(expected);
+    if (tree_.trim == "C" || tree_.trim == "CG") expected = trim_c(expected);
+    std::string where;
+    if (!same(expected, 0, where))
+      throw Reject{"the tree file differs from the certified tree at " + where};
+  }
+
+  // A tree shape with labels, for trimming and comparing.
+  struct Shape {
+    long split = -1;
+    std::vector<Shape> kids;  // empty for a leaf, else two
+    Label label;
+    Status status = Status::Unknown;
+    long derived = -1;  // the derived node it comes from (for records)
+    bool trimmed = false;
+  };
+  Shape shape_of(long v) const {
+    const auto& n = d_.nodes[static_cast<size_t>(v)];
+    Shape s;
+    s.derived = v;
+    if (n.split < 0) {
+      s.label = n.label;
+      s.status = n.status;
+      return s;
+    }
+    s.split = n.split;
+    s.kids = {shape_of(n.child[0]), shape_of(n.child[1])};
+    return s;
+  }
+  // G: empty leaves go; a parent of two empty children becomes an empty
+  // leaf; a parent of one is replaced by the other child. The root stays.
+  static std::optional<Shape> g_walk(const Shape& s) {
+    if (s.kids.empty()) return s.status == Status::Empty ? std::nullopt : std::optional<Shape>(s);
+    auto a = g_walk(s.kids[0]), b = g_walk(s.kids[1]);
+    if (!a && !b) return std::nullopt;
+    if (!a || !b) {
+      Shape keep = a ? *a : *b;
+      keep.trimmed = true;
+      return keep;
+    }
+    Shape out = s;
+    out.kids = {*a, *b};
+    return out;
+  }
+  static Shape trim_g(const Shape& s) {
+    auto r = g_walk(s);
+    if (r) return *r;
+    Shape leaf;
+    leaf.status = Status::Empty;
+    leaf.trimmed = true;
+    return leaf;
+  }
+  // C: sibling leaves merge when both stab nothing, or both exactly one
+  // polygon, the same in the same direction; repeated upwards.
+  static Shape trim_c(const Shape& s) {
+    if (s.kids.empty()) return s;
+    Shape out = s;
+    out.kids = {trim_c(s.kids[0]), trim_c(s.kids[1])};
+    const Shape& a = out.kids[0];
+    const Shape& b = out.kids[1];
+    if (a.kids.empty() && b.kids.empty() &&
+        ((a.label.stabs.empty() && b.label.stabs.empty()) ||
+         (a.label.stabs.size() == 1 && a.label == b.label))) {
+      Shape leaf;
+      leaf.label = a.label;
+      leaf.status = (a.status == Status::NonEmpty || b.status == Status::NonEmpty) ? Status::NonEmpty
+                    : (a.status == Status::Empty && b.status == Status::Empty) ? Status::Empty
+                                                                               : Status::Unknown;
+      leaf.trimmed = true;
+      leaf.derived = s.derived;
+      return leaf;
+    }
+    return out;
+  }
+
+  bool same(const Shape& s, long id, std::string& where) const {
+    if (id < 0 || id >= static_cast<long>(tree_.nodes.size()) || !tree_.nodes[static_cast<size_t>(id)].seen) {
+      where = "node " + std::to_string(id) + " (missing in the file)";
+      return false;
+    }
+    const auto& f = tree_.nodes[static_cast<size_t>(id)];
+    const std::string at = "node " + std::to_string(id);
+    if (s.kids.empty() != (f.split < 0)) {
+      where = at + (s.kids.empty() ? ": the file splits a certified leaf (a split that does not cut)"
+                                   : ": the file has a leaf where the certified tree splits (a missing split)");
+      return false;
+    }
+    if (!s.kids.empty()) {
+      if (f.split != s.split) {
+        where = at + ": split line " + std::to_string(f.split) + ", certified " + std::to_string(s.split);
+        return false;
+      }
+    } else {
+      if (f.stabs != s.label.stabs) {
+        where = at + ": wrong label";
+        return false;
+      }
+      const char want = s.status == Status::Empty ? 'e' : s.status == Status::NonEmpty ? 'n' : 'u';
+      if (f.emptiness != 'u' && f.emptiness != want) {
+        where = at + ": emptiness '" + std::string(1, f.emptiness) + "', certified '" + std::string(1, want) + "'";
+        return false;
+      }
+    }
+    // Recorded sides (untrimmed trees): those the file lists must be the derived ones.
+    if (tree_.trim == "none" && tree_.has_records && s.derived >= 0) {
+      const auto& mine = d_.nodes[static_cast<size_t>(s.derived)].records;
+      auto it = tree_.records.find(id);
+      const std::map<long, int> empty;
+      const auto& theirs = it == tree_.records.end() ? empty : it->second;
+      if (theirs != mine) {
+        where = at + ": recorded sides differ from the certified ones";
+        return false;
+      }
+    }
+    if (s.kids.empty()) return true;
+    return same(s.kids[0], f.pos, where) && same(s.kids[1], f.neg, where);
+  }
+
+  const TreeFile& tree_;
+  Lines* cert_;
+  std::vector<Vec6<Int>> lines_, normals_, header_;
+  std::vector<int> polygon_of_;
+  int polygons_ = 0;
+  std::vector<signed char> sign_;
+  Derived d_;
+  std::map<std::string, long> facts_;
+  long degenerate_ = 0;
+};
+
+}  // namespace
+
+TreeFile read_tree_file(std::istream& in, const std::string& name) {
+  try {
+    Lines l(in, name);
+    return read_tree(l);
+  } catch (const Reject& r) {
+    throw std::runtime_error(r.what);
+  }
+}
+
+Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_name,
+              std::istream* certificate, const std::string& certificate_name) {
+  const auto start = std::chrono::steady_clock::now();
+  Verdict v;
+  try {
+    Lines tl(tree, tree_name);
+    const TreeFile t = read_tree(tl);
+    if (!certificate) {
+      // Without a certificate: only the file's own consistency.
+      for (size_t i = 0; i < t.nodes.size(); ++i)
+        if (!t.nodes[i].seen) throw Reject{tree_name + ": node " + std::to_string(i) + " is not given"};
+      v.verified = false;
+      v.message = "tree read (" + std::to_string(t.nodes.size()) +
+                  " nodes); nothing verified without a certificate (use psp audit)";
+      return v;
+    }
+    Lines cl(*certificate, certificate_name);
+    Checker c(scene, t, &cl);
+    c.run(v);
+    v.verified = true;
+    v.message = "VERIFIED: the tree is the certified PSP tree of the scene (" +
+                std::to_string(v.nodes) + " nodes derived, trim " + t.trim + ")";
+  } catch (const Reject& r) {
+    v.verified = false;
+    v.message = "REJECTED: " + r.what;
+  } catch (const std::exception& e) {
+    v.verified = false;
+    v.message = std::string("REJECTED: ") + e.what();
+  }
+  v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return v;
+}
+
+}  // namespace psp::check

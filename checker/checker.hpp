@@ -1,0 +1,58 @@
+// The independent checker of PSP trees and their certificates (issue 4).
+//
+// It shares with the solver only what the rules allow: the number types,
+// the Plücker primitives (exact/plucker.hpp, exact/window.hpp) and the scene
+// parser (exact/scene.hpp). Everything else here -- the tree and
+// certificate readers, the re-derivation of the tree from SPEC's insertion
+// order, the small exact linear algebra, the trims -- is its own code, so
+// that a bug of the solver's LP or double description cannot hide.
+//
+// Formats: docs/tree-format.md, docs/certificate-format.md.
+// Rules and their proofs: proofs-notes/certificates.md.
+#pragma once
+
+#include "exact/scene.hpp"
+#include "exact/window.hpp"
+
+#include <istream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace psp::check {
+
+struct Verdict {
+  bool verified = false;
+  std::string message;                 // the verdict line
+  std::map<std::string, long> facts;   // facts checked, per kind
+  long nodes = 0, leaves = 0, certified_empty_leaves = 0, certified_nonempty_leaves = 0;
+  long degenerate_incidences = 0;      // certified empty cells touching the quadric
+  double seconds = 0;
+};
+
+// A tree as read from a PSPTREE file (docs/tree-format.md).
+struct TreeFile {
+  Window window;
+  long lines = 0;
+  std::string trim;
+  struct Node {
+    long split = -1, pos = -1, neg = -1;         // split < 0: a leaf
+    std::vector<std::pair<int, int>> stabs;      // (polygon, direction)
+    char emptiness = 'u';                        // e, n or u
+    bool seen = false;
+  };
+  std::vector<Node> nodes;
+  std::map<long, std::map<long, int>> records;  // node -> line -> side
+  bool has_records = false;
+};
+
+// Reads a tree file; throws std::runtime_error("NAME:LINE: what") when malformed.
+TreeFile read_tree_file(std::istream& in, const std::string& name);
+
+// Checks the tree (and, when given, the certificate) against the scene.
+// Without a certificate only the tree file's own consistency is checked.
+// Never throws on bad input: a malformed file is a rejection with a message.
+Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_name,
+              std::istream* certificate, const std::string& certificate_name);
+
+}  // namespace psp::check

@@ -1,0 +1,113 @@
+// psp query SCENE --line px,py,pz,qx,qy,qz   |   psp query SCENE --batch < lines.jsonl
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/json.hpp"
+#include "cli/scene_source.hpp"
+#include "exact/json_read.hpp"
+#include "exact/pipeline.hpp"
+#include "exact/query.hpp"
+
+#include <iostream>
+#include <sstream>
+
+namespace psp::cli {
+
+namespace {
+
+std::pair<Point3, Point3> parse_line_text(const std::vector<std::string>& parts, const std::string& where) {
+  if (parts.size() != 6) throw std::invalid_argument(where + ": a line needs six numbers px,py,pz,qx,qy,qz");
+  Rat v[6];
+  for (int i = 0; i < 6; ++i) {
+    auto r = parse_rational(parts[static_cast<size_t>(i)]);
+    if (!r.ok) throw std::invalid_argument(where + ": " + r.error);
+    v[i] = r.value;
+  }
+  return {Point3{v[0], v[1], v[2]}, Point3{v[3], v[4], v[5]}};
+}
+
+std::string answer(const PspTree& tree, const Scene& scene, const Point3& p, const Point3& q) {
+  const QueryResult r = query_line(tree, scene, p, q);
+  JsonObject j;
+  std::ostringstream line;
+  line << p << "->" << q;
+  j.add("line", line.str()).add("through_window", r.through_window).add("on_boundary", r.on_boundary);
+  if (r.leaf >= 0) j.add("leaf", static_cast<long>(r.leaf)).add("path", r.path);
+  std::string hits = "[";
+  for (size_t i = 0; i < r.stabbed.size(); ++i) {
+    JsonObject h;
+    h.add("polygon", r.stabbed[i].polygon).add("direction", r.stabbed[i].direction).add("t", to_string(r.stabbed[i].t));
+    hits += (i ? ", " : "") + h.str();
+  }
+  j.raw("stabbed", hits + "]");
+  if (r.visible) j.add("visible", *r.visible);
+  else j.raw("visible", "null");
+  if (r.visible_tie) j.add("visible_tie", true);
+  return j.str();
+}
+
+}  // namespace
+
+int cmd_query(int argc, char** argv) {
+  std::vector<OptionSpec> specs = scene_options();
+  specs.insert(specs.end(), {
+      {"line", true, "px,py,pz,qx,qy,qz: the directed line p -> q (exact rationals)"},
+      {"batch", false, "read JSON lines {\"line\": [px,py,pz,qx,qy,qz]} on stdin, answer each"},
+      {"trim", true, "query the none (default), c, g or cg tree"},
+      {"help", false, "this help"},
+  });
+  Args args("query", argc, argv, 2, specs);
+  if (args.has("help")) {
+    std::cout << "usage: psp query SCENE --line px,py,pz,qx,qy,qz\n       psp query SCENE --batch < lines.jsonl\n"
+              << Args::usage(specs);
+    return 0;
+  }
+  if (!args.has("line") && !args.has("batch")) throw UsageError("psp query: give --line or --batch");
+  const Scene scene = load_scene(args);
+  const Window window = choose_window(args, scene);
+  Trim mode;
+  try {
+    mode = parse_trim(args.get("trim", "none"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("psp query: ") + e.what());
+  }
+  PipelineOptions o;
+  o.leaves.skeleton = false;
+  const PspTree tree = trim(build_tree(scene, window, o).tree, mode);
+  if (args.has("line")) {
+    std::vector<std::string> parts;
+    std::stringstream ss(args.get("line"));
+    std::string item;
+    while (std::getline(ss, item, ',')) parts.push_back(item);
+    try {
+      const auto [p, q] = parse_line_text(parts, "--line");
+      std::cout << answer(tree, scene, p, q) << std::endl;
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("psp query: ") + e.what());
+    }
+    return 0;
+  }
+  std::string text;
+  int number = 0, errors = 0;
+  while (std::getline(std::cin, text)) {
+    ++number;
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      const JsonValue v = parse_json(text);
+      const JsonValue& l = v["line"];
+      if (l.kind != JsonValue::Kind::Array) throw std::invalid_argument("\"line\" must be an array");
+      std::vector<std::string> parts;
+      for (const auto& x : l.items) parts.push_back(x.text);  // numbers keep their exact text
+      const auto [p, q] = parse_line_text(parts, "\"line\"");
+      std::cout << answer(tree, scene, p, q) << '\n';
+    } catch (const std::exception& e) {
+      JsonObject j;
+      j.add("error", std::string("stdin:") + std::to_string(number) + ": " + e.what());
+      std::cout << j.str() << '\n';
+      ++errors;
+    }
+  }
+  std::cout.flush();
+  return errors ? 1 : 0;
+}
+
+}  // namespace psp::cli
