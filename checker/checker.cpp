@@ -149,10 +149,12 @@ TreeFile read_tree(Lines& in) {
 
 // ------------------------------------------------------------ the model ---
 
-Int dot_int(const Vec6<Int>& a, const Vec6<Int>& b) {
-  Int s = 0;
-  for (int k = 0; k < 6; ++k) s += a[k] * b[k];
-  return s;
+// sign(a . b) without temporaries (the checker's inner loop).
+int dot_sign(const Vec6<Int>& a, const Vec6<Int>& b) {
+  thread_local Int s;
+  mpz_mul(s.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
+  for (int k = 1; k < 6; ++k) mpz_addmul(s.get_mpz_t(), a[k].get_mpz_t(), b[k].get_mpz_t());
+  return sgn(s);
 }
 Rat dot_rat(const Vec6<Int>& a, const Vec6<Rat>& x) {
   Rat s = 0;
@@ -353,9 +355,9 @@ class Checker {
         if (tok.size() != 14) cert_->fail("'cut' needs a line and two 6-vectors");
         const Vec6<Int> xp = six_ints(tok, 2), xn = six_ints(tok, 8);
         for (const auto& c : a)
-          if (dot_int(c, xp) <= 0 || dot_int(c, xn) <= 0)
+          if (dot_sign(c, xp) <= 0 || dot_sign(c, xn) <= 0)
             cert_->fail(at + ": a cut witness is not strictly inside the cell");
-        if (dot_int(h, xp) <= 0 || dot_int(h, xn) >= 0)
+        if (dot_sign(h, xp) <= 0 || dot_sign(h, xn) >= 0)
           cert_->fail(at + ": the cut witnesses are not on opposite strict sides");
         ++facts_["cut"];
         if (split < 0) split = e;
@@ -436,7 +438,7 @@ class Checker {
         if (!nonzero) cert_->fail("empty: the zero point is the origin");
         if (side_int(x, x) != 0) cert_->fail("empty: the zero point is not on the quadric");
         for (const auto& c : constraints(v))
-          if (dot_int(c, x) < 0) cert_->fail("empty: the zero point is outside the cell");
+          if (dot_sign(c, x) < 0) cert_->fail("empty: the zero point is outside the cell");
         ++degenerate_;
         at += 7;
       }
@@ -492,37 +494,24 @@ class Checker {
 
   // tau*Q >= 0 on {a . x >= 0}: enumerate its extreme rays from every five
   // independent constraints (complete for a pointed cone), and check that
-  // every pair has tau * side >= 0.
+  // every pair has tau * side >= 0. The five rows are chosen depth first and
+  // the minors of each prefix are kept (minors.hpp), so a kernel costs a
+  // few products.
   void rays_have_one_sign(const std::vector<Vec6<Int>>& a, int tau, const std::string& what) {
     if (rank(a) < 6) cert_->fail(what + ": the cell is not pointed (unsupported)");
     std::set<Vec6<Int>> rays;
-    const int k = static_cast<int>(a.size());
-    const Vec6<Int>* pick[5];
-    int idx[5];
-    std::function<void(int, int)> choose = [&](int from, int depth) {
-      if (depth == 5) {
-        const Vec6<Int> r = kernel_of_five(pick);
-        bool zero = true;
-        for (const auto& c : r) zero = zero && c == 0;
-        if (zero) return;
-        int s = 0;
-        for (const auto& c : a) {
-          const int t = sgn(dot_int(c, r));
-          if (t == 0) continue;
-          if (s == 0) s = t;
-          else if (t != s) return;  // not a ray of the cone
-        }
-        rays.insert(s < 0 ? neg(r) : r);
-        return;
+    for_each_kernel_of_five(a, [&](const Vec6<Int>& r) {
+      int s = 0;
+      for (const auto& c : a) {
+        const int t = dot_sign(c, r);
+        if (t == 0) continue;
+        if (s == 0) s = t;
+        else if (t != s) return;  // not a ray of the cone
       }
-      for (int i = from; i < k; ++i) {
-        pick[depth] = &a[static_cast<size_t>(i)];
-        idx[depth] = i;
-        choose(i + 1, depth + 1);
-      }
-    };
-    choose(0, 0);
-    (void)idx;
+      Vec6<Int> ray = s < 0 ? neg(r) : r;
+      make_primitive(ray);
+      rays.insert(ray);
+    });
     const std::vector<Vec6<Int>> r(rays.begin(), rays.end());
     for (size_t i = 0; i < r.size(); ++i)
       for (size_t j = i; j < r.size(); ++j)

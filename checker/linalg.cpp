@@ -42,23 +42,68 @@ int rank(const std::vector<Vec6<Int>>& rows) {
   return r;
 }
 
-Vec6<Int> kernel_of_five(const Vec6<Int>* rows[5]) {
-  Vec6<Int> v;
-  for (int skip = 0; skip < 6; ++skip) {
-    std::vector<Int> m;
-    m.reserve(25);
-    for (int r = 0; r < 5; ++r)
-      for (int c = 0; c < 6; ++c)
-        if (c != skip) m.push_back((*rows[r])[c]);
-    const Int d = determinant(m, 5);
-    v[skip] = (skip % 2 == 0) ? d : Int(-d);
+namespace {
+
+// The column sets (bit masks of 6 columns) of each size, and for a set and
+// one of its columns the sign of that column's cofactor along the last row.
+struct Masks {
+  std::vector<int> of_size[7];
+  Masks() {
+    for (int m = 0; m < 64; ++m) of_size[__builtin_popcount(static_cast<unsigned>(m))].push_back(m);
   }
-  // Primitive, so that equal rays compare equal.
-  Int g = 0;
-  for (const auto& c : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
-  if (g > 1)
-    for (auto& c : v) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
-  return v;
+};
+const Masks& masks() {
+  static const Masks m;
+  return m;
+}
+
+}  // namespace
+
+void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
+                             const std::function<void(const Vec6<Int>&)>& visit) {
+  // minor[L][mask]: the L x L minor of the first L chosen rows on the columns
+  // of mask (|mask| = L). Expanding along the newest row: for the columns
+  // c_0 < ... < c_{L-1} of mask, det = sum_j (-1)^(L-1+j) r[c_j] minor[L-1][mask - c_j].
+  Int minor[6][64];
+  const int k = static_cast<int>(rows.size());
+  std::function<void(int, int)> choose = [&](int from, int level) {
+    for (int i = from; i < k; ++i) {
+      const Vec6<Int>& r = rows[static_cast<size_t>(i)];
+      const int L = level + 1;
+      bool nonzero = false;
+      for (int mask : masks().of_size[L]) {
+        Int& out = minor[L][mask];
+        if (L == 1) {
+          out = r[__builtin_ctz(static_cast<unsigned>(mask))];
+        } else {
+          out = 0;
+          int j = 0;
+          for (int c = 0; c < 6; ++c) {
+            if (!(mask & (1 << c))) continue;
+            const Int& sub = minor[L - 1][mask & ~(1 << c)];
+            if (sub != 0 && r[c] != 0) {
+              if ((L - 1 + j) % 2 == 0) mpz_addmul(out.get_mpz_t(), r[c].get_mpz_t(), sub.get_mpz_t());
+              else mpz_submul(out.get_mpz_t(), r[c].get_mpz_t(), sub.get_mpz_t());
+            }
+            ++j;
+          }
+        }
+        nonzero = nonzero || out != 0;
+      }
+      if (!nonzero) continue;  // the chosen rows are dependent: no extension helps
+      if (L < 5) {
+        choose(i + 1, L);
+        continue;
+      }
+      Vec6<Int> v;
+      for (int skip = 0; skip < 6; ++skip) {
+        const Int& d = minor[5][63 & ~(1 << skip)];
+        v[skip] = skip % 2 == 0 ? d : Int(-d);
+      }
+      visit(v);
+    }
+  };
+  choose(0, 0);
 }
 
 }  // namespace psp::check

@@ -3,6 +3,7 @@
 
 #include "exact/plucker.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace psp::check {
@@ -13,8 +14,10 @@ Int determinant(std::vector<Int> m, int n);
 // Rank of a set of 6-vectors.
 int rank(const std::vector<Vec6<Int>>& rows);
 
-// For five rows of rank 5: the primitive kernel vector (the generalised
-// cross product, up to sign); the zero vector when the rank is lower.
-Vec6<Int> kernel_of_five(const Vec6<Int>* rows[5]);
+// For every five rows i1 < ... < i5 of `rows`: the kernel vector of those
+// five (their generalised cross product, v_j = (-1)^j det of the 5x5 minor
+// without column j), when it is not zero. Prefix minors are shared.
+void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
+                             const std::function<void(const Vec6<Int>&)>& visit);
 
 }  // namespace psp::check

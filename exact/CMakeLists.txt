@@ -31,6 +31,7 @@ add_library(psp_exact
   tree_io.cpp
   certify.cpp
   query.cpp
+  simplex.cpp
   audit.cpp
 )
 target_link_libraries(psp_exact PUBLIC psp_core psp_checker)

@@ -45,6 +45,7 @@ struct Arith<Int> {
       mpz_submul(out[k].get_mpz_t(), cv.get_mpz_t(), u[k].get_mpz_t());
     }
   }
+  static double magnitude(const Int& x) { return std::fabs(x.get_d()); }
   static void dot_into(Int& out, const Vec6<Int>& a, const Vec6<Int>& b) {
     mpz_mul(out.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
     for (int k = 1; k < 6; ++k) mpz_addmul(out.get_mpz_t(), a[k].get_mpz_t(), b[k].get_mpz_t());
@@ -74,6 +75,7 @@ struct Arith<double> {
                       const Vec6<double>& u) {
     for (int k = 0; k < 6; ++k) out[k] = cu * v[k] - cv * u[k];
   }
+  static double magnitude(double x) { return std::fabs(x); }
   static void dot_into(double& out, const Vec6<double>& a, const Vec6<double>& b) {
     out = dot(a, b);
   }

@@ -1,5 +1,6 @@
 #include "exact/certify.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -161,22 +162,22 @@ const Vec6<Int>& CertifyingEngine::interior(const Cell& cell) {
 // cell's facets, num_i >= 0.
 std::string CertifyingEngine::farkas(const Cell& cell, const Vec6<Int>& target) {
   std::vector<Vec6<Int>> a;
+  a.reserve(cell.facet_count());
   for (size_t f = 0; f < cell.facet_count(); ++f) a.push_back(cell.facet(f));
-  const auto r = farkas_nonpositive(a, negated(target));
-  if (!r.nonpositive) {
+  const auto r = farkas_combination(a, target, &guided_);
+  if (!r) {
     ++stats.uncertified;
     ++stats.uncertified_farkas;
     return "0 0";  // the checker rejects a zero denominator
   }
-  std::string s = r.denominator.get_str();
-  int k = 0;
   std::string terms;
-  for (size_t f = 0; f < r.lambda.size(); ++f)
-    if (r.lambda[f] != 0) {
-      terms += " " + std::to_string(cell.facet_tags[f]) + " " + r.lambda[f].get_str();
+  int k = 0;
+  for (size_t f = 0; f < r->lambda.size(); ++f)
+    if (r->lambda[f] != 0) {
+      terms += " " + std::to_string(cell.facet_tags[f]) + " " + r->lambda[f].get_str();
       ++k;
     }
-  return s + " " + std::to_string(k) + terms;
+  return r->denominator.get_str() + " " + std::to_string(k) + terms;
 }
 
 Side CertifyingEngine::decide(Cell& cell, int line) {
@@ -244,9 +245,17 @@ void CertifyingEngine::split(const Cell& parent, int line, Cell& positive, Cell&
 }
 
 bool CertifyingEngine::nonnegative_gram(const Cell& cell, int tau) {
-  for (size_t i = 0; i < cell.ray_count(); ++i)
-    for (size_t j = i; j < cell.ray_count(); ++j)
-      if (tau * sgn(side(cell.ray(i), cell.ray(j))) < 0) return false;
+  // side(r_i, r_j) = swap(r_i) . r_j: the store's enclosures decide most signs.
+  const size_t n = cell.ray_count();
+  for (size_t i = 0; i < n; ++i) {
+    auto swapped = cell.store->approx(cell.ray_ids[i]);
+    std::rotate(swapped.v.begin(), swapped.v.begin() + 3, swapped.v.end());
+    for (size_t j = i; j < n; ++j) {
+      int s = Filter<Int>::certain_dot_sign(swapped, cell.store->approx(cell.ray_ids[j]));
+      if (s == 0) s = sgn(side(cell.ray(i), cell.ray(j)));
+      if (tau * s < 0) return false;
+    }
+  }
   return true;
 }
 

@@ -66,6 +66,7 @@ class CertifyingEngine {
 
   RayEngine inner;
   CertificateStats stats;
+  const GuidedStats& lp_stats() const { return guided_; }
 
  private:
   struct Emptiness {  // a finished subtree all of whose leaves are empty
@@ -82,6 +83,7 @@ class CertifyingEngine {
   void write(const Emptiness& e);
 
   std::ostream& out_;
+  GuidedStats guided_;
   const PspTree* tree_ = nullptr;
   int current_ = -1;
   std::vector<std::string> pending_drops_;  // stack: the next child's drop facts on top

@@ -22,6 +22,7 @@
 #include "exact/arith.hpp"
 #include "exact/plucker.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct MembershipAnswer {
   T denominator = 1;       // > 0
   std::vector<T> witness;  // when !member: c_j . w <= 0 for all j, b . w > 0
   int pivots = 0;
+  std::vector<int> basis;  // the final basis: columns < m are lambdas, m + k artificial k
 };
 
 template <class T>
@@ -77,9 +79,11 @@ MembershipAnswer<T> cone_membership(const std::vector<std::vector<T>>& columns,
   for (int k = 0; k < d; ++k) basis[static_cast<size_t>(k)] = m + k;
   T D = 1, scratch = 0, ratio_l = 0, ratio_r = 0;
   MembershipAnswer<T> out;
-  const double tol = options.tolerance;
+  // The tableau holds D times the true values: a float tolerance scales with D.
+  double tol = options.tolerance;
 
   for (;;) {
+    if (!A::exact) tol = options.tolerance * A::magnitude(D);
     int enter = -1;
     for (int j = 0; j < m + d; ++j)
       if (A::sign(at(obj, j), tol) < 0) {
@@ -116,6 +120,7 @@ MembershipAnswer<T> cone_membership(const std::vector<std::vector<T>>& columns,
   }
 
   out.denominator = D;
+  out.basis = basis;
   if (A::sign(at(obj, rhs), tol) == 0) {
     out.member = true;
     out.lambda.assign(static_cast<size_t>(m), T(0));
@@ -164,5 +169,25 @@ FarkasAnswer<T> farkas_nonpositive(const std::vector<Vec6<T>>& a, const Vec6<T>&
     for (int k = 0; k < 6; ++k) out.witness[k] = -r.witness[static_cast<size_t>(k)];
   return out;
 }
+
+// Cone membership for integer data, guided by floating point: the double
+// simplex (the same template) proposes a basis, the exact solution on that
+// basis is computed by fraction-free elimination and checked (lambda >= 0,
+// artificials 0); only when that fails does the exact simplex run. The
+// answer is always exact and checked (proofs-notes/lp-decides-cut.md).
+struct GuidedStats {
+  long guided = 0, fallbacks = 0;
+};
+MembershipAnswer<Int> cone_membership_guided(const std::vector<std::vector<Int>>& columns,
+                                             const std::vector<Int>& b, GuidedStats* stats = nullptr);
+
+// The cut test's Farkas question, guided: lambda with sum lambda_i a_i = D t, or nullopt
+// when t is not in the cone of the a_i.
+struct FarkasCombination {
+  std::vector<Int> lambda;  // >= 0
+  Int denominator;          // > 0
+};
+std::optional<FarkasCombination> farkas_combination(const std::vector<Vec6<Int>>& a,
+                                                    const Vec6<Int>& t, GuidedStats* stats = nullptr);
 
 }  // namespace psp
