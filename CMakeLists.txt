@@ -30,6 +30,12 @@ option(PSP_WITH_PPL "Build the PPL cross-check of the double description" ON)
 option(PSP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(PSP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
+if(PSP_BUILD_FUZZERS)
+  # Coverage and sanitizers everywhere; the targets add the libFuzzer driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig QUIET)
 find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
@@ -37,13 +43,11 @@ find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 
 add_subdirectory(exact)
 add_subdirectory(checker)
+add_subdirectory(fuzz)
 add_subdirectory(cli)
 add_subdirectory(bench)
 
 if(PSP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(PSP_BUILD_FUZZERS)
-  add_subdirectory(fuzz)
 endif()

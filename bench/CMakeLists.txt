@@ -1,5 +1,5 @@
 add_executable(psp_bench psp_bench.cpp)
-target_link_libraries(psp_bench PRIVATE psp_exact)
+target_link_libraries(psp_bench PRIVATE psp_exact psp_checker)
 # cddlib and PPL timings beside ours (the "dd" section). The cdd adapter and
 # comparison of the tests are reused; GMPRATIONAL is set only on the files
 # that include cdd's headers, since it changes cdd's types.

@@ -11,8 +11,13 @@
 //         fallback, exact only, our simplex, CGAL's LP.
 //   dd    one incremental double-description step (ours, PPL) and a cell
 //         from scratch (ours, cddlib, PPL), by depth.
+//   certify  issue 4: build time without and with certificates, the time of
+//         the independent checker, certificate size; every tree is checked
+//         (all trims CG) and the run stops at the first rejection.
 #include "bench/bench_util.hpp"
+#include "checker/checker.hpp"
 #include "exact/builder.hpp"
+#include "exact/tree_io.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/pipeline.hpp"
 #include "exact/random_scene.hpp"
@@ -21,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -41,7 +47,7 @@ struct Options {
   int max_n = 10;
   int seeds = 3;
   std::vector<std::string> backends = {"simplex", "cgal"};
-  std::set<std::string> sections = {"lp", "tree", "cut", "dd"};
+  std::set<std::string> sections = {"lp", "tree", "cut", "dd", "certify"};
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -269,6 +275,50 @@ void dd_section(const Options& o) {
 #endif
 }
 
+void certify_section(const Options& o) {
+  std::printf("\n# Certificates (issue 4): median over seeds 1..%d; every tree checked in trim CG\n", o.seeds);
+  std::printf("%3s %10s %10s %7s %10s %7s %10s %9s %8s\n", "n", "build_s", "certify_s", "ratio",
+              "check_s", "ratio", "cert_MB", "empty%", "checked");
+  const std::string file = "/tmp/psp_bench_certificate.pspcert";
+  for (int n = 1; n <= o.max_n; ++n) {
+    std::vector<double> plain, certified, checked, mb, ratio_b, ratio_c, empty_share;
+    int verified = 0;
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      const Scene s = scene(n, seed);
+      const Window w = default_window(s);
+      PipelineOptions po;
+      po.leaves.skeleton = false;
+      const PipelineResult a = build_tree(s, w, po);
+      std::ofstream out(file, std::ios::trunc);
+      po.certificate = &out;
+      Stopwatch cw;
+      const PipelineResult b = build_tree(s, w, po);
+      out.close();
+      const double cert_s = cw.seconds();
+      std::ifstream cert(file);
+      std::istringstream tree(tree_text(trim(b.tree, Trim::CG), Trim::CG, false));
+      const check::Verdict v = check::check(s, tree, "tree", &cert, file);
+      if (!v.verified) {
+        std::printf("n=%d seed=%d: %s\n", n, seed, v.message.c_str());
+        std::exit(1);
+      }
+      ++verified;
+      plain.push_back(a.build_seconds);
+      certified.push_back(cert_s);
+      checked.push_back(v.seconds);
+      ratio_b.push_back(cert_s / std::max(1e-9, a.build_seconds));
+      ratio_c.push_back(v.seconds / std::max(1e-9, a.build_seconds));
+      std::ifstream sz(file, std::ios::ate | std::ios::binary);
+      mb.push_back(static_cast<double>(sz.tellg()) / 1e6);
+      empty_share.push_back(100.0 * static_cast<double>(v.certified_empty_leaves) / static_cast<double>(v.leaves));
+    }
+    std::printf("%3d %10.4f %10.4f %7.2f %10.4f %7.2f %10.2f %9.1f %8d\n", n, median(plain), median(certified),
+                median(ratio_b), median(checked), median(ratio_c), median(mb), median(empty_share), verified);
+    std::fflush(stdout);
+  }
+  std::remove(file.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -277,5 +327,6 @@ int main(int argc, char** argv) {
   if (o.sections.count("tree")) tree_section(o);
   if (o.sections.count("cut")) cut_section(o);
   if (o.sections.count("dd")) dd_section(o);
+  if (o.sections.count("certify")) certify_section(o);
   return 0;
 }

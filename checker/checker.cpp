@@ -55,7 +55,9 @@ class Lines {
     size_t i = (s[0] == '-' || s[0] == '+') ? 1 : 0;
     if (i == s.size() || s.find_first_not_of("0123456789", i) != std::string::npos)
       fail("'" + s + "' is not an integer");
-    return Int(s[0] == '+' ? s.substr(1) : s);
+    Int v;
+    v.set_str(s[0] == '+' ? s.substr(1) : s, 10);  // base 10: "010" is ten, not octal eight
+    return v;
   }
   long small(const std::string& s, long lo, long hi) const {
     const Int v = integer(s);
@@ -100,13 +102,15 @@ TreeFile read_tree(Lines& in) {
     in.fail("unknown trim '" + t.trim + "' (none, C, G, CG)");
   in.expect(tok, "nodes", 2);
   const long n = in.small(tok[1], 1, 100000000);
-  t.nodes.resize(static_cast<size_t>(n));
+  // Node lines are collected by id and laid out once all are read, so that
+  // memory follows the file's length, not the count it claims.
+  std::map<long, TreeFile::Node> read;
   for (long k = 0; k < n; ++k) {
     if (!in.next(tok)) in.fail("file ends after " + std::to_string(k) + " of " + std::to_string(n) + " nodes");
     if (tok[0] == "i") {
       if (tok.size() != 5) in.fail("'i id split pos neg' has 4 values");
       const long id = in.small(tok[1], 0, n - 1);
-      auto& x = t.nodes[static_cast<size_t>(id)];
+      auto& x = read[id];
       if (x.seen) in.fail("node " + tok[1] + " given twice");
       x.seen = true;
       x.split = in.small(tok[2], 0, t.lines - 1);
@@ -115,7 +119,7 @@ TreeFile read_tree(Lines& in) {
     } else if (tok[0] == "l") {
       if (tok.size() < 4) in.fail("'l id emptiness count stabs...' is too short");
       const long id = in.small(tok[1], 0, n - 1);
-      auto& x = t.nodes[static_cast<size_t>(id)];
+      auto& x = read[id];
       if (x.seen) in.fail("node " + tok[1] + " given twice");
       x.seen = true;
       if (tok[2] != "e" && tok[2] != "n" && tok[2] != "u") in.fail("emptiness must be e, n or u");
@@ -134,6 +138,8 @@ TreeFile read_tree(Lines& in) {
       in.fail("expected a node line 'i ...' or 'l ...', found '" + tok[0] + "'");
     }
   }
+  t.nodes.reserve(read.size());
+  for (auto& [id, node] : read) t.nodes.push_back(std::move(node));  // ids 0..n-1, all present
   in.expect(tok, "records", 2);
   const long r = in.small(tok[1], 0, 1000000000);
   t.has_records = r > 0;

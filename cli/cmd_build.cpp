@@ -57,6 +57,9 @@ int cmd_build(int argc, char** argv) {
       {"json", false, "print one JSON object on stdout"},
       {"trim", true, "none (default), c, g or cg (SPEC §6)"},
       {"cut", true, "cut test: rays (default: signs over the cell's rays) or lp"},
+      {"arith", true, "filtered (default: exact, float filters first), exact (GMP only) or double"},
+      {"eps", true, "--arith double: sign tolerance on unit-scaled vectors (default 1e-9)"},
+      {"no-lazy-dd", false, "compute every split's cells, even of leaves nobody looks at"},
       {"lp", true, "exact LP backend of --cut lp: simplex (default) or cgal"},
       {"no-witness-reuse", false, "--cut lp: solve every LP"},
       {"no-skeleton", false, "skip the paper's 1-skeleton test at the leaves"},
@@ -79,10 +82,13 @@ int cmd_build(int argc, char** argv) {
     mode = parse_trim(args.get("trim", "none"));
     o.cut = parse_cut_method(args.get("cut", "rays"));
     o.lp = parse_lp_backend(args.get("lp", "simplex"));
+    o.arith = parse_arith(args.get("arith", "filtered"));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("psp build: ") + e.what());
   }
   o.witness_reuse = !args.has("no-witness-reuse");
+  o.tolerance = args.get_double("eps", 1e-9);
+  o.lazy_leaves = !args.has("no-lazy-dd");
   o.leaves.skeleton = !args.has("no-skeleton");
   o.leaves.emptiness = true;
   const Scene scene = load_scene(args);
@@ -132,6 +138,10 @@ int cmd_build(int argc, char** argv) {
         .add("build_seconds", r.build_seconds)
         .add("trim_seconds", t.seconds)
         .add("cut", to_string(o.cut))
+        .add("arith", to_string(o.arith))
+        .add("signs_filtered", r.signs.filtered)
+        .add("signs_exact", r.signs.exact)
+        .add("skipped_splits", r.skipped_splits)
         .add("cut_tests", r.cut_tests)
         .add("lp_calls", r.lp_calls)
         .add("dd_steps", r.dd_steps)

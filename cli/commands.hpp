@@ -8,5 +8,6 @@ int cmd_build(int argc, char** argv);
 int cmd_experiment(int argc, char** argv);
 int cmd_audit(int argc, char** argv);
 int cmd_query(int argc, char** argv);
+int cmd_fuzz(int argc, char** argv);
 
 }  // namespace psp::cli

@@ -22,6 +22,7 @@
 //   size_t mark(); void rollback(size_t);         // scratch reuse on backtrack
 //   void begin_node(int node);                    // before a node's tests
 //   void end_node(Cell&, PspTree&, int node);     // after an internal node's subtree
+//   bool leaf_cells_needed() const;               // does at_leaf look at the cell?
 #pragma once
 
 #include "exact/tree.hpp"
@@ -69,8 +70,13 @@ template <class Engine>
 class DepthFirstBuilder {
  public:
   using Cell = typename Engine::Cell;
-  DepthFirstBuilder(PspTree& tree, Engine& engine, BuildProgress progress = {})
-      : t_(tree), engine_(engine), progress_(std::move(progress)) {}
+  // lazy_leaves: when a split's children receive no lines and the engine
+  // does not look at leaf cells, the split's cells are not computed
+  // (proofs-notes/skips.md); the tree is the same.
+  DepthFirstBuilder(PspTree& tree, Engine& engine, BuildProgress progress = {},
+                    bool lazy_leaves = true)
+      : t_(tree), engine_(engine), progress_(std::move(progress)), lazy_(lazy_leaves) {}
+  long skipped_splits = 0;
 
   BuildTiming run() {
     const auto start = std::chrono::steady_clock::now();
@@ -114,7 +120,8 @@ class DepthFirstBuilder {
       const std::int32_t c0 = detail::add_children(t_, v, split);
       const size_t before = engine_.mark();
       Cell positive, negative;
-      engine_.split(cell, split, positive, negative);
+      if (lazy_ && passed.empty() && !engine_.leaf_cells_needed()) ++skipped_splits;
+      else engine_.split(cell, split, positive, negative);
       const size_t after = engine_.mark();
       sign_[static_cast<size_t>(split)] = 1;
       grow(c0, positive, passed);
@@ -143,11 +150,16 @@ class DepthFirstBuilder {
   std::vector<std::int8_t> sign_;
   double done_ = 0;
   std::chrono::steady_clock::time_point last_report_;
+  bool lazy_;
 };
 
 template <class Engine>
-BuildTiming build_depth_first(PspTree& tree, Engine& engine, BuildProgress progress = {}) {
-  return DepthFirstBuilder<Engine>(tree, engine, std::move(progress)).run();
+BuildTiming build_depth_first(PspTree& tree, Engine& engine, BuildProgress progress = {},
+                              bool lazy_leaves = true, long* skipped_splits = nullptr) {
+  DepthFirstBuilder<Engine> b(tree, engine, std::move(progress), lazy_leaves);
+  const BuildTiming t = b.run();
+  if (skipped_splits) *skipped_splits = b.skipped_splits;
+  return t;
 }
 
 // Fig. 4 literally. Cells are rebuilt along each insertion path.

@@ -60,6 +60,7 @@ class CertifyingEngine {
   void split(const Cell& parent, int line, Cell& positive, Cell& negative);
   void at_leaf(Cell& cell, PspTree& tree, int node);
   void end_node(Cell& cell, PspTree& tree, int node);
+  bool leaf_cells_needed() const { return true; }
   size_t mark() const { return inner.mark(); }
   void rollback(size_t m) { inner.rollback(m); }
   void finish();  // after the build: flush and write the trailer

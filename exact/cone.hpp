@@ -95,7 +95,10 @@ Side classify(const Cone<T>& c, const Hyperplane<T>& h) {
   }
   if (pos) return Side::Positive;
   if (neg) return Side::Negative;
-  throw std::logic_error("a full-dimensional cone lies inside a hyperplane");
+  // Every generator on the hyperplane: impossible exactly (the cone is
+  // full-dimensional); in the float build, a tolerance artefact.
+  if (Arith<T>::exact) throw std::logic_error("a full-dimensional cone lies inside a hyperplane");
+  return Side::Positive;
 }
 
 namespace dd_detail {

@@ -19,6 +19,7 @@
 #include "exact/small_linear.hpp"
 
 #include <optional>
+#include <type_traits>
 
 namespace psp {
 
@@ -104,12 +105,12 @@ std::optional<Vec6<typename Gram::F>> find_zero(Gram& m, int sigma, long& subset
 }
 
 template <class T>
-PlainGram<T> make_gram(const Cone<T>& c, const Generators<T>& g) {
+PlainGram<T> make_plain_gram(const Cone<T>& c, const Generators<T>& g) {
   return PlainGram<T>(g, c.store->tolerance());
 }
 
 // The exact build's Gram reuses the store's enclosures of the rays.
-inline FilteredGram make_gram(const Cone<Int>& c, const Generators<Int>& g) {
+inline FilteredGram make_filtered_gram(const Cone<Int>& c, const Generators<Int>& g) {
   std::vector<std::array<Interval, 6>> approx;
   std::vector<long> bits;
   auto bits_of = [](const Vec6<Int>& v) {
@@ -128,6 +129,36 @@ inline FilteredGram make_gram(const Cone<Int>& c, const Generators<Int>& g) {
   return FilteredGram(g, approx, bits);
 }
 
+}  // namespace grassmann_detail
+
+namespace grassmann_detail {
+// The search part of decide_emptiness, for either Gram.
+template <class T, class Gram>
+void finish_emptiness(Gram& gram, const Generators<T>& g, const std::vector<int>& q,
+                      EmptinessResult<T>& out) {
+  using F = typename Arith<T>::Field;
+  auto to_field = [](const Vec6<T>& v) {
+    Vec6<F> r;
+    for (int k = 0; k < 6; ++k) r[k] = F(v[k]);
+    return r;
+  };
+  if (!out.negative) out.negative = find_negative(gram, +1, out.subsets);
+  if (!out.positive) out.positive = find_negative(gram, -1, out.subsets);
+  out.exact_fallbacks = gram.fallbacks;
+  if (out.positive && out.negative) {
+    out.verdict = Emptiness::NonEmpty;
+    return;
+  }
+  if (!out.positive && !out.negative)
+    throw std::logic_error("Q vanishes on a full-dimensional cone");
+  out.verdict = Emptiness::Empty;
+  out.q_sign = out.positive ? 1 : -1;
+  for (size_t i = 0; i < q.size() && !out.zero; ++i)
+    if (q[i] == 0) out.zero = to_field(g[i]);
+  if (!out.zero) out.zero = find_zero(gram, out.q_sign, out.subsets);
+  out.exact_fallbacks = gram.fallbacks;
+  out.touches = out.zero.has_value();
+}
 }  // namespace grassmann_detail
 
 template <class T>
@@ -153,24 +184,17 @@ EmptinessResult<T> decide_emptiness(const Cone<T>& c) {
     out.verdict = Emptiness::NonEmpty;
     return out;
   }
-  // M = sigma * Gram: copositive iff Q has no point of sign -sigma.
-  auto gram = make_gram(c, g);
-  if (!out.negative) out.negative = find_negative(gram, +1, out.subsets);
-  if (!out.positive) out.positive = find_negative(gram, -1, out.subsets);
-  out.exact_fallbacks = gram.fallbacks;
-  if (out.positive && out.negative) {
-    out.verdict = Emptiness::NonEmpty;
-    return out;
+  // M = sigma * Gram: copositive iff Q has no point of sign -sigma. The
+  // exact build filters unless its store says not to (--arith exact).
+  if constexpr (std::is_same_v<T, Int>) {
+    if (c.store->filter()) {
+      auto gram = make_filtered_gram(c, g);
+      finish_emptiness(gram, g, q, out);
+      return out;
+    }
   }
-  if (!out.positive && !out.negative)
-    throw std::logic_error("Q vanishes on a full-dimensional cone");
-  out.verdict = Emptiness::Empty;
-  out.q_sign = out.positive ? 1 : -1;
-  for (size_t i = 0; i < n && !out.zero; ++i)
-    if (q[i] == 0) out.zero = to_field(g[i]);
-  if (!out.zero) out.zero = find_zero(gram, out.q_sign, out.subsets);
-  out.exact_fallbacks = gram.fallbacks;
-  out.touches = out.zero.has_value();
+  auto gram = make_plain_gram(c, g);
+  finish_emptiness(gram, g, q, out);
   return out;
 }
 

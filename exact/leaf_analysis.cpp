@@ -9,12 +9,17 @@ const char* to_string(SkeletonDisagreement::Kind k) {
                                                          : "boundary-only-incidence";
 }
 
-EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>& cone, PspTree& tree,
-                                           std::int32_t node) {
+template <class T>
+EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node) {
   const auto start = std::chrono::steady_clock::now();
   Node& n = tree.nodes[static_cast<size_t>(node)];
-  EmptinessResult<Int> r;
+  EmptinessResult<T> r;
   if (options.emptiness) {
+    for (size_t i = 0; i < cone.ray_count(); ++i)
+      if (Arith<T>::sign(grassmann(cone.ray(i)), cone.store->tolerance()) == 0) {
+        ++rays_on_quadric;
+        break;
+      }
     r = decide_emptiness(cone);
     ++emptiness_tests;
     n.emptiness = r.verdict;
@@ -38,5 +43,8 @@ EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>& cone, PspTree& tree,
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
+
+template EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>&, PspTree&, std::int32_t);
+template EmptinessResult<double> LeafAnalysis::analyse(const Cone<double>&, PspTree&, std::int32_t);
 
 }  // namespace psp

@@ -31,12 +31,15 @@ struct LeafAnalysisOptions {
 struct LeafAnalysis {
   LeafAnalysisOptions options;
   long emptiness_tests = 0, empty_leaves = 0, touching_leaves = 0, copositivity_subsets = 0;
+  long rays_on_quadric = 0;  // leaves with a ray on the quadric (a degenerate incidence)
   long skeleton_tests = 0, skeleton_not_applicable = 0;
   std::vector<SkeletonDisagreement> disagreements;
   double seconds = 0;
 
   // Returns the complete test's answer (verdict Unknown when not run).
-  EmptinessResult<Int> analyse(const Cone<Int>& cone, PspTree& tree, std::int32_t node);
+  // Instantiated for Int (exact) and double (the float build).
+  template <class T>
+  EmptinessResult<T> analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node);
 };
 
 }  // namespace psp

@@ -65,6 +65,7 @@ class LpEngine {
   void at_leaf(Cell& cell, PspTree& tree, int node);
   void begin_node(int) {}
   void end_node(Cell&, PspTree&, int) {}
+  bool leaf_cells_needed() const { return leaves.options.emptiness || leaves.options.skeleton; }
   size_t mark() const { return 0; }  // nothing to reuse
   void rollback(size_t) {}
 

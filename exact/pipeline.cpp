@@ -15,11 +15,23 @@ CutMethod parse_cut_method(const std::string& name) {
 
 std::string to_string(CutMethod m) { return m == CutMethod::Rays ? "rays" : "lp"; }
 
+ArithMode parse_arith(const std::string& name) {
+  if (name == "exact") return ArithMode::Exact;
+  if (name == "filtered") return ArithMode::Filtered;
+  if (name == "double") return ArithMode::Double;
+  throw std::invalid_argument("unknown arithmetic '" + name + "' (exact, filtered or double)");
+}
+
+std::string to_string(ArithMode m) {
+  return m == ArithMode::Exact ? "exact" : m == ArithMode::Filtered ? "filtered" : "double";
+}
+
 PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o) {
   PipelineResult r;
   r.tree = empty_tree(scene, window);
   if (o.certificate) {
     if (o.cut != CutMethod::Rays) throw std::invalid_argument("certificates need the ray cut test");
+    if (o.arith == ArithMode::Double) throw std::invalid_argument("certificates need exact arithmetic");
     CertifyingEngine e(*o.certificate, o.leaves);
     r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
     e.finish();
@@ -27,15 +39,27 @@ PipelineResult build_tree(const Scene& scene, const Window& window, const Pipeli
     r.dd_steps = e.inner.dd_steps;
     r.leaves = e.inner.leaves;
     r.certificate = e.stats;
-  } else if (o.cut == CutMethod::Rays) {
-    RayEngine e(o.leaves);
-    r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
+  } else if (o.cut == CutMethod::Rays && o.arith == ArithMode::Double) {
+    FloatRayEngine e(o.leaves, ArithOptions{false, o.tolerance});
+    r.build_seconds =
+        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
     r.cut_tests = e.cut_tests;
     r.dd_steps = e.dd_steps;
     r.leaves = e.leaves;
+    r.signs = e.sign_counters();
+  } else if (o.cut == CutMethod::Rays) {
+    RayEngine e(o.leaves, ArithOptions{o.arith == ArithMode::Filtered, 0});
+    r.build_seconds =
+        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
+    r.cut_tests = e.cut_tests;
+    r.dd_steps = e.dd_steps;
+    r.leaves = e.leaves;
+    r.signs = e.sign_counters();
   } else {
+    if (o.arith == ArithMode::Double) throw std::invalid_argument("--cut lp has no float build");
     LpEngine e(o.lp, o.witness_reuse, o.leaves);
-    r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
+    r.build_seconds =
+        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
     r.cut_tests = e.cut_tests;
     r.lp_calls = e.lp_solves;
     r.dd_steps = e.dd_from_scratch;

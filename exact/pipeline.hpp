@@ -16,8 +16,17 @@ enum class CutMethod { Rays, Lp };
 CutMethod parse_cut_method(const std::string& name);  // rays | lp
 std::string to_string(CutMethod m);
 
+// exact: GMP only; filtered: exact, each sign first decided in floating point
+// with a proven error bound (the default); double: the float build.
+enum class ArithMode { Exact, Filtered, Double };
+ArithMode parse_arith(const std::string& name);  // exact | filtered | double
+std::string to_string(ArithMode m);
+
 struct PipelineOptions {
   CutMethod cut = CutMethod::Rays;
+  ArithMode arith = ArithMode::Filtered;
+  double tolerance = 1e-9;  // double only: sign tolerance on unit-scaled vectors
+  bool lazy_leaves = true;  // skip the cells of unanalysed leaves
   LpBackend lp = LpBackend::Simplex;  // when cut == Lp
   bool witness_reuse = true;          // when cut == Lp
   LeafAnalysisOptions leaves;         // emptiness (needed by G) and skeleton test
@@ -29,6 +38,8 @@ struct PipelineResult {
   PspTree tree;  // untrimmed
   double build_seconds = 0;
   long cut_tests = 0, lp_calls = 0, dd_steps = 0, cuts_decided_by_witnesses = 0;
+  long skipped_splits = 0;
+  SignCounters signs;  // how the dot-product signs were decided
   LeafAnalysis leaves;
   CertificateStats certificate;
 };

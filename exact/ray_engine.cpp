@@ -42,24 +42,42 @@ std::string node_path(const PspTree& t, std::int32_t node) {
   return s;
 }
 
-RayEngine::Cell RayEngine::root(const PspTree& t) {
+template <>
+Vec6<Int> convert_normal<Int>(const Vec6<Int>& v) {
+  return v;
+}
+template <>
+Vec6<double> convert_normal<double>(const Vec6<Int>& v) {
+  Vec6<double> d;
+  for (int k = 0; k < 6; ++k) d[k] = v[k].get_d();
+  Arith<double>::normalize(d);
+  return d;
+}
+
+template <class T>
+typename RayEngineT<T>::Cell RayEngineT<T>::root(const PspTree& t) {
   tree_ = &t;
-  store_ = std::make_shared<VectorStore<Int>>(filter);
+  store_ = std::make_shared<VectorStore<T>>(arith_.filter && filter, arith_.tolerance);
   planes_.clear();
-  for (const auto& n : t.normals) planes_.emplace_back(n);
-  Cone<Int> c = whole_space<Int>(store_);
-  for (const auto& h : header_normals(t.window)) add_halfspace(c, h);
+  for (const auto& n : t.normals) planes_.emplace_back(convert_normal<T>(n));
+  Cone<T> c = whole_space<T>(store_);
+  for (const auto& h : header_normals(t.window)) add_halfspace(c, convert_normal<T>(h));
   return c;
 }
 
-Side RayEngine::decide(Cell& cell, int line) {
+template <class T>
+Side RayEngineT<T>::decide(Cell& cell, int line) {
   ++cut_tests;
   return classify(cell, planes_[static_cast<size_t>(line)]);
 }
 
-void RayEngine::split(const Cell& parent, int line, Cell& positive, Cell& negative) {
+template <class T>
+void RayEngineT<T>::split(const Cell& parent, int line, Cell& positive, Cell& negative) {
   ++dd_steps;
   split_cone(parent, planes_[static_cast<size_t>(line)], positive, negative);
 }
+
+template class RayEngineT<Int>;
+template class RayEngineT<double>;
 
 }  // namespace psp

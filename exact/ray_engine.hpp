@@ -13,10 +13,20 @@
 
 namespace psp {
 
-class RayEngine {
+// Written once for the number type T: Int is the exact build (with or
+// without its filters), double the float build with a tolerance.
+struct ArithOptions {
+  bool filter = true;      // exact build: filters in front of exact signs
+  double tolerance = 1e-9;  // float build: |x| <= tolerance counts as zero
+};
+
+template <class T>
+class RayEngineT {
  public:
-  using Cell = Cone<Int>;
-  explicit RayEngine(LeafAnalysisOptions options = {}) { leaves.options = options; }
+  using Cell = Cone<T>;
+  explicit RayEngineT(LeafAnalysisOptions options = {}, ArithOptions arith = {}) : arith_(arith) {
+    leaves.options = options;
+  }
 
   Cell root(const PspTree& t);
   Side decide(Cell& cell, int line);
@@ -24,6 +34,7 @@ class RayEngine {
   void at_leaf(Cell& cell, PspTree& tree, int node) { leaves.analyse(cell, tree, node); }
   void begin_node(int) {}
   void end_node(Cell&, PspTree&, int) {}
+  bool leaf_cells_needed() const { return leaves.options.emptiness || leaves.options.skeleton; }
   // The store is reused stack-wise as the depth-first build backtracks.
   size_t mark() const { return store_->mark(); }
   void rollback(size_t m) { store_->rollback(m); }
@@ -32,13 +43,22 @@ class RayEngine {
   long cut_tests = 0;
   long dd_steps = 0;
   LeafAnalysis leaves;
-  bool filter = true;  // interval filter in front of every exact sign
+  bool filter = true;  // kept for the tests; same as ArithOptions::filter
 
  private:
+  ArithOptions arith_;
   const PspTree* tree_ = nullptr;
-  std::shared_ptr<VectorStore<Int>> store_;
-  std::vector<Hyperplane<Int>> planes_;  // the lines' normals with enclosures
+  std::shared_ptr<VectorStore<T>> store_;
+  std::vector<Hyperplane<T>> planes_;  // the lines' normals with enclosures
 };
+
+using RayEngine = RayEngineT<Int>;
+using FloatRayEngine = RayEngineT<double>;
+
+// An integer normal as T: itself, or the nearest doubles scaled to size 1
+// (a positive scaling: the same halfspace).
+template <class T>
+Vec6<T> convert_normal(const Vec6<Int>& v);
 
 // The header cone of a window, by double description from R^6.
 Cone<Int> header_cone(const Window& w);

@@ -179,8 +179,7 @@ Scene parse_off(const std::string& text, const std::string& name) {
   const long nv = count(name, count_line, head[0], "vertex count");
   const long nf = count(name, count_line, head[1], "face count");
   if (head.size() == 3) count(name, count_line, head[2], "edge count");
-  std::vector<Point3> verts;
-  verts.reserve(static_cast<size_t>(nv));
+  std::vector<Point3> verts;  // not reserved: a count is only a claim until the lines are there
   for (long i = 0; i < nv; ++i, ++at) {
     if (at >= lines.size())
       throw InputError(name, lines.back().number,

@@ -73,6 +73,7 @@ struct Filter<double> {
 struct SignCounters {
   long filtered = 0;  // decided by the enclosures
   long exact = 0;     // needed the exact (or plain float) value
+  long zeros = 0;     // came out zero: a hyperplane through a ray (degenerate)
 };
 
 template <class T>
@@ -114,7 +115,9 @@ class VectorStore {
       }
     }
     ++counters.exact;
-    return Arith<T>::sign(dot(vec(id), b), tolerance_);
+    const int s = Arith<T>::sign(dot(vec(id), b), tolerance_);
+    counters.zeros += s == 0;
+    return s;
   }
 
   bool filter() const { return filter_; }

@@ -17,8 +17,9 @@ add_executable(psp_tests
   test_cone.cpp
   test_grassmann.cpp
   test_certify.cpp
+  test_arith.cpp
 )
-target_link_libraries(psp_tests PRIVATE psp_exact psp_cli psp_checker Catch2::Catch2 CGAL::CGAL)
+target_link_libraries(psp_tests PRIVATE psp_exact psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
 # changes cdd's types, so it is defined for the one file that includes cdd.
 if(PSP_WITH_CDD)

@@ -225,6 +225,13 @@ TEST_CASE("truncated or malformed certificates are rejected with a clear error",
     CHECK_FALSE(v.verified);
     CHECK_THAT(v.message, Catch::Contains(says));
   }
+  // Numbers are decimal: a leading zero is no octal prefix ("09" is nine).
+  {
+    const std::string padded = std::regex_replace(tree, std::regex("^([il]) ([1-9]) ", std::regex::multiline), "$1 0$2 ");
+    REQUIRE(padded != tree);
+    std::istringstream t(padded), k(c.cert);
+    CHECK(check::check(c.scene, t, "tree", &k, "cert").verified);
+  }
   // A malformed tree file, too.
   std::istringstream t("PSPTREE 1.0\nwindow 0 0 1\n"), k(c.cert);
   const auto v = check::check(c.scene, t, "t.psptree", &k, "cert");

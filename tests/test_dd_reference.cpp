@@ -50,6 +50,7 @@ class RecordingEngine {
   size_t mark() const { return inner.mark(); }
   void rollback(size_t m) { inner.rollback(m); }
   void begin_node(int node) { inner.begin_node(node); }
+  bool leaf_cells_needed() const { return true; }  // it records them
   void end_node(Cell& c, PspTree& t, int node) { inner.end_node(c, t, node); }
 
  private:

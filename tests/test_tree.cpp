@@ -290,3 +290,20 @@ TEST_CASE("C trimming merges only equal single labels and G removes only empty l
     if (n.is_leaf()) CHECK(n.emptiness == Emptiness::NonEmpty);
   CHECK(g.stats().nodes == 2 * g.stats().leaves - 1);
 }
+
+TEST_CASE("skipping the cells of unanalysed leaves changes no tree", "[exact][tree][skip]") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Scene s = random(5, seed);
+    const Window w = default_window(s);
+    PspTree a = empty_tree(s, w), b = empty_tree(s, w);
+    RayEngine e1(LeafAnalysisOptions{false, false}), e2(LeafAnalysisOptions{false, false});
+    long skipped_on = 0, skipped_off = 0;
+    build_depth_first(a, e1, {}, true, &skipped_on);
+    build_depth_first(b, e2, {}, false, &skipped_off);
+    CAPTURE(seed);
+    CHECK(first_difference(a, b) == "");
+    CHECK(skipped_on > 0);
+    CHECK(skipped_off == 0);
+    CHECK(e1.dd_steps < e2.dd_steps);
+  }
+}

@@ -1,0 +1,210 @@
+#include "fuzz/families.hpp"
+
+#include <stdexcept>
+
+namespace psp::fuzz {
+
+namespace {
+
+const Int S = 64;  // the box of the hand-made families: [0,64]^3, window at z = -16
+
+Window box_window() { return Window{0, 0, Rat(S), Rat(S), -16}; }
+
+Rat coord(SplitMix64& g, long lo = 0, long hi = 64) { return Rat(g.uniform(lo, hi)); }
+Point3 point(SplitMix64& g, long zlo = 1, long zhi = 64) {
+  return Point3{coord(g), coord(g), coord(g, zlo, zhi)};
+}
+
+Polygon triangle(const Point3& a, const Point3& b, const Point3& c) {
+  Polygon p;
+  p.vertices = {a, b, c};
+  return p;
+}
+
+bool valid(const Polygon& p) { return !polygon_defect(p).has_value(); }
+
+// A random valid triangle in the box.
+Polygon random_triangle(SplitMix64& g) {
+  for (;;) {
+    Polygon t = triangle(point(g), point(g), point(g));
+    if (valid(t)) return t;
+  }
+}
+
+Scene spec(std::uint64_t seed, int size, SplitMix64& g) {
+  RandomSceneOptions o;
+  o.triangles = static_cast<int>(g.uniform(1, size));
+  o.seed = seed;
+  o.size = 64;
+  return random_scene(o);
+}
+
+// A height field over a k x k grid: triangles that share edges and vertices.
+Scene mesh(SplitMix64& g, int size) {
+  const int k = static_cast<int>(g.uniform(2, std::max(2, size / 2 + 1)));
+  const long step = 64 / k;
+  std::vector<std::vector<Point3>> v(static_cast<size_t>(k + 1));
+  for (int i = 0; i <= k; ++i)
+    for (int j = 0; j <= k; ++j)
+      v[static_cast<size_t>(i)].push_back(Point3{Rat(i * step), Rat(j * step), coord(g, 8, 40)});
+  Scene s;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) {
+      const auto& a = v[static_cast<size_t>(i)][static_cast<size_t>(j)];
+      const auto& b = v[static_cast<size_t>(i + 1)][static_cast<size_t>(j)];
+      const auto& c = v[static_cast<size_t>(i + 1)][static_cast<size_t>(j + 1)];
+      const auto& d = v[static_cast<size_t>(i)][static_cast<size_t>(j + 1)];
+      for (const Polygon& t : {triangle(a, b, c), triangle(a, c, d)})
+        if (valid(t) && static_cast<int>(s.polygons.size()) < size) s.polygons.push_back(t);
+    }
+  return s;
+}
+
+Scene duplicate(SplitMix64& g, int size) {
+  Scene s;
+  const int n = static_cast<int>(g.uniform(1, std::max(1, size / 2)));
+  for (int i = 0; i < n; ++i) s.polygons.push_back(random_triangle(g));
+  while (static_cast<int>(s.polygons.size()) < size) {
+    Polygon p = s.polygons[static_cast<size_t>(g.uniform(0, n - 1))];
+    if (g.uniform(0, 1)) std::swap(p.vertices[1], p.vertices[2]);  // reversed copy
+    s.polygons.push_back(p);
+  }
+  return s;
+}
+
+// Triangles in one plane z = c (or a tilted plane), some sharing vertices.
+Scene coplanar(SplitMix64& g, int size) {
+  Scene s;
+  const long c = g.uniform(4, 60);
+  const bool tilted = g.uniform(0, 1);
+  auto on_plane = [&](long x, long y) {
+    return Point3{Rat(x), Rat(y), tilted ? Rat(c) + Rat(x, 8) : Rat(c)};
+  };
+  std::vector<Point3> shared;
+  while (static_cast<int>(s.polygons.size()) < size) {
+    Point3 p[3];
+    for (auto& q : p) {
+      if (!shared.empty() && g.uniform(0, 2) == 0) q = shared[static_cast<size_t>(g.uniform(0, static_cast<long>(shared.size()) - 1))];
+      else q = on_plane(g.uniform(0, 64), g.uniform(0, 64));
+    }
+    Polygon t = triangle(p[0], p[1], p[2]);
+    if (!valid(t)) continue;
+    s.polygons.push_back(t);
+    shared.insert(shared.end(), t.vertices.begin(), t.vertices.end());
+  }
+  return s;
+}
+
+// Edges whose lines pass through corners of the window.
+Scene corners(SplitMix64& g, int size, const Window& w) {
+  const Point3 corner[4] = {{w.x0, w.y0, w.z}, {w.x1, w.y0, w.z}, {w.x1, w.y1, w.z}, {w.x0, w.y1, w.z}};
+  Scene s;
+  while (static_cast<int>(s.polygons.size()) < size) {
+    const Point3& c = corner[g.uniform(0, 3)];
+    const Point3 a = point(g, 8, 64);
+    // Two points on the line from the corner through a, and a third anywhere.
+    const Rat t1(g.uniform(1, 4)), t2 = t1 + Rat(g.uniform(1, 4));
+    const Point3 p{c.x + t1 * (a.x - c.x), c.y + t1 * (a.y - c.y), c.z + t1 * (a.z - c.z)};
+    const Point3 q{c.x + t2 * (a.x - c.x), c.y + t2 * (a.y - c.y), c.z + t2 * (a.z - c.z)};
+    Polygon t = triangle(p, q, point(g));
+    if (valid(t)) s.polygons.push_back(t);
+  }
+  return s;
+}
+
+Scene scaled(const Scene& in, const Rat& factor, Window& w) {
+  Scene s = in;
+  for (auto& p : s.polygons)
+    for (auto& v : p.vertices) {
+      v.x *= factor;
+      v.y *= factor;
+      v.z *= factor;
+    }
+  w = Window{w.x0 * factor, w.y0 * factor, w.x1 * factor, w.y1 * factor, w.z * factor};
+  return s;
+}
+
+// Long thin triangles: two far vertices and one very close to their segment.
+Scene thin(SplitMix64& g, int size) {
+  Scene s;
+  while (static_cast<int>(s.polygons.size()) < size) {
+    const Point3 a = point(g), b = point(g);
+    const Rat t(g.uniform(1, 999), 1000);
+    Point3 c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+    c.z += Rat(1, 1 << 20);  // off the segment by 2^-20
+    Polygon p = triangle(a, b, c);
+    if (valid(p)) s.polygons.push_back(p);
+  }
+  return s;
+}
+
+}  // namespace
+
+const std::vector<std::string>& family_names() {
+  static const std::vector<std::string> names = {"spec",    "mesh", "duplicate", "coplanar", "corners",
+                                                 "near",    "huge", "tiny",      "thin"};
+  return names;
+}
+
+FuzzScene near_degenerate(std::uint64_t seed, int k, int size) {
+  SplitMix64 g(seed * 0x9E3779B97F4A7C15ull + 7);
+  FuzzScene f;
+  f.family = "near";
+  f.seed = seed;
+  f.window = box_window();
+  // Start from a degenerate scene (shared edges or coplanar), then move
+  // every vertex by +-2^-k in one coordinate.
+  Scene base = g.uniform(0, 1) ? mesh(g, size) : coplanar(g, size);
+  const Rat eps = Rat(1) / Rat(Int(1) << static_cast<unsigned>(k));
+  for (auto& p : base.polygons)
+    for (auto& v : p.vertices) {
+      Rat* c[3] = {&v.x, &v.y, &v.z};
+      *c[g.uniform(0, 2)] += g.uniform(0, 1) ? eps : Rat(-eps);
+    }
+  for (auto& p : base.polygons)
+    if (valid(p)) f.scene.polygons.push_back(p);
+  f.note = "perturbation 2^-" + std::to_string(k);
+  return f;
+}
+
+// FNV-1a: a string hash that is the same on every compiler (std::hash is not).
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
+FuzzScene make_scene(const std::string& family, std::uint64_t seed, int size) {
+  SplitMix64 g(seed ^ fnv1a(family));
+  FuzzScene f;
+  f.family = family;
+  f.seed = seed;
+  f.window = box_window();
+  if (family == "spec") {
+    f.scene = spec(seed, size, g);
+  } else if (family == "mesh") {
+    f.scene = mesh(g, size);
+  } else if (family == "duplicate") {
+    f.scene = duplicate(g, size);
+  } else if (family == "coplanar") {
+    f.scene = coplanar(g, size);
+  } else if (family == "corners") {
+    f.scene = corners(g, size, f.window);
+  } else if (family == "near") {
+    return near_degenerate(seed, static_cast<int>(g.uniform(8, 50)), size);
+  } else if (family == "huge" || family == "tiny") {
+    Window w = f.window;
+    const Rat factor = family == "huge" ? Rat(Int(1) << 40) : Rat(1) / Rat(Int(1) << 40);
+    f.scene = scaled(spec(seed, size, g), factor, w);
+    f.window = w;
+    f.note = family == "huge" ? "coordinates times 2^40" : "coordinates times 2^-40";
+  } else if (family == "thin") {
+    f.scene = thin(g, size);
+  } else {
+    throw std::invalid_argument("unknown scene family '" + family + "'");
+  }
+  f.scene.source = family + "/" + std::to_string(seed);
+  return f;
+}
+
+}  // namespace psp::fuzz
