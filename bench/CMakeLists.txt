@@ -1,5 +1,6 @@
 add_executable(psp_bench psp_bench.cpp)
-target_link_libraries(psp_bench PRIVATE psp_exact psp_checker)
+target_link_libraries(psp_bench PRIVATE psp_exact psp_checker psp_fuzz)
+target_compile_definitions(psp_bench PRIVATE PSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # cddlib and PPL timings beside ours (the "dd" section). The cdd adapter and
 # comparison of the tests are reused; GMPRATIONAL is set only on the files
 # that include cdd's headers, since it changes cdd's types.

@@ -14,10 +14,19 @@
 //   certify  issue 4: build time without and with certificates, the time of
 //         the independent checker, certificate size; every tree is checked
 //         (all trims CG) and the run stops at the first rejection.
+//   modes issue 5: exact, filtered and double side by side per n (SPEC §7)
+//         and per scene family: median build time, their ratios, and the
+//         float build's error (decisions and trees that differ, audit).
+//   error issue 5: the float build's error against the size 2^-k of a
+//         perturbation of degenerate scenes, for several tolerances.
+//   With --out DIR the modes and error tables go to CSV files there and are
+//   plotted (scripts/plot_bench.py).
 #include "bench/bench_util.hpp"
 #include "checker/checker.hpp"
 #include "exact/builder.hpp"
+#include "exact/audit.hpp"
 #include "exact/tree_io.hpp"
+#include "fuzz/differential.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/pipeline.hpp"
 #include "exact/random_scene.hpp"
@@ -32,6 +41,7 @@
 #include <sstream>
 #include <string>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <vector>
 
 #ifdef PSP_BENCH_REFERENCE_DD
@@ -47,7 +57,8 @@ struct Options {
   int max_n = 10;
   int seeds = 3;
   std::vector<std::string> backends = {"simplex", "cgal"};
-  std::set<std::string> sections = {"lp", "tree", "cut", "dd", "certify"};
+  std::set<std::string> sections = {"lp", "tree", "cut", "dd", "certify", "modes", "error"};
+  std::string out;  // CSV and plots of modes/error
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -72,13 +83,14 @@ Options parse(int argc, char** argv) {
     if (a == "--max-n") o.max_n = std::atoi(value().c_str());
     else if (a == "--seeds") o.seeds = std::atoi(value().c_str());
     else if (a == "--backends") o.backends = split_list(value());
+    else if (a == "--out") o.out = value();
     else if (a == "--sections") {
       auto v = split_list(value());
       o.sections = std::set<std::string>(v.begin(), v.end());
     } else {
       std::fprintf(stderr,
-                   "usage: psp_bench [--sections lp,tree,cut,dd] [--max-n N] [--seeds K] "
-                   "[--backends simplex,cgal]\n");
+                   "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error] [--max-n N] "
+                   "[--seeds K] [--backends simplex,cgal] [--out DIR]\n");
       std::exit(2);
     }
   }
@@ -319,6 +331,174 @@ void certify_section(const Options& o) {
   std::remove(file.c_str());
 }
 
+// The float tree against the exact one: decisions lost, tree differs, audit.
+struct FloatError {
+  long decisions = 0, wrong = 0;
+  bool differs = false, audit_passes = true, threw = false;
+};
+FloatError float_error(const Scene& s, const Window& w, const PipelineResult& exact, double tol,
+                       double* seconds) {
+  FloatError e;
+  PipelineOptions po;
+  po.arith = ArithMode::Double;
+  po.tolerance = tol;
+  po.leaves.skeleton = false;
+  try {
+    const PipelineResult f = build_tree(s, w, po);
+    if (seconds) *seconds = f.build_seconds;
+    e.differs = !first_difference(exact.tree, f.tree).empty();
+    // decisions: reuse the fuzzer's comparison through run-free helpers
+    std::istringstream in(tree_text(f.tree, Trim::None));
+    const AuditReport a = audit_tree(s, check::read_tree_file(in, "float"));
+    e.audit_passes = a.issues.empty();
+    std::function<long(int)> below = [&](int v) -> long {
+      const Node& n = exact.tree.nodes[static_cast<size_t>(v)];
+      return static_cast<long>(n.records.size()) + (n.is_leaf() ? 0 : 1 + below(n.child[0]) + below(n.child[1]));
+    };
+    std::function<void(int, int)> walk = [&](int x, int y) {
+      const Node& a1 = exact.tree.nodes[static_cast<size_t>(x)];
+      const Node& b1 = f.tree.nodes[static_cast<size_t>(y)];
+      std::map<int, Side> theirs;
+      for (const auto& r : b1.records) theirs[r.line] = r.side;
+      for (const auto& r : a1.records) {
+        ++e.decisions;
+        auto it = theirs.find(r.line);
+        e.wrong += it == theirs.end() || it->second != r.side;
+      }
+      if (a1.is_leaf()) return;
+      ++e.decisions;
+      if (b1.is_leaf() || b1.split != a1.split) {
+        const long lost = below(a1.child[0]) + below(a1.child[1]);
+        e.decisions += lost;
+        e.wrong += lost + 1;
+        return;
+      }
+      walk(a1.child[0], b1.child[0]);
+      walk(a1.child[1], b1.child[1]);
+    };
+    walk(0, 0);
+  } catch (const std::exception&) {
+    e.threw = e.differs = true;
+    e.audit_passes = false;
+    e.decisions = e.wrong = 1;
+  }
+  return e;
+}
+
+PipelineResult build_mode(const Scene& s, const Window& w, ArithMode m) {
+  PipelineOptions po;
+  po.arith = m;
+  po.leaves.skeleton = false;
+  return build_tree(s, w, po);
+}
+
+std::FILE* open_csv(const Options& o, const std::string& name, const char* header) {
+  if (o.out.empty()) return nullptr;
+  ::mkdir(o.out.c_str(), 0777);
+  std::FILE* f = std::fopen((o.out + "/" + name).c_str(), "w");
+  if (f) std::fprintf(f, "%s\n", header);
+  return f;
+}
+
+void modes_section(const Options& o) {
+  std::printf("\n# Arithmetic modes side by side (issue 5), SPEC §7 scenes, median over seeds 1..%d\n"
+              "# (build with the complete emptiness test, no 1-skeleton test; float tolerance 1e-9)\n", o.seeds);
+  std::printf("%3s %10s %11s %10s %9s %9s %10s %9s %9s %8s\n", "n", "exact_s", "filtered_s", "double_s",
+              "filt/dbl", "exact/dbl", "exact/filt", "dec_err%", "trees%", "audit%");
+  std::FILE* csv = open_csv(o, "modes.csv",
+                            "n,exact_s,filtered_s,double_s,filtered_over_double,exact_over_double,"
+                            "exact_over_filtered,decision_error,tree_error,audit_pass");
+  for (int n = 1; n <= o.max_n; ++n) {
+    std::vector<double> te, tf, td, r1, r2, r3, dec;
+    double trees = 0, audits = 0;
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      const Scene s = scene(n, seed);
+      const Window w = default_window(s);
+      const PipelineResult e = build_mode(s, w, ArithMode::Exact);
+      const PipelineResult f = build_mode(s, w, ArithMode::Filtered);
+      double dsec = 0;
+      const FloatError fe = float_error(s, w, f, 1e-9, &dsec);
+      te.push_back(e.build_seconds);
+      tf.push_back(f.build_seconds);
+      td.push_back(dsec);
+      r1.push_back(f.build_seconds / std::max(dsec, 1e-9));
+      r2.push_back(e.build_seconds / std::max(dsec, 1e-9));
+      r3.push_back(e.build_seconds / std::max(f.build_seconds, 1e-9));
+      dec.push_back(100.0 * static_cast<double>(fe.wrong) / static_cast<double>(std::max(1L, fe.decisions)));
+      trees += fe.differs;
+      audits += fe.audit_passes;
+    }
+    const double k = o.seeds;
+    std::printf("%3d %10.4f %11.4f %10.4f %9.2f %9.2f %10.2f %9.4f %9.1f %8.1f\n", n, median(te), median(tf),
+                median(td), median(r1), median(r2), median(r3), median(dec), 100 * trees / k, 100 * audits / k);
+    if (csv)
+      std::fprintf(csv, "%d,%g,%g,%g,%g,%g,%g,%g,%g,%g\n", n, median(te), median(tf), median(td), median(r1),
+                   median(r2), median(r3), median(dec) / 100, trees / k, audits / k);
+    std::fflush(stdout);
+  }
+  if (csv) std::fclose(csv);
+  std::printf("\n# Per scene family (3 triangles, seeds 1..%d)\n", std::max(o.seeds, 5));
+  std::printf("%-10s %10s %11s %10s %9s %9s %9s %8s\n", "family", "exact_s", "filtered_s", "double_s",
+              "filt/dbl", "dec_err%", "trees%", "audit%");
+  std::FILE* fam = open_csv(o, "families.csv",
+                            "family,exact_s,filtered_s,double_s,filtered_over_double,decision_error,tree_error,audit_pass");
+  for (const auto& family : fuzz::family_names()) {
+    std::vector<double> te, tf, td, r1, dec;
+    double trees = 0, audits = 0, count = 0;
+    for (int seed = 1; seed <= std::max(o.seeds, 5); ++seed) {
+      const fuzz::FuzzScene fs = fuzz::make_scene(family, static_cast<std::uint64_t>(seed), 3);
+      if (fs.scene.polygons.empty()) continue;
+      const PipelineResult e = build_mode(fs.scene, fs.window, ArithMode::Exact);
+      const PipelineResult f = build_mode(fs.scene, fs.window, ArithMode::Filtered);
+      double dsec = 0;
+      const FloatError fe = float_error(fs.scene, fs.window, f, 1e-9, &dsec);
+      te.push_back(e.build_seconds);
+      tf.push_back(f.build_seconds);
+      td.push_back(dsec);
+      r1.push_back(f.build_seconds / std::max(dsec, 1e-9));
+      dec.push_back(100.0 * static_cast<double>(fe.wrong) / static_cast<double>(std::max(1L, fe.decisions)));
+      trees += fe.differs;
+      audits += fe.audit_passes;
+      ++count;
+    }
+    if (count == 0) continue;
+    std::printf("%-10s %10.5f %11.5f %10.5f %9.2f %9.3f %9.1f %8.1f\n", family.c_str(), median(te), median(tf),
+                median(td), median(r1), median(dec), 100 * trees / count, 100 * audits / count);
+    if (fam)
+      std::fprintf(fam, "%s,%g,%g,%g,%g,%g,%g,%g\n", family.c_str(), median(te), median(tf), median(td),
+                   median(r1), median(dec) / 100, trees / count, audits / count);
+    std::fflush(stdout);
+  }
+  if (fam) std::fclose(fam);
+}
+
+void error_section(const Options& o) {
+  const int scenes = std::max(o.seeds, 8);
+  std::printf("\n# Float error against perturbation size 2^-k of degenerate scenes (%d scenes each)\n", scenes);
+  std::printf("%4s %10s %12s %10s %8s\n", "k", "tolerance", "dec_err%", "trees%", "audit%");
+  std::FILE* csv = open_csv(o, "perturbation.csv", "k,tolerance,decision_error,tree_error,audit_pass");
+  for (double tol : {1e-6, 1e-9, 1e-12}) {
+    for (int k = 4; k <= 52; k += 6) {
+      double dec = 0, trees = 0, audits = 0, count = 0;
+      for (int seed = 1; seed <= scenes; ++seed) {
+        const fuzz::FuzzScene fs = fuzz::near_degenerate(static_cast<std::uint64_t>(seed), k, 3);
+        if (fs.scene.polygons.empty()) continue;
+        const PipelineResult f = build_mode(fs.scene, fs.window, ArithMode::Filtered);
+        const FloatError fe = float_error(fs.scene, fs.window, f, tol, nullptr);
+        dec += static_cast<double>(fe.wrong) / static_cast<double>(std::max(1L, fe.decisions));
+        trees += fe.differs;
+        audits += fe.audit_passes;
+        ++count;
+      }
+      std::printf("%4d %10.0e %12.4f %10.1f %8.1f\n", k, tol, 100 * dec / count, 100 * trees / count,
+                  100 * audits / count);
+      if (csv) std::fprintf(csv, "%d,%g,%g,%g,%g\n", k, tol, dec / count, trees / count, audits / count);
+      std::fflush(stdout);
+    }
+  }
+  if (csv) std::fclose(csv);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -328,5 +508,11 @@ int main(int argc, char** argv) {
   if (o.sections.count("cut")) cut_section(o);
   if (o.sections.count("dd")) dd_section(o);
   if (o.sections.count("certify")) certify_section(o);
+  if (o.sections.count("modes")) modes_section(o);
+  if (o.sections.count("error")) error_section(o);
+  if (!o.out.empty() && (o.sections.count("modes") || o.sections.count("error"))) {
+    const std::string cmd = "/usr/bin/python3 '" PSP_SOURCE_DIR "/scripts/plot_bench.py' '" + o.out + "'";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "psp_bench: plotting failed: %s\n", cmd.c_str());
+  }
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "checker/report.hpp"
 
 #include "checker/checker.hpp"
+#include "checker/cone_check.hpp"
 
 #include <cstring>
 #include <fstream>
@@ -24,15 +25,32 @@ std::string quote(const std::string& s) {
 
 int main_with_args(const char* program, int argc, char** argv, int first) {
   std::vector<std::string> files;
-  bool json = false;
+  bool json = false, cone = false;
   for (int i = first; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;
+    else if (!std::strcmp(argv[i], "--cone")) cone = true;
     else if (!std::strcmp(argv[i], "--help")) {
       std::cout << "usage: " << program << " SCENE TREE [CERT] [--json]\n"
+                << "       " << program << " --cone CONE.pspcone [--json]\n"
                 << "Re-derives the PSP tree of SCENE from the certificate CERT and checks that\n"
-                << "TREE (docs/tree-format.md) is it. Exit 0 only when verified.\n";
+                << "TREE (docs/tree-format.md) is it; or checks a cone file's claim\n"
+                << "(docs/cone-format.md). Exit 0 only when verified.\n";
       return 0;
     } else files.push_back(argv[i]);
+  }
+  if (cone) {
+    if (files.size() != 1) {
+      std::cerr << program << ": usage: " << program << " --cone CONE.pspcone\n";
+      return 2;
+    }
+    std::ifstream in(files[0]);
+    if (!in) {
+      std::cout << "REJECTED: " << files[0] << ": cannot open the cone file\n";
+      return 1;
+    }
+    const Verdict v = check_cone(in, files[0]);
+    std::cout << v.message << '\n';
+    return v.verified ? 0 : 1;
   }
   if (files.size() < 2 || files.size() > 3) {
     std::cerr << program << ": usage: " << program << " SCENE TREE [CERT] [--json]\n";

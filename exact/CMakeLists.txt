@@ -33,6 +33,9 @@ add_library(psp_exact
   query.cpp
   simplex.cpp
   audit.cpp
+  skeleton_lemma.cpp
+  visibility.cpp
+  theorems.cpp
 )
 target_link_libraries(psp_exact PUBLIC psp_core psp_checker)
 find_package(CGAL REQUIRED)

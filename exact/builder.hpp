@@ -78,12 +78,17 @@ class DepthFirstBuilder {
       : t_(tree), engine_(engine), progress_(std::move(progress)), lazy_(lazy_leaves) {}
   long skipped_splits = 0;
 
+  // Another insertion order than SPEC's (a permutation of the lines), for the
+  // theorem that the leaves do not depend on it.
+  void set_order(std::vector<int> order) { order_ = std::move(order); }
+
   BuildTiming run() {
     const auto start = std::chrono::steady_clock::now();
     last_report_ = start;
     sign_.assign(t_.lines.size(), 0);
     std::vector<int> all(t_.lines.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    if (!order_.empty()) all = order_;
     Cell root = engine_.root(t_);
     grow(0, root, all);
     t_.thread_leaves();
@@ -151,6 +156,7 @@ class DepthFirstBuilder {
   double done_ = 0;
   std::chrono::steady_clock::time_point last_report_;
   bool lazy_;
+  std::vector<int> order_;
 };
 
 template <class Engine>
@@ -160,6 +166,14 @@ BuildTiming build_depth_first(PspTree& tree, Engine& engine, BuildProgress progr
   const BuildTiming t = b.run();
   if (skipped_splits) *skipped_splits = b.skipped_splits;
   return t;
+}
+
+// The tree for the lines inserted in `order` (a permutation) instead of SPEC's.
+template <class Engine>
+BuildTiming build_in_order(PspTree& tree, Engine& engine, const std::vector<int>& order) {
+  DepthFirstBuilder<Engine> b(tree, engine);
+  b.set_order(order);
+  return b.run();
 }
 
 // Fig. 4 literally. Cells are rebuilt along each insertion path.

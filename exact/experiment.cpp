@@ -18,8 +18,9 @@ const std::vector<std::string>& scene_columns() {
   static const std::vector<std::string> columns = {
       "faces", "lines", "leaves", "transparent_leaves", "nodes", "height",
       "c_leaves", "c_nodes", "c_height", "g_leaves", "g_nodes", "g_height",
-      "cg_leaves", "cg_nodes", "cg_height",
+      "cg_leaves", "cg_nodes", "cg_height", "v_leaves", "v_nodes", "cgv_leaves", "cgv_nodes",
       "build_seconds", "leaf_analysis_seconds", "c_seconds", "g_seconds", "cg_seconds",
+      "v_seconds", "cgv_seconds",
       "cut_tests", "lp_calls", "dd_steps", "empty_leaves", "boundary_only_leaves",
       "skeleton_disagreements", "skeleton_missed_real_lines"};
   return columns;
@@ -54,13 +55,14 @@ SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size, std::string* sc
   v["transparent_leaves"] = static_cast<double>(s.transparent_leaves);
   v["nodes"] = static_cast<double>(s.nodes);
   v["height"] = s.height;
-  const std::pair<Trim, std::string> trims[] = {{Trim::C, "c"}, {Trim::G, "g"}, {Trim::CG, "cg"}};
+  const std::pair<Trim, std::string> trims[] = {
+      {Trim::C, "c"}, {Trim::G, "g"}, {Trim::CG, "cg"}, {Trim::V, "v"}, {Trim::CGV, "cgv"}};
   for (const auto& [mode, name] : trims) {
     const TrimResult t = timed_trim(r.tree, mode);
     const TreeStats ts = t.tree.stats();
     v[name + "_leaves"] = static_cast<double>(ts.leaves);
     v[name + "_nodes"] = static_cast<double>(ts.nodes);
-    v[name + "_height"] = ts.height;
+    if (mode != Trim::V && mode != Trim::CGV) v[name + "_height"] = ts.height;
     v[name + "_seconds"] = t.seconds;
   }
   v["build_seconds"] = r.build_seconds;
@@ -212,7 +214,9 @@ std::string write_summary(const std::string& dir, const std::vector<SceneRow>& r
   const Want wants[] = {{"none", "nodes", "0.315", "5.17"},
                         {"C", "c_nodes", "", ""},
                         {"G", "g_nodes", "", ""},
-                        {"CG", "cg_nodes", "0.879", "4.31"}};
+                        {"CG", "cg_nodes", "0.879", "4.31"},
+                        {"V", "v_nodes", "", ""},
+                        {"CGV", "cgv_nodes", "", ""}};
   std::string fits = "trim,a,c,n_from,n_to,paper_a,paper_c\n";
   std::string md =
       "| trim | a (ours) | c (ours) | a (paper) | c (paper) | fitted on |\n"

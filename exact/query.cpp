@@ -35,7 +35,7 @@ QueryResult query_line(const PspTree& tree, const Scene& scene, const Point3& p,
   int v = 0;
   while (!tree.nodes[static_cast<size_t>(v)].is_leaf()) {
     const Node& n = tree.nodes[static_cast<size_t>(v)];
-    const int s = sgn(side(li, tree.lines[static_cast<size_t>(n.split)].plucker));
+    const int s = sgn(dot(tree.split_normal(n.split), li));
     if (s == 0) {
       r.on_boundary = true;
       break;
@@ -44,7 +44,16 @@ QueryResult query_line(const PspTree& tree, const Scene& scene, const Point3& p,
     v = s > 0 ? n.child[0] : n.child[1];
   }
   std::vector<Stab> stabs;
-  if (!r.on_boundary) {
+  if (!r.on_boundary && tree.visibility) {
+    // A V tree's leaf names the visible polygon; the stabbed set comes from
+    // the line's own signs.
+    r.leaf = v;
+    r.leaf_visible = tree.nodes[static_cast<size_t>(v)].visible;
+    std::vector<std::int8_t> sign(tree.lines.size());
+    for (size_t e = 0; e < tree.lines.size(); ++e)
+      sign[e] = static_cast<std::int8_t>(sgn(side(li, tree.lines[e].plucker)));
+    stabs = label_from_signs(tree, sign);
+  } else if (!r.on_boundary) {
     r.leaf = v;
     stabs = tree.nodes[static_cast<size_t>(v)].stabs;
   } else {

@@ -23,6 +23,7 @@ struct QueryResult {
   std::vector<QueryHit> stabbed;   // polygons the line crosses (strictly)
   std::optional<int> visible;      // the first stabbed polygon after the window
   bool visible_tie = false;        // two stabbed polygons hit at the same point
+  std::optional<int> leaf_visible;  // V trees: the visible polygon the leaf claims (-1: none)
 };
 
 // Locates the line p -> q in the tree by the signs of its sides with the

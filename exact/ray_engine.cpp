@@ -17,7 +17,7 @@ std::vector<Vec6<Int>> node_constraints(const PspTree& t, std::int32_t node) {
   for (std::int32_t v = node; t.nodes[static_cast<size_t>(v)].parent >= 0;) {
     const std::int32_t p = t.nodes[static_cast<size_t>(v)].parent;
     const Node& pn = t.nodes[static_cast<size_t>(p)];
-    const Vec6<Int>& h = t.normals[static_cast<size_t>(pn.split)];
+    const Vec6<Int>& h = t.split_normal(pn.split);
     path.push_back(pn.child[0] == v ? h : negated(h));
     v = p;
   }

@@ -44,9 +44,18 @@ struct Node {
   std::int32_t prev_leaf = -1, next_leaf = -1;  // the threaded leaf list
   std::vector<Stab> stabs;                      // the label, by polygon index
   Emptiness emptiness = Emptiness::Unknown;
+  std::int32_t visible = -1;  // V trees: the polygon every real line of the leaf sees first
   bool is_leaf() const { return split < 0; }
   std::int32_t positive() const { return child[0]; }
   std::int32_t negative() const { return child[1]; }
+};
+
+// A split of the visibility trim (issue 6): the hyperplane d . n = 0 of a
+// plane n . x = c that separates polygons `first` and `second`. Lines with
+// d . n > 0 (the positive side) meet `first` before `second`.
+struct Separator {
+  std::int32_t first, second;
+  Vec6<Int> normal;  // (n, 0, 0, 0): dot(normal, x) = d . n
 };
 
 struct TreeStats {
@@ -64,6 +73,16 @@ class PspTree {
   std::vector<int> polygon_first_line;  // polygon k owns lines [first[k], first[k+1])
   std::vector<Node> nodes;           // nodes[0] is the root
   std::int32_t first_leaf = -1, last_leaf = -1;
+  // Split ids >= lines.size() are separators[id - lines.size()] (V trees).
+  std::vector<Separator> separators;
+  bool visibility = false;  // a V or CGV tree: leaves carry `visible`
+
+  bool is_separator(std::int32_t split) const { return split >= static_cast<std::int32_t>(lines.size()); }
+  // The halfspace normal of a split: side(x, line) for edge lines, d . n for separators.
+  const Vec6<Int>& split_normal(std::int32_t split) const {
+    return is_separator(split) ? separators[static_cast<size_t>(split) - lines.size()].normal
+                               : normals[static_cast<size_t>(split)];
+  }
 
   int polygon_count() const { return static_cast<int>(polygon_first_line.size()) - 1; }
 

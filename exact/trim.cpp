@@ -1,5 +1,7 @@
 #include "exact/trim.hpp"
 
+#include "exact/visibility.hpp"
+
 #include <functional>
 #include <stdexcept>
 
@@ -10,7 +12,9 @@ Trim parse_trim(const std::string& name) {
   if (name == "c" || name == "C") return Trim::C;
   if (name == "g" || name == "G") return Trim::G;
   if (name == "cg" || name == "CG") return Trim::CG;
-  throw std::invalid_argument("unknown trim '" + name + "' (none, c, g or cg)");
+  if (name == "v" || name == "V") return Trim::V;
+  if (name == "cgv" || name == "CGV") return Trim::CGV;
+  throw std::invalid_argument("unknown trim '" + name + "' (none, c, g, cg, v or cgv)");
 }
 
 std::string to_string(Trim t) {
@@ -19,6 +23,8 @@ std::string to_string(Trim t) {
     case Trim::C: return "C";
     case Trim::G: return "G";
     case Trim::CG: return "CG";
+    case Trim::V: return "V";
+    case Trim::CGV: return "CGV";
   }
   return "?";
 }
@@ -143,8 +149,21 @@ PspTree trim(const PspTree& t, Trim mode) {
     case Trim::C: return trim_constant_visibility(t);
     case Trim::G: return trim_empty(t);
     case Trim::CG: return trim_constant_visibility(trim_empty(t));
+    case Trim::V: return trim_visibility(t, scene_of(t), false);
+    case Trim::CGV: return trim_visibility(trim_empty(t), scene_of(t), true);
   }
   return t;
+}
+
+Scene scene_of(const PspTree& t) {
+  Scene s;
+  for (int k = 0; k < t.polygon_count(); ++k) {
+    Polygon p;
+    for (int e = t.polygon_first_line[static_cast<size_t>(k)]; e < t.polygon_first_line[static_cast<size_t>(k) + 1]; ++e)
+      p.vertices.push_back(t.lines[static_cast<size_t>(e)].from);
+    s.polygons.push_back(std::move(p));
+  }
+  return s;
 }
 
 }  // namespace psp

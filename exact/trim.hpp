@@ -7,9 +7,9 @@
 
 namespace psp {
 
-enum class Trim { None, C, G, CG };
+enum class Trim { None, C, G, CG, V, CGV };
 
-Trim parse_trim(const std::string& name);  // none | c | g | cg
+Trim parse_trim(const std::string& name);  // none | c | g | cg | v | cgv
 std::string to_string(Trim t);
 
 // C: sibling leaves merge when both are transparent, or both stab exactly
@@ -21,7 +21,13 @@ PspTree trim_constant_visibility(const PspTree& t);
 // the other child's subtree. The root stays. Needs every leaf's emptiness.
 PspTree trim_empty(const PspTree& t);
 
-// none, C, G, or CG = G then C.
+// none, C, G, CG = G then C, and the visibility trims of exact/visibility.hpp:
+// V (split until one polygon is seen first, merge equal visible polygons) and
+// CGV (G, then V with the new pieces' emptiness). V and CGV throw
+// std::invalid_argument for scenes they do not support.
 PspTree trim(const PspTree& t, Trim mode);
+
+// The scene a tree was built from, recovered from its edge lines.
+Scene scene_of(const PspTree& t);
 
 }  // namespace psp

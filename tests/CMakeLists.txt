@@ -18,6 +18,7 @@ add_executable(psp_tests
   test_grassmann.cpp
   test_certify.cpp
   test_arith.cpp
+  test_visibility.cpp
 )
 target_link_libraries(psp_tests PRIVATE psp_exact psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
