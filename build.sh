@@ -40,8 +40,28 @@ case "${1:-run}" in
     ./build/cli/psp experiment --max-n 7 --scenes 10 --out results
     ;;
   test)
+    # The Catch2 suite, the command-line checks, every `psp theorem` claim on
+    # a small budget and a bounded differential fuzz campaign (all CTest),
+    # then a short libFuzzer run of each target when clang is installed.
     install_missing; build
-    cd build && ctest --output-on-failure -j "$(nproc)"
+    (cd build && ctest --output-on-failure -j "$(nproc)")
+    if command -v clang++ >/dev/null 2>&1 && [ "${PSP_SKIP_LIBFUZZER:-0}" != 1 ]; then
+      fuzz_seconds=${PSP_LIBFUZZER_SECONDS:-20}
+      if OUT="$PWD/build-fuzz/out" fuzz/build.sh >build-fuzz.log 2>&1; then
+        for t in fuzz_scene_parser fuzz_tree_reader fuzz_checker; do
+          work=$(mktemp -d)
+          cp fuzz/corpus/$t/* "$work"/
+          echo "build.sh: libFuzzer $t for ${fuzz_seconds}s" >&2
+          (cd build-fuzz && ./out/$t -max_total_time="$fuzz_seconds" -dict=../fuzz/$t.dict \
+             -print_final_stats=1 "$work" 2>&1 | tail -3) || { echo "build.sh: libFuzzer $t FAILED" >&2; exit 1; }
+          rm -rf "$work"
+        done
+      else
+        echo "build.sh: clang cannot build the libFuzzer targets here (see build-fuzz.log); skipped" >&2
+      fi
+    else
+      echo "build.sh: no clang++: libFuzzer smoke run skipped" >&2
+    fi
     ;;
   *) echo "usage: ./build.sh [run|test|deps|build]" >&2; exit 2 ;;
 esac

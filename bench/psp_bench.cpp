@@ -21,6 +21,7 @@
 //         perturbation of degenerate scenes, for several tolerances.
 //   With --out DIR the modes and error tables go to CSV files there and are
 //   plotted (scripts/plot_bench.py).
+#include "exact/atomic_file.hpp"
 #include "bench/bench_util.hpp"
 #include "checker/checker.hpp"
 #include "exact/builder.hpp"
@@ -32,6 +33,7 @@
 #include "exact/random_scene.hpp"
 #include "exact/ray_engine.hpp"
 
+#include <cfenv>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -394,7 +396,7 @@ PipelineResult build_mode(const Scene& s, const Window& w, ArithMode m) {
 
 std::FILE* open_csv(const Options& o, const std::string& name, const char* header) {
   if (o.out.empty()) return nullptr;
-  ::mkdir(o.out.c_str(), 0777);
+  make_directories(o.out);
   std::FILE* f = std::fopen((o.out + "/" + name).c_str(), "w");
   if (f) std::fprintf(f, "%s\n", header);
   return f;
@@ -502,6 +504,10 @@ void error_section(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The PPL library (linked for the dd section's reference timings) leaves
+  // the FPU rounding upwards after its static initialisation; the float
+  // build must run with IEEE's default. PPL calls set their own mode.
+  std::fesetround(FE_TONEAREST);
   const Options o = parse(argc, argv);
   if (o.sections.count("lp")) lp_section(o);
   if (o.sections.count("tree")) tree_section(o);

@@ -94,7 +94,19 @@ PPL::Constraint ppl_constraint(const Vec6<Int>& a) {
   return e >= 0;
 }
 
+// PPL switches the FPU to rounding upwards when it initialises and needs that
+// while it runs; everything else (the float build above all) needs the
+// default. psp_bench restores round-to-nearest at start (found when the
+// benchmark printed 1e-9 as "2e-09"), and each PPL call runs inside this guard.
+struct PplRounding {
+  PplRounding() { PPL::set_rounding_for_PPL(); }
+  ~PplRounding() { PPL::restore_pre_PPL_rounding(); }
+  PplRounding(const PplRounding&) = delete;
+  PplRounding& operator=(const PplRounding&) = delete;
+};
+
 test::ReferenceCone ppl_cone(const std::vector<Vec6<Int>>& constraints, PplCounts* counts) {
+  const PplRounding rounding;
   const PPL::C_Polyhedron p(ppl_system(constraints));
   test::ReferenceCone out;
   out.has_edges = false;
@@ -149,6 +161,7 @@ double cdd_seconds(const std::vector<Vec6<Int>>& constraints) {
 }
 
 double ppl_seconds(const std::vector<Vec6<Int>>& constraints) {
+  const PplRounding rounding;
   const PPL::Constraint_System cs = ppl_system(constraints);
   return seconds_per_call([&] {
     PPL::C_Polyhedron p(cs);
@@ -158,6 +171,7 @@ double ppl_seconds(const std::vector<Vec6<Int>>& constraints) {
 
 double ppl_incremental_seconds(const std::vector<Vec6<Int>>& parent_constraints,
                                const Vec6<Int>& new_constraint) {
+  const PplRounding rounding;
   PPL::C_Polyhedron base(ppl_system(parent_constraints));
   // Both systems minimized: PPL then queues the new constraint as pending
   // and processes it by one incremental conversion.

@@ -1,6 +1,7 @@
 #include "checker/checker.hpp"
 
 #include "checker/linalg.hpp"
+#include "checker/separation.hpp"
 #include "exact/window.hpp"
 
 #include <algorithm>
@@ -98,8 +99,25 @@ TreeFile read_tree(Lines& in) {
   t.lines = in.small(tok[1], 0, 100000000);
   in.expect(tok, "trim", 2);
   t.trim = tok[1];
-  if (t.trim != "none" && t.trim != "C" && t.trim != "G" && t.trim != "CG")
-    in.fail("unknown trim '" + t.trim + "' (none, C, G, CG)");
+  if (t.trim != "none" && t.trim != "C" && t.trim != "G" && t.trim != "CG" && t.trim != "V" && t.trim != "CGV")
+    in.fail("unknown trim '" + t.trim + "' (none, C, G, CG, V, CGV)");
+  if (t.visibility()) {
+    in.expect(tok, "separators", 2);
+    const long k = in.small(tok[1], 0, 100000000);
+    for (long i = 0; i < k; ++i) {
+      in.expect(tok, "s", 7);
+      if (in.small(tok[1], 0, 1000000000) != t.lines + i)
+        in.fail("separator ids run from " + std::to_string(t.lines) + " in order; expected " +
+                std::to_string(t.lines + i));
+      TreeFile::Separator sep;
+      sep.first = in.small(tok[2], 0, 100000000);
+      sep.second = in.small(tok[3], 0, 100000000);
+      if (sep.first == sep.second) in.fail("a separator between a polygon and itself");
+      for (int c = 0; c < 3; ++c) sep.n[c] = Rat(in.integer(tok[static_cast<size_t>(4 + c)]));
+      t.separators.push_back(sep);
+    }
+  }
+  const long splits = t.lines + static_cast<long>(t.separators.size());
   in.expect(tok, "nodes", 2);
   const long n = in.small(tok[1], 1, 100000000);
   // Node lines are collected by id and laid out once all are read, so that
@@ -113,7 +131,7 @@ TreeFile read_tree(Lines& in) {
       auto& x = read[id];
       if (x.seen) in.fail("node " + tok[1] + " given twice");
       x.seen = true;
-      x.split = in.small(tok[2], 0, t.lines - 1);
+      x.split = in.small(tok[2], 0, splits - 1);
       x.pos = in.small(tok[3], 1, n - 1);
       x.neg = in.small(tok[4], 1, n - 1);
     } else if (tok[0] == "l") {
@@ -193,7 +211,7 @@ struct Derived {
 class Checker {
  public:
   Checker(const Scene& scene, const TreeFile& tree, Lines* cert)
-      : tree_(tree), cert_(cert) {
+      : scene_(scene), tree_(tree), cert_(cert) {
     for (const auto& e : edge_lines(scene)) {
       lines_.push_back(e.plucker);
       normals_.push_back({e.plucker[3], e.plucker[4], e.plucker[5], e.plucker[0], e.plucker[1], e.plucker[2]});
@@ -223,7 +241,8 @@ class Checker {
     std::vector<long> all(lines_.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<long>(i);
     derive(0, all);
-    // Emptiness facts may follow the last node.
+    // Emptiness facts may follow the last node, then a visibility section.
+    bool visibility = false;
     for (;;) {
       if (unread_) {
         tok = std::move(*unread_);
@@ -232,21 +251,248 @@ class Checker {
         cert_->fail("certificate ends without 'end'");
       }
       if (tok[0] == "end") break;
+      if (tok[0] == "visibility") {
+        if (tok.size() != 2 || tok[1] != tree_.trim)
+          cert_->fail("'visibility " + (tok.size() > 1 ? tok[1] : std::string()) + "' for a tree with trim " +
+                      tree_.trim);
+        visibility = true;
+        break;
+      }
       if (!queue_emptiness(tok)) cert_->fail("unexpected '" + tok[0] + "' after the last node");
     }
-    if (tok.size() != 1) cert_->fail("'end' takes no values");
-    if (cert_->next(tok)) cert_->fail("unexpected '" + tok[0] + "' after 'end'");
+    if (!visibility) {
+      if (tok.size() != 1) cert_->fail("'end' takes no values");
+      if (cert_->next(tok)) cert_->fail("unexpected '" + tok[0] + "' after 'end'");
+    }
+    if (tree_.visibility() && !visibility)
+      cert_->fail("the tree is " + tree_.trim + " but the certificate has no visibility section");
     // Emptiness facts refer to nodes by id; check them on the finished tree.
     for (const auto& [line, fact] : emptiness_) {
       cert_->replaying(line);
       emptiness_fact(fact);
     }
     cert_->replaying(0);
+    if (visibility) {
+      derive_visibility();
+      cert_->expect(tok, "end", 1);
+      if (cert_->next(tok)) cert_->fail("unexpected '" + tok[0] + "' after 'end'");
+    }
     compare(v);
     v.facts = facts_;
   }
 
  private:
+  // ------------------------------------------------- the visibility map ---
+  // The base tree (untrimmed for V, G-trimmed for CGV), its leaves that stab
+  // two or more polygons split by separators until one polygon is first on
+  // each piece, as the certificate's facts prove (proofs-notes/visibility-map.md).
+  void derive_visibility() {
+    if (auto why = visibility_precondition(scene_, tree_.window)) throw Reject{"visibility: " + *why};
+    cgv_ = tree_.trim == "CGV";
+    Shape base = shape_of(0);
+    if (cgv_) {
+      require_emptiness();
+      base = trim_g(base);
+    }
+    std::vector<Vec6<Int>> a = header_;
+    long leaf = 0;
+    Shape expanded = expand(base, a, leaf);
+    visibility_ = cgv_ ? trim_g(expanded) : expanded;
+  }
+
+  struct Shape;
+  Shape expand(const Shape& s, std::vector<Vec6<Int>>& a, long& leaf) {
+    if (s.kids.empty()) {
+      const long k = leaf++;
+      if (s.label.stabs.size() < 2) return s;
+      std::vector<std::string> tok;
+      if (!cert_->next(tok)) cert_->fail("certificate ends inside the visibility section");
+      if (tok[0] != "vleaf" || tok.size() != 2 || cert_->small(tok[1], 0, 1000000000) != k)
+        cert_->fail("expected 'vleaf " + std::to_string(k) + "' (the next leaf that stabs two polygons)");
+      Shape r = resolve(a, s.label, s.status, "leaf " + std::to_string(k));
+      return r;
+    }
+    Shape out = s;
+    const Vec6<Int>& h = normals_[static_cast<size_t>(s.split)];
+    a.push_back(h);
+    out.kids[0] = expand(s.kids[0], a, leaf);
+    a.back() = neg(h);
+    out.kids[1] = expand(s.kids[1], a, leaf);
+    a.pop_back();
+    return out;
+  }
+
+  Vec6<Int> separator_normal(long id) const {
+    const auto& sep = tree_.separators[static_cast<size_t>(id - tree_.lines)];
+    const Vec6<Rat> r{sep.n[0], sep.n[1], sep.n[2], 0, 0, 0};
+    Vec6<Int> n;
+    for (int k = 0; k < 6; ++k) n[k] = r[k].get_num();
+    return n;
+  }
+
+  // The separator a fact names, checked to separate polygons p and q.
+  long separator_of(const std::vector<std::string>& tok, int p, int q, const std::string& at) {
+    const long id = cert_->small(tok.size() > 1 ? tok[1] : "", tree_.lines,
+                                 tree_.lines + static_cast<long>(tree_.separators.size()) - 1);
+    const auto& sep = tree_.separators[static_cast<size_t>(id - tree_.lines)];
+    if (std::min(sep.first, sep.second) != std::min(p, q) || std::max(sep.first, sep.second) != std::max(p, q))
+      cert_->fail(at + ": separator " + tok[1] + " is not between polygons " + std::to_string(p) + " and " +
+                  std::to_string(q));
+    if (sep_checked_.insert(id).second) {
+      const int n = static_cast<int>(scene_.polygons.size());
+      if (sep.first >= n || sep.second >= n) throw Reject{"separator " + tok[1] + ": no such polygon"};
+      if (auto why = separation_defect(scene_.polygons[static_cast<size_t>(sep.first)],
+                                       scene_.polygons[static_cast<size_t>(sep.second)], sep.n))
+        throw Reject{"separator " + tok[1] + " does not separate polygons " + std::to_string(sep.first) +
+                     " and " + std::to_string(sep.second) + ": " + *why};
+      ++facts_["separator"];
+    }
+    return id;
+  }
+
+  // A piece with constraints a whose lines all stab `label`'s polygons.
+  Shape resolve(std::vector<Vec6<Int>>& a, const Label& label, Status status, const std::string& where) {
+    const auto& st = label.stabs;
+    const size_t k = st.size();
+    std::vector<std::vector<int>> first(k, std::vector<int>(k, 0));
+    long cut = -1;
+    for (size_t i = 0; i < k; ++i)
+      for (size_t j = i + 1; j < k; ++j) {
+        const int p = st[i].first, q = st[j].first;
+        int f;
+        if (in_one_plane(scene_.polygons[static_cast<size_t>(p)], scene_.polygons[static_cast<size_t>(q)])) {
+          f = p < q ? 1 : -1;  // hit at one point: the lower index counts as first
+        } else {
+          std::vector<std::string> tok;
+          if (!cert_->next(tok)) cert_->fail("certificate ends inside the visibility section");
+          const std::string at = where + ", polygons " + std::to_string(p) + " and " + std::to_string(q);
+          const long id = separator_of(tok, p, q, at);
+          const Vec6<Int> h = separator_normal(id);
+          if (tok[0] == "cut") {
+            if (tok.size() != 14) cert_->fail("'cut' needs a separator and two 6-vectors");
+            const Vec6<Int> xp = six_ints(tok, 2), xn = six_ints(tok, 8);
+            for (const auto& c : a)
+              if (dot_sign(c, xp) <= 0 || dot_sign(c, xn) <= 0)
+                cert_->fail(at + ": a cut witness is not strictly inside the piece");
+            if (dot_sign(h, xp) <= 0 || dot_sign(h, xn) >= 0)
+              cert_->fail(at + ": the cut witnesses are not on opposite strict sides");
+            ++facts_["separator_cut"];
+            f = 0;
+            if (cut < 0) cut = id;
+          } else if (tok[0] == "side") {
+            if (tok.size() < 3 || (tok[2] != "+" && tok[2] != "-")) cert_->fail("'side' needs a separator and + or -");
+            const int sign = tok[2] == "+" ? 1 : -1;
+            combination(tok, 3, sign > 0 ? h : neg(h), a, nullptr, at + ": side");
+            ++facts_["separator_side"];
+            const auto& sep = tree_.separators[static_cast<size_t>(id - tree_.lines)];
+            const int p_first = sep.first == p ? 1 : -1;
+            f = sign > 0 ? p_first : -p_first;
+          } else {
+            cert_->fail(at + ": expected 'cut' or 'side', found '" + tok[0] + "'");
+          }
+        }
+        first[i][j] = f;
+        first[j][i] = -f;
+      }
+    for (size_t i = 0; i < k; ++i) {
+      bool everywhere = true;
+      for (size_t j = 0; j < k && everywhere; ++j) everywhere = i == j || first[i][j] > 0;
+      if (everywhere) {
+        Shape leaf;
+        leaf.label.stabs = {st[i]};
+        leaf.status = status;
+        return leaf;
+      }
+    }
+    if (cut < 0) {
+      // One order per pair on the whole piece but none first: cyclic, which
+      // no real line realises, so the piece holds none.
+      if (status == Status::NonEmpty)
+        throw Reject{where + ": a piece with a certified real line orders its polygons cyclically"};
+      Shape leaf;
+      leaf.status = Status::Empty;
+      ++facts_["cyclic_piece"];
+      return leaf;
+    }
+    Shape out;
+    out.split = cut;
+    const Vec6<Int> h = separator_normal(cut);
+    for (int side = 0; side < 2; ++side) {
+      a.push_back(side == 0 ? h : neg(h));
+      Status s = status == Status::Empty ? Status::Empty : Status::Unknown;
+      const std::string at = where + (side == 0 ? "+" : "-");
+      bool empty = false;
+      if (cgv_) {
+        std::vector<std::string> tok;
+        if (!cert_->next(tok)) cert_->fail("certificate ends inside the visibility section");
+        if (tok[0] == "piece-nonempty") {
+          if (tok.size() != 7) cert_->fail("'piece-nonempty' needs two 3-D points");
+          const Point3 p{cert_->rational(tok[1]), cert_->rational(tok[2]), cert_->rational(tok[3])};
+          const Point3 q{cert_->rational(tok[4]), cert_->rational(tok[5]), cert_->rational(tok[6])};
+          if (p == q) cert_->fail("piece-nonempty: the two points coincide");
+          const Vec6<Rat> line = plucker_rational(p, q);
+          for (const auto& c : a)
+            if (dot_rat(c, line) <= 0) cert_->fail("piece-nonempty: the line is not strictly inside " + at);
+          s = Status::NonEmpty;
+          ++facts_["piece_nonempty"];
+        } else if (tok[0] == "piece-empty") {
+          piece_empty(tok, a, at);
+          empty = true;
+        } else {
+          cert_->fail(at + ": expected 'piece-nonempty' or 'piece-empty', found '" + tok[0] + "'");
+        }
+      }
+      if (empty) {
+        Shape leaf;
+        leaf.status = Status::Empty;
+        out.kids.push_back(leaf);
+      } else {
+        out.kids.push_back(resolve(a, label, s, at));
+      }
+      a.pop_back();
+    }
+    return out;
+  }
+
+  // "piece-empty k tag... tau [zero x] tree": tau Q >= 0 on the region of the
+  // listed constraints, which holds the piece.
+  void piece_empty(const std::vector<std::string>& tok, const std::vector<Vec6<Int>>& a, const std::string& at) {
+    if (tok.size() < 3) cert_->fail("'piece-empty' needs its facets, a sign and a split tree");
+    const long k = cert_->small(tok[1], 1, static_cast<long>(a.size()));
+    if (tok.size() < 2 + static_cast<size_t>(k) + 2) cert_->fail("piece-empty: cut short");
+    std::vector<Vec6<Int>> region;
+    std::set<long> tags;
+    for (long i = 0; i < k; ++i) {
+      const long t = cert_->small(tok[2 + static_cast<size_t>(i)], 0, static_cast<long>(a.size()) - 1);
+      if (!tags.insert(t).second) cert_->fail("piece-empty: constraint " + std::to_string(t) + " given twice");
+      region.push_back(a[static_cast<size_t>(t)]);
+    }
+    size_t at_tok = 2 + static_cast<size_t>(k);
+    if (tok[at_tok] != "+" && tok[at_tok] != "-") cert_->fail("piece-empty: the sign is + or -");
+    const int tau = tok[at_tok] == "+" ? 1 : -1;
+    ++at_tok;
+    if (at_tok < tok.size() && tok[at_tok] == "zero") {
+      if (tok.size() < at_tok + 8) cert_->fail("piece-empty: 'zero' needs a 6-vector");
+      const Vec6<Int> x = six_ints(tok, at_tok + 1);
+      bool nonzero = false;
+      for (const auto& c : x) nonzero = nonzero || c != 0;
+      if (!nonzero || side_int(x, x) != 0) cert_->fail("piece-empty: the zero point is not a nonzero point of Q = 0");
+      for (const auto& c : a)
+        if (dot_sign(c, x) < 0) cert_->fail("piece-empty: the zero point is outside the piece");
+      ++degenerate_;
+      at_tok += 7;
+    }
+    split_tree(tok, at_tok, region, tau, "piece-empty at " + at);
+    if (at_tok != tok.size()) cert_->fail("piece-empty: text after the split tree");
+    ++facts_["piece_empty"];
+  }
+
+  void require_emptiness() const {
+    for (size_t i = 0; i < d_.nodes.size(); ++i)
+      if (d_.nodes[i].split < 0 && d_.nodes[i].status == Status::Unknown)
+        throw Reject{"leaf " + std::to_string(i) + " has no emptiness certificate (needed by " + tree_.trim + ")"};
+  }
+
   // --- constraints of a derived node: header, then its path ---
   std::vector<Vec6<Int>> constraints(long v) const {
     std::vector<Vec6<Int>> path;
@@ -539,15 +785,13 @@ class Checker {
     v.leaves = leaves;
     v.degenerate_incidences = degenerate_;
     const bool needs_g = tree_.trim == "G" || tree_.trim == "CG";
-    if (needs_g)
-      for (size_t i = 0; i < d_.nodes.size(); ++i)
-        if (d_.nodes[i].split < 0 && d_.nodes[i].status == Status::Unknown)
-          throw Reject{"leaf " + std::to_string(i) + " has no emptiness certificate (needed by " +
-                       tree_.trim + ")"};
+    if (needs_g) require_emptiness();
     // The tree the file should hold: the derived one, trimmed as it says.
-    Shape expected = shape_of(0);
+    // V and CGV merge siblings with the same visible polygon: C's rule, as
+    // their leaves carry at most one polygon.
+    Shape expected = visibility_ ? *visibility_ : shape_of(0);
     if (needs_g) expected = trim_g(expected);
-    if (tree_.trim == "C" || tree_.trim == "CG") expected = trim_c(expected);
+    if (tree_.trim == "C" || tree_.trim == "CG" || visibility_) expected = trim_c(expected);
     std::string where;
     if (!same(expected, 0, where))
       throw Reject{"the tree file differs from the certified tree at " + where};
@@ -664,8 +908,12 @@ class Checker {
     return same(s.kids[0], f.pos, where) && same(s.kids[1], f.neg, where);
   }
 
+  const Scene& scene_;
   const TreeFile& tree_;
   Lines* cert_;
+  std::optional<Shape> visibility_;  // V and CGV: the split tree before merging
+  bool cgv_ = false;
+  std::set<long> sep_checked_;
   std::vector<Vec6<Int>> lines_, normals_, header_;
   std::vector<int> polygon_of_;
   int polygons_ = 0;

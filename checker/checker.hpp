@@ -44,6 +44,13 @@ struct TreeFile {
   std::vector<Node> nodes;
   std::map<long, std::map<long, int>> records;  // node -> line -> side
   bool has_records = false;
+  // V and CGV trees (format 1.1): split ids lines..lines+K-1 are separators.
+  struct Separator {
+    long first = 0, second = 0;
+    Rat n[3];  // the plane's normal; its hyperplane is (n, 0, 0, 0) . x = 0
+  };
+  std::vector<Separator> separators;
+  bool visibility() const { return trim == "V" || trim == "CGV"; }
 };
 
 // Reads a tree file; throws std::runtime_error("NAME:LINE: what") when malformed.

@@ -28,10 +28,7 @@ JsonObject counts(const TreeStats& s) {
   return j;
 }
 
-void make_directory(const std::string& dir) {
-  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
-    throw std::runtime_error(dir + ": cannot create the directory");
-}
+void make_directory(const std::string& dir) { make_directories(dir); }
 
 // Writes DIR/scene.off and DIR/disagreements.jsonl (one leaf per line).
 void write_disagreements(const std::string& dir, const Scene& scene, const Window& window,
@@ -55,7 +52,7 @@ int cmd_build(int argc, char** argv) {
   std::vector<OptionSpec> specs = scene_options();
   specs.insert(specs.end(), {
       {"json", false, "print one JSON object on stdout"},
-      {"trim", true, "none (default), c, g or cg (SPEC §6)"},
+      {"trim", true, "none (default), c, g, cg (SPEC §6), v or cgv (the visibility map)"},
       {"cut", true, "cut test: rays (default: signs over the cell's rays) or lp"},
       {"arith", true, "filtered (default: exact, float filters first), exact (GMP only) or double"},
       {"eps", true, "--arith double: sign tolerance on unit-scaled vectors (default 1e-9)"},
@@ -108,10 +105,12 @@ int cmd_build(int argc, char** argv) {
     cert_out.open(cert_tmp, std::ios::binary | std::ios::trunc);
     if (!cert_out) throw std::runtime_error(cert_tmp + ": cannot create the file");
     o.certificate = &cert_out;
+    o.certificate_open = mode == Trim::V || mode == Trim::CGV;
   }
   const PipelineResult r = build_tree(scene, window, o);
   progress.finish();
-  const TrimResult t = timed_trim(r.tree, mode);
+  CertificateStats vcert;
+  const TrimResult t = timed_trim(r.tree, mode, o.certificate_open ? &cert_out : nullptr, &vcert);
   if (!cert_dir.empty()) {
     cert_out.close();
     if (!cert_out) throw std::runtime_error(cert_tmp + ": write failed");
@@ -160,12 +159,26 @@ int cmd_build(int argc, char** argv) {
           .add("empty", r.certificate.empty)
           .add("empty_splits", r.certificate.empty_splits)
           .add("zero", r.certificate.zero)
-          .add("uncertified", r.certificate.uncertified)
+          .add("uncertified", r.certificate.uncertified + vcert.uncertified)
           .add("uncertified_lines", r.certificate.uncertified_lines)
           .add("uncertified_farkas", r.certificate.uncertified_farkas)
           .add("uncertified_empty", r.certificate.uncertified_empty)
           .add("seconds", r.certificate.seconds);
+      if (o.certificate_open)
+        c.add("visibility_cut", vcert.cut).add("visibility_side", vcert.side)
+            .add("visibility_nonempty", vcert.nonempty).add("visibility_empty", vcert.empty);
       j.add("certificate", c);
+    }
+    if (mode == Trim::V || mode == Trim::CGV) {
+      JsonObject v;
+      v.add("leaves_split", t.visibility.leaves_split)
+          .add("separator_splits", t.visibility.separator_splits)
+          .add("empty_pieces", t.visibility.empty_pieces)
+          .add("cyclic_pieces", t.visibility.cyclic_pieces)
+          .add("real_splits", t.visibility.real_splits)
+          .add("merges", t.visibility.merges)
+          .add("separators", static_cast<long>(t.tree.separators.size()));
+      j.add("visibility", v);
     }
     if (o.cut == CutMethod::Lp)
       j.add("lp_backend", to_string(o.lp)).add("cuts_decided_by_witnesses", r.cuts_decided_by_witnesses);
@@ -191,8 +204,12 @@ int cmd_build(int argc, char** argv) {
       std::printf("certify %s/: %ld cut, %ld side, %ld drop, %ld nonempty, %ld empty facts "
                   "(%ld uncertified), %.3f s\n",
                   cert_dir.c_str(), r.certificate.cut, r.certificate.side, r.certificate.drop,
-                  r.certificate.nonempty, r.certificate.empty, r.certificate.uncertified,
-                  r.certificate.seconds);
+                  r.certificate.nonempty, r.certificate.empty,
+                  r.certificate.uncertified + vcert.uncertified, r.certificate.seconds);
+    if (mode == Trim::V || mode == Trim::CGV)
+      std::printf("visible %ld leaves split by %ld separator splits (%ld empty pieces), %ld merges\n",
+                  t.visibility.leaves_split, t.visibility.separator_splits, t.visibility.empty_pieces,
+                  t.visibility.merges);
   }
   return 0;
 }

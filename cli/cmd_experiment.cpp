@@ -31,10 +31,7 @@ namespace psp::cli {
 
 namespace {
 
-void make_dir(const std::string& dir) {
-  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
-    throw std::runtime_error(dir + ": cannot create the directory");
-}
+void make_dir(const std::string& dir) { make_directories(dir); }
 
 std::vector<std::string> csv_files_in(const std::string& dir) {
   std::vector<std::string> out;

@@ -27,7 +27,7 @@ struct FamilyStats {
 
 void write_finding(const std::string& dir, const std::string& kind, const fuzz::FuzzScene& s,
                    const Scene& minimal, const fuzz::Outcome& o, double eps) {
-  ::mkdir(dir.c_str(), 0777);
+  make_directories(dir);
   const std::string base = dir + "/" + kind + "-" + s.family + "-" + std::to_string(s.seed);
   write_file_atomically(base + ".off", to_off(minimal, &s.window));
   JsonObject j;

@@ -52,7 +52,7 @@ int cmd_query(int argc, char** argv) {
   specs.insert(specs.end(), {
       {"line", true, "px,py,pz,qx,qy,qz: the directed line p -> q (exact rationals)"},
       {"batch", false, "read JSON lines {\"line\": [px,py,pz,qx,qy,qz]} on stdin, answer each"},
-      {"trim", true, "query the none (default), c, g or cg tree"},
+      {"trim", true, "query the none (default), c, g, cg, v or cgv tree"},
       {"help", false, "this help"},
   });
   Args args("query", argc, argv, 2, specs);

@@ -1,5 +1,8 @@
 #include "exact/atomic_file.hpp"
 
+#include <cerrno>
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -22,6 +25,20 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot move the finished file into place");
+  }
+}
+
+void make_directories(const std::string& path) {
+  for (size_t at = 1; at <= path.size(); ++at) {
+    if (at < path.size() && path[at] != '/') continue;
+    const std::string prefix = path.substr(0, at);
+    struct stat st;
+    if (::stat(prefix.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) throw std::runtime_error(prefix + ": exists and is not a directory");
+      continue;
+    }
+    if (::mkdir(prefix.c_str(), 0777) != 0 && errno != EEXIST)
+      throw std::runtime_error(prefix + ": cannot create the directory");
   }
 }
 

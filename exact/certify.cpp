@@ -17,31 +17,6 @@ std::string ints(const Vec6<Int>& v) {
 // A positive integer multiple of a rational vector (not made primitive).
 Vec6<Int> scaled(const Vec6<Rat>& v) { return primitive_integer_multiple(v); }
 
-Vec6<Rat> rational(const Vec6<Int>& v) {
-  Vec6<Rat> r;
-  for (int k = 0; k < 6; ++k) r[k] = Rat(v[k]);
-  return r;
-}
-
-bool strictly_inside(const std::vector<Vec6<Int>>& constraints, const Vec6<Rat>& x) {
-  for (const auto& a : constraints) {
-    Rat s = 0;
-    for (int k = 0; k < 6; ++k) s += Rat(a[k]) * x[k];
-    if (s <= 0) return false;
-  }
-  return true;
-}
-
-// The real line nearest to x = (d, m): keep d, take m's part orthogonal to d.
-std::optional<Vec6<Rat>> nearest_real_line(const Vec6<Rat>& x) {
-  const Rat dd = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-  if (dd == 0) return std::nullopt;
-  const Rat dm = x[0] * x[3] + x[1] * x[4] + x[2] * x[5];
-  Vec6<Rat> r = x;
-  for (int k = 0; k < 3; ++k) r[k + 3] -= dm / dd * x[k];
-  return r;
-}
-
 }  // namespace
 
 std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6<Int>>& constraints,
@@ -126,45 +101,54 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
   return std::nullopt;
 }
 
-CertifyingEngine::CertifyingEngine(std::ostream& out, LeafAnalysisOptions options)
-    : inner(options), out_(out) {}
+// ------------------------------------------------------ single cells ---
 
-CertifyingEngine::Cell CertifyingEngine::root(const PspTree& t) {
-  tree_ = &t;
-  out_ << "PSPCERT 1.0\n";
-  out_ << "window " << to_string(t.window.x0) << ' ' << to_string(t.window.y0) << ' '
-       << to_string(t.window.x1) << ' ' << to_string(t.window.y1) << ' '
-       << to_string(t.window.z) << '\n';
-  out_ << "lines " << t.lines.size() << '\n';
-  return inner.root(t);
-}
-
-void CertifyingEngine::begin_node(int node) {
-  current_ = node;
-  out_ << "node " << node << '\n';
-  if (node != 0) {
-    out_ << pending_drops_.back();
-    pending_drops_.pop_back();
-  }
-}
-
-const Vec6<Int>& CertifyingEngine::interior(const Cell& cell) {
-  if (interior_of_ != current_) {
+const Vec6<Int>& CellCertifier::interior(const Cell& cell, long key) {
+  if (interior_key_ != key) {
     for (auto& x : interior_) x = 0;
     for (size_t i = 0; i < cell.ray_count(); ++i)
       for (int k = 0; k < 6; ++k) interior_[k] += cell.ray(i)[k];
-    interior_of_ = current_;
+    interior_key_ = key;
   }
   return interior_;
 }
 
-// "den k tag num ..." with target = (1/den) sum num_i a_{tag_i} over the
-// cell's facets, num_i >= 0.
-std::string CertifyingEngine::farkas(const Cell& cell, const Vec6<Int>& target) {
+std::string CellCertifier::cut_points(const Cell& cell, const Vec6<Int>& h, long key) {
+  // Generators on both strict sides (a lineality vector off H gives both),
+  // pushed into the interior along c, far enough to keep their signs.
+  std::optional<Vec6<Int>> pos, neg;
+  for (const auto& l : cell.lineality) {
+    const int sl = sgn(dot(h, l));
+    if (sl == 0) continue;
+    pos = sl > 0 ? l : negated(l);
+    neg = sl > 0 ? negated(l) : l;
+    break;
+  }
+  for (size_t i = 0; i < cell.ray_count() && !(pos && neg); ++i) {
+    const int sr = sgn(dot(h, cell.ray(i)));
+    if (sr > 0 && !pos) pos = cell.ray(i);
+    if (sr < 0 && !neg) neg = cell.ray(i);
+  }
+  const Vec6<Int>& c = interior(cell, key);
+  const Int hc = dot(h, c);
+  auto push = [&](const Vec6<Int>& r, int sign) {
+    const Int hr = sign * dot(h, r);  // > 0
+    const Int bad = sign * hc;        // want K hr + bad > 0
+    Int K = 1;
+    if (bad <= 0) K = Int(-bad) / hr + 1;
+    Vec6<Int> x;
+    for (int k = 0; k < 6; ++k) x[k] = K * r[k] + c[k];
+    return x;
+  };
+  ++stats.cut;
+  return ints(push(*pos, 1)) + ' ' + ints(push(*neg, -1));
+}
+
+std::string CellCertifier::farkas(const Cell& cell, const Vec6<Int>& target) {
   std::vector<Vec6<Int>> a;
   a.reserve(cell.facet_count());
   for (size_t f = 0; f < cell.facet_count(); ++f) a.push_back(cell.facet(f));
-  const auto r = farkas_combination(a, target, &guided_);
+  const auto r = farkas_combination(a, target, &guided);
   if (!r) {
     ++stats.uncertified;
     ++stats.uncertified_farkas;
@@ -180,71 +164,7 @@ std::string CertifyingEngine::farkas(const Cell& cell, const Vec6<Int>& target) 
   return r->denominator.get_str() + " " + std::to_string(k) + terms;
 }
 
-Side CertifyingEngine::decide(Cell& cell, int line) {
-  const Side s = inner.decide(cell, line);
-  const auto start = std::chrono::steady_clock::now();
-  const Vec6<Int>& h = tree_->normals[static_cast<size_t>(line)];
-  if (s == Side::Cut) {
-    // Generators on both strict sides (a lineality vector off H gives both),
-    // pushed into the interior along c, far enough to keep their signs.
-    std::optional<Vec6<Int>> pos, neg;
-    for (const auto& l : cell.lineality) {
-      const int sl = sgn(dot(h, l));
-      if (sl == 0) continue;
-      pos = sl > 0 ? l : negated(l);
-      neg = sl > 0 ? negated(l) : l;
-      break;
-    }
-    for (size_t i = 0; i < cell.ray_count() && !(pos && neg); ++i) {
-      const int sr = sgn(dot(h, cell.ray(i)));
-      if (sr > 0 && !pos) pos = cell.ray(i);
-      if (sr < 0 && !neg) neg = cell.ray(i);
-    }
-    const Vec6<Int>& c = interior(cell);
-    const Int hc = dot(h, c);
-    auto push = [&](const Vec6<Int>& r, int sign) {
-      const Int hr = sign * dot(h, r);  // > 0
-      const Int bad = sign * hc;        // want K hr + bad > 0
-      Int K = 1;
-      if (bad <= 0) K = Int(-bad) / hr + 1;
-      Vec6<Int> x;
-      for (int k = 0; k < 6; ++k) x[k] = K * r[k] + c[k];
-      return x;
-    };
-    out_ << "cut " << line << ' ' << ints(push(*pos, 1)) << ' ' << ints(push(*neg, -1)) << '\n';
-    ++stats.cut;
-  } else {
-    const Vec6<Int> target = s == Side::Positive ? h : negated(h);
-    out_ << "side " << line << ' ' << (s == Side::Positive ? '+' : '-') << ' '
-         << farkas(cell, target) << '\n';
-    ++stats.side;
-  }
-  stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return s;
-}
-
-void CertifyingEngine::split(const Cell& parent, int line, Cell& positive, Cell& negative) {
-  inner.split(parent, line, positive, negative);
-  const auto start = std::chrono::steady_clock::now();
-  // The facets each half dropped, each implied by that half's facets.
-  auto drops = [&](const Cell& child) {
-    std::string facts;
-    for (size_t f = 0; f < parent.facet_count(); ++f) {
-      const int tag = parent.facet_tags[f];
-      bool kept = false;
-      for (int t : child.facet_tags) kept = kept || t == tag;
-      if (kept) continue;
-      facts += "drop " + std::to_string(tag) + " " + farkas(child, parent.facet(f)) + "\n";
-      ++stats.drop;
-    }
-    return facts;
-  };
-  pending_drops_.push_back(drops(negative));
-  pending_drops_.push_back(drops(positive));
-  stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-bool CertifyingEngine::nonnegative_gram(const Cell& cell, int tau) {
+bool CellCertifier::nonnegative_gram(const Cell& cell, int tau) {
   // side(r_i, r_j) = swap(r_i) . r_j: the store's enclosures decide most signs.
   const size_t n = cell.ray_count();
   for (size_t i = 0; i < n; ++i) {
@@ -261,7 +181,7 @@ bool CertifyingEngine::nonnegative_gram(const Cell& cell, int tau) {
 
 // Splits by the polar hyperplane side(., r) = 0 of a ray r in a negative
 // pair until every piece has a non-negative Gram matrix ("leaf").
-std::string CertifyingEngine::polar_split_tree(const Cell& cell, int tau, int depth, long& splits) {
+std::string CellCertifier::polar_split_tree(const Cell& cell, int tau, int depth, long& splits) {
   if (nonnegative_gram(cell, tau)) return "leaf";
   if (depth > 30) {
     ++stats.uncertified;
@@ -294,17 +214,97 @@ std::string CertifyingEngine::polar_split_tree(const Cell& cell, int tau, int de
   return s;
 }
 
+std::string CellCertifier::empty(const Cell& cell, int tau, const std::optional<Vec6<Int>>& zero,
+                                 long& splits) {
+  std::string s = tau > 0 ? "+" : "-";
+  if (zero) s += " zero " + ints(*zero);
+  return s + " " + polar_split_tree(cell, tau, 0, splits);
+}
+
+std::optional<std::string> CellCertifier::real_line(const Cell& cell, const EmptinessResult<Int>& r,
+                                                    long key) {
+  std::vector<Vec6<Int>> constraints;
+  for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(cell.facet(f));
+  const auto line = real_line_inside(constraints, *r.positive, *r.negative, interior(cell, key), cell.rays());
+  if (!line) {
+    ++stats.uncertified;
+    ++stats.uncertified_lines;
+    return std::nullopt;
+  }
+  std::ostringstream out;
+  out << line->first.x << ' ' << line->first.y << ' ' << line->first.z << ' ' << line->second.x << ' '
+      << line->second.y << ' ' << line->second.z;
+  return out.str();
+}
+
+// ------------------------------------------------------- the build ---
+
+CertifyingEngine::CertifyingEngine(std::ostream& out, LeafAnalysisOptions options)
+    : inner(options), out_(out) {}
+
+CertifyingEngine::Cell CertifyingEngine::root(const PspTree& t) {
+  tree_ = &t;
+  out_ << "PSPCERT 1.0\n";
+  out_ << "window " << to_string(t.window.x0) << ' ' << to_string(t.window.y0) << ' '
+       << to_string(t.window.x1) << ' ' << to_string(t.window.y1) << ' '
+       << to_string(t.window.z) << '\n';
+  out_ << "lines " << t.lines.size() << '\n';
+  return inner.root(t);
+}
+
+void CertifyingEngine::begin_node(int node) {
+  current_ = node;
+  out_ << "node " << node << '\n';
+  if (node != 0) {
+    out_ << pending_drops_.back();
+    pending_drops_.pop_back();
+  }
+}
+
+Side CertifyingEngine::decide(Cell& cell, int line) {
+  const Side s = inner.decide(cell, line);
+  const auto start = std::chrono::steady_clock::now();
+  const Vec6<Int>& h = tree_->normals[static_cast<size_t>(line)];
+  if (s == Side::Cut) {
+    out_ << "cut " << line << ' ' << cells.cut_points(cell, h, current_) << '\n';
+  } else {
+    const Vec6<Int> target = s == Side::Positive ? h : negated(h);
+    out_ << "side " << line << ' ' << (s == Side::Positive ? '+' : '-') << ' '
+         << cells.farkas(cell, target) << '\n';
+    ++stats.side;
+  }
+  stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+void CertifyingEngine::split(const Cell& parent, int line, Cell& positive, Cell& negative) {
+  inner.split(parent, line, positive, negative);
+  const auto start = std::chrono::steady_clock::now();
+  // The facets each half dropped, each implied by that half's facets.
+  auto drops = [&](const Cell& child) {
+    std::string facts;
+    for (size_t f = 0; f < parent.facet_count(); ++f) {
+      const int tag = parent.facet_tags[f];
+      bool kept = false;
+      for (int t : child.facet_tags) kept = kept || t == tag;
+      if (kept) continue;
+      facts += "drop " + std::to_string(tag) + " " + cells.farkas(child, parent.facet(f)) + "\n";
+      ++stats.drop;
+    }
+    return facts;
+  };
+  pending_drops_.push_back(drops(negative));
+  pending_drops_.push_back(drops(positive));
+  stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 CertifyingEngine::Emptiness CertifyingEngine::certify_empty(int node, const Cell& cell, int tau,
                                                             const std::optional<Vec6<Int>>& zero) {
   Emptiness e;
   e.tau = tau;
   e.zero = zero;
-  e.facts = "empty " + std::to_string(node) + " " + (tau > 0 ? "+" : "-");
-  if (zero) {
-    e.facts += " zero " + ints(*zero);
-    e.zeros = 1;
-  }
-  e.facts += " " + polar_split_tree(cell, tau, 0, e.splits) + "\n";
+  e.facts = "empty " + std::to_string(node) + " " + cells.empty(cell, tau, zero, e.splits) + "\n";
+  e.zeros = zero ? 1 : 0;
   e.empties = 1;
   return e;
 }
@@ -321,18 +321,9 @@ void CertifyingEngine::at_leaf(Cell& cell, PspTree& tree, int node) {
   const EmptinessResult<Int> r = inner.leaves.analyse(cell, tree, node);
   const auto start = std::chrono::steady_clock::now();
   if (r.verdict == psp::Emptiness::NonEmpty) {
-    std::vector<Vec6<Int>> constraints;
-    for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(cell.facet(f));
-    const auto line =
-        real_line_inside(constraints, *r.positive, *r.negative, interior(cell), cell.rays());
-    if (line) {
-      out_ << "nonempty " << node << ' ' << line->first.x << ' ' << line->first.y << ' '
-           << line->first.z << ' ' << line->second.x << ' ' << line->second.y << ' '
-           << line->second.z << '\n';
+    if (const auto line = cells.real_line(cell, r, node)) {
+      out_ << "nonempty " << node << ' ' << *line << '\n';
       ++stats.nonempty;
-    } else {
-      ++stats.uncertified;
-      ++stats.uncertified_lines;
     }
   } else if (r.verdict == psp::Emptiness::Empty) {
     std::optional<Vec6<Int>> zero;
@@ -352,7 +343,7 @@ void CertifyingEngine::end_node(Cell& cell, PspTree& tree, int node) {
     // children's certificates are then superseded), else keep theirs.
     Emptiness e;
     const int tau = a->second.tau;
-    if (tau != 0 && tau == b->second.tau && nonnegative_gram(cell, tau)) {
+    if (tau != 0 && tau == b->second.tau && cells.nonnegative_gram(cell, tau)) {
       e = certify_empty(node, cell, tau, a->second.zero ? a->second.zero : b->second.zero);
     } else {
       e.tau = 0;
@@ -374,10 +365,10 @@ void CertifyingEngine::end_node(Cell& cell, PspTree& tree, int node) {
   stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void CertifyingEngine::finish() {
+void CertifyingEngine::finish(bool write_end) {
   for (auto& [node, e] : finished_) write(e);  // the root, when everything is empty
   finished_.clear();
-  out_ << "end\n";
+  if (write_end) out_ << "end\n";
 }
 
 }  // namespace psp

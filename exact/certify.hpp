@@ -48,6 +48,35 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
                                                           const Vec6<Int>& interior,
                                                           const std::vector<Vec6<Int>>& rays);
 
+// Certificates about single cells, shared by the build's engine and the
+// visibility trim (exact/visibility.hpp). Each returns the text of a fact's
+// arguments in docs/certificate-format.md; failures count as uncertified
+// (and the checker then rejects the certificate).
+class CellCertifier {
+ public:
+  using Cell = Cone<Int>;
+  // A strictly interior point (the sum of the rays), cached per key.
+  const Vec6<Int>& interior(const Cell& cell, long key);
+  // "x+ x-": two strictly interior points on opposite strict sides of h.
+  std::string cut_points(const Cell& cell, const Vec6<Int>& h, long key);
+  // "den k tag num ...": target = (1/den) sum num_i a_{tag_i} over the
+  // cell's facets, num_i >= 0.
+  std::string farkas(const Cell& cell, const Vec6<Int>& target);
+  // "tau [zero x] tree" of an empty cell (Q of sign tau on it).
+  std::string empty(const Cell& cell, int tau, const std::optional<Vec6<Int>>& zero, long& splits);
+  // "px py pz qx qy qz": a real line strictly inside a non-empty cell.
+  std::optional<std::string> real_line(const Cell& cell, const EmptinessResult<Int>& r, long key);
+  bool nonnegative_gram(const Cell& cell, int tau);
+
+  CertificateStats stats;
+  GuidedStats guided;
+
+ private:
+  std::string polar_split_tree(const Cell& cell, int tau, int depth, long& splits);
+  Vec6<Int> interior_;
+  long interior_key_ = -1;
+};
+
 // The engine wrapper that writes the certificate of a RayEngine build.
 class CertifyingEngine {
  public:
@@ -63,11 +92,14 @@ class CertifyingEngine {
   bool leaf_cells_needed() const { return true; }
   size_t mark() const { return inner.mark(); }
   void rollback(size_t m) { inner.rollback(m); }
-  void finish();  // after the build: flush and write the trailer
+  // After the build: the last emptiness facts, then "end" unless a
+  // visibility section (exact/visibility.hpp) is still to come.
+  void finish(bool write_end = true);
 
   RayEngine inner;
-  CertificateStats stats;
-  const GuidedStats& lp_stats() const { return guided_; }
+  CellCertifier cells;
+  CertificateStats& stats = cells.stats;
+  const GuidedStats& lp_stats() const { return cells.guided; }
 
  private:
   struct Emptiness {  // a finished subtree all of whose leaves are empty
@@ -76,21 +108,14 @@ class CertifyingEngine {
     std::optional<Vec6<Int>> zero;   // a nonzero point of its closed cell with Q = 0
     long empties = 0, zeros = 0, splits = 0;  // what the facts hold
   };
-  const Vec6<Int>& interior(const Cell& cell);
-  std::string farkas(const Cell& cell, const Vec6<Int>& target);
   Emptiness certify_empty(int node, const Cell& cell, int tau, const std::optional<Vec6<Int>>& zero);
-  bool nonnegative_gram(const Cell& cell, int tau);
-  std::string polar_split_tree(const Cell& cell, int tau, int depth, long& splits);
   void write(const Emptiness& e);
 
   std::ostream& out_;
-  GuidedStats guided_;
   const PspTree* tree_ = nullptr;
   int current_ = -1;
   std::vector<std::string> pending_drops_;  // stack: the next child's drop facts on top
   std::map<int, Emptiness> finished_;       // all-empty subtrees whose parent has not ended
-  Vec6<Int> interior_;
-  int interior_of_ = -1;
 };
 
 }  // namespace psp

@@ -18,7 +18,8 @@ const std::vector<std::string>& scene_columns() {
   static const std::vector<std::string> columns = {
       "faces", "lines", "leaves", "transparent_leaves", "nodes", "height",
       "c_leaves", "c_nodes", "c_height", "g_leaves", "g_nodes", "g_height",
-      "cg_leaves", "cg_nodes", "cg_height", "v_leaves", "v_nodes", "cgv_leaves", "cgv_nodes",
+      "cg_leaves", "cg_nodes", "cg_height", "v_leaves", "v_nodes", "v_height", "cgv_leaves", "cgv_nodes",
+      "cgv_height", "cgv_separator_splits", "cgv_real_splits",
       "build_seconds", "leaf_analysis_seconds", "c_seconds", "g_seconds", "cg_seconds",
       "v_seconds", "cgv_seconds",
       "cut_tests", "lp_calls", "dd_steps", "empty_leaves", "boundary_only_leaves",
@@ -62,8 +63,12 @@ SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size, std::string* sc
     const TreeStats ts = t.tree.stats();
     v[name + "_leaves"] = static_cast<double>(ts.leaves);
     v[name + "_nodes"] = static_cast<double>(ts.nodes);
-    if (mode != Trim::V && mode != Trim::CGV) v[name + "_height"] = ts.height;
+    v[name + "_height"] = ts.height;
     v[name + "_seconds"] = t.seconds;
+    if (mode == Trim::CGV) {
+      v["cgv_separator_splits"] = static_cast<double>(t.visibility.separator_splits);
+      v["cgv_real_splits"] = static_cast<double>(t.visibility.real_splits);
+    }
   }
   v["build_seconds"] = r.build_seconds;
   v["leaf_analysis_seconds"] = r.leaves.seconds;

@@ -2,6 +2,7 @@
 
 #include "exact/ray_engine.hpp"
 
+#include <cfenv>
 #include <chrono>
 #include <stdexcept>
 
@@ -26,7 +27,31 @@ std::string to_string(ArithMode m) {
   return m == ArithMode::Exact ? "exact" : m == ArithMode::Filtered ? "filtered" : "double";
 }
 
+namespace {
+
+// The filters' error bounds and the float build assume IEEE round-to-nearest
+// (proofs-notes/interval-filter.md). A host program may have changed it (PPL
+// leaves it rounding upwards); the build runs in the default mode and the
+// caller's mode is restored afterwards.
+class RoundToNearest {
+ public:
+  RoundToNearest() : saved_(std::fegetround()) {
+    if (saved_ != FE_TONEAREST) std::fesetround(FE_TONEAREST);
+  }
+  ~RoundToNearest() {
+    if (saved_ != FE_TONEAREST) std::fesetround(saved_);
+  }
+  RoundToNearest(const RoundToNearest&) = delete;
+  RoundToNearest& operator=(const RoundToNearest&) = delete;
+
+ private:
+  int saved_;
+};
+
+}  // namespace
+
 PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o) {
+  const RoundToNearest rounding;
   PipelineResult r;
   r.tree = empty_tree(scene, window);
   if (o.certificate) {
@@ -34,7 +59,7 @@ PipelineResult build_tree(const Scene& scene, const Window& window, const Pipeli
     if (o.arith == ArithMode::Double) throw std::invalid_argument("certificates need exact arithmetic");
     CertifyingEngine e(*o.certificate, o.leaves);
     r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
-    e.finish();
+    e.finish(!o.certificate_open);
     r.cut_tests = e.inner.cut_tests;
     r.dd_steps = e.inner.dd_steps;
     r.leaves = e.inner.leaves;
@@ -69,10 +94,20 @@ PipelineResult build_tree(const Scene& scene, const Window& window, const Pipeli
   return r;
 }
 
-TrimResult timed_trim(const PspTree& tree, Trim mode) {
+TrimResult timed_trim(const PspTree& tree, Trim mode, std::ostream* certificate, CertificateStats* stats) {
   const auto start = std::chrono::steady_clock::now();
   TrimResult r;
-  r.tree = trim(tree, mode);
+  if (mode == Trim::V || mode == Trim::CGV) {
+    CellCertifier cells;
+    const Scene scene = scene_of(tree);
+    r.tree = mode == Trim::V ? trim_visibility(tree, scene, false, &r.visibility, certificate, &cells)
+                             : trim_visibility(trim_empty(tree), scene, true, &r.visibility, certificate, &cells);
+    if (certificate) *certificate << "end\n";
+    if (stats) *stats = cells.stats;
+  } else {
+    if (certificate) throw std::invalid_argument("timed_trim: only V and CGV write a certificate section");
+    r.tree = trim(tree, mode);
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

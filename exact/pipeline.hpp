@@ -7,6 +7,7 @@
 #include "exact/leaf_analysis.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/trim.hpp"
+#include "exact/visibility.hpp"
 
 #include <string>
 
@@ -32,6 +33,7 @@ struct PipelineOptions {
   LeafAnalysisOptions leaves;         // emptiness (needed by G) and skeleton test
   BuildProgress progress;
   std::ostream* certificate = nullptr;  // when set (cut == Rays): write the certificate
+  bool certificate_open = false;  // leave out its "end": a visibility section follows (timed_trim)
 };
 
 struct PipelineResult {
@@ -49,7 +51,11 @@ PipelineResult build_tree(const Scene& scene, const Window& window, const Pipeli
 struct TrimResult {
   PspTree tree;
   double seconds = 0;
+  VisibilityStats visibility;  // V and CGV
 };
-TrimResult timed_trim(const PspTree& tree, Trim mode);
+// With `certificate` (V and CGV only, after a build with certificate_open):
+// writes the visibility section and the certificate's "end".
+TrimResult timed_trim(const PspTree& tree, Trim mode, std::ostream* certificate = nullptr,
+                      CertificateStats* stats = nullptr);
 
 }  // namespace psp

@@ -2,12 +2,15 @@
 
 #include "checker/cone_check.hpp"
 #include "exact/atomic_file.hpp"
+#include "checker/checker.hpp"
 #include "exact/builder.hpp"
+#include "exact/certify.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/random_scene.hpp"
 #include "exact/ray_engine.hpp"
 #include "exact/simplex.hpp"
 #include "exact/skeleton_lemma.hpp"
+#include "exact/tree_io.hpp"
 #include "exact/trim.hpp"
 #include "exact/visibility.hpp"
 
@@ -34,12 +37,18 @@ Scene random_of(int n, std::uint64_t seed, std::int64_t size = 65536) {
   return random_scene(o);
 }
 
-// The scenes a theorem runs on: SPEC §7's for n = 1..max_n.
-std::vector<Scene> scenes_for(const TheoremOptions& o) {
-  std::vector<Scene> out;
+// The scenes a theorem runs on: SPEC §7's for n = 1..max_n, with progress.
+void for_each_scene(const TheoremOptions& o, const std::function<void(const Scene&)>& f) {
+  const double total = static_cast<double>(o.max_n) * o.scenes;
+  long done = 0;
   for (int n = 1; n <= o.max_n; ++n)
-    for (int k = 0; k < o.scenes; ++k) out.push_back(random_of(n, o.seed + static_cast<std::uint64_t>(k)));
-  return out;
+    for (int k = 0; k < o.scenes; ++k) {
+      const Scene s = random_of(n, o.seed + static_cast<std::uint64_t>(k));
+      if (o.progress) o.progress(done / total, s.source);
+      f(s);
+      ++done;
+    }
+  if (o.progress) o.progress(1.0, "done");
 }
 
 PspTree build(const Scene& s, bool emptiness) {
@@ -137,7 +146,7 @@ TheoremResult skeleton_lemma(const TheoremOptions& o) {
   r.name = "skeleton-lemma";
   // (a) every leaf of generated trees: the complete test against the 1-skeleton.
   long leaves = 0, missed = 0, boundary_only = 0, not_pointed = 0;
-  for (const Scene& s : scenes_for(o)) {
+  for_each_scene(o, [&](const Scene& s) {
     PspTree t = empty_tree(s, default_window(s));
     RayEngine e(LeafAnalysisOptions{true, true});
     build_depth_first(t, e);
@@ -145,7 +154,7 @@ TheoremResult skeleton_lemma(const TheoremOptions& o) {
     not_pointed += e.leaves.skeleton_not_applicable;
     for (const auto& d : e.leaves.disagreements)
       (d.kind == SkeletonDisagreement::Kind::MissedRealLine ? missed : boundary_only)++;
-  }
+  });
   r.lines.push_back("tree leaves: " + str(leaves) + " tested (" + str(not_pointed) +
                     " not pointed), " + str(missed) + " with a real line the 1-skeleton misses, " +
                     str(boundary_only) + " where the skeleton touches the quadric only on the boundary");
@@ -156,13 +165,14 @@ TheoremResult skeleton_lemma(const TheoremOptions& o) {
     r.holds = missed == 0;
     return r;
   }
-  ::mkdir(o.out.c_str(), 0777);
+  make_directories(o.out);
   const std::string file = o.out + "/skeleton-counterexample.pspcone";
   write_file_atomically(file, to_pspcone(*c));
   std::ifstream in(file);
   const check::Verdict v = check::check_cone(in, file);
   r.holds = false;
   r.counterexample = file;
+  r.counterexample_verified = v.verified;
   r.lines.push_back("adversarial: counterexample after " + str(c->trials) + " random cones: " + file);
   r.lines.push_back("the checker says: " + v.message);
   for (const auto& why : c->edge_reasons) r.lines.push_back("  " + why);
@@ -225,9 +235,14 @@ std::set<std::vector<int>> leaf_signs(const PspTree& t, const Arrangement& a) {
   return out;
 }
 
-// Is {x : header . x > 0, s_j h_j . x > 0} non-empty? By Gordan's theorem,
-// iff 0 is no convex combination of the rows: an exact LP.
-bool strictly_feasible(const std::vector<Vec6<Int>>& rows) {
+// Is {x : r . x > 0 for all rows r} non-empty? By Gordan's theorem, iff 0
+// is no convex combination of the rows: an exact LP. Either answer comes
+// with a certificate checked here by plain exact arithmetic, not the LP: an
+// interior point, or multipliers lambda >= 0, not all 0, with sum lambda r = 0.
+struct Feasibility {
+  bool feasible = false, certified = false;
+};
+Feasibility strictly_feasible(const std::vector<Vec6<Int>>& rows) {
   std::vector<std::vector<Int>> cols;
   for (const auto& r : rows) {
     std::vector<Int> c(r.begin(), r.end());
@@ -236,10 +251,33 @@ bool strictly_feasible(const std::vector<Vec6<Int>>& rows) {
   }
   std::vector<Int> target(7, Int(0));
   target[6] = 1;
-  return !cone_membership_guided(cols, target).member;
+  const auto a = cone_membership_guided(cols, target);
+  Feasibility f;
+  f.feasible = !a.member;
+  if (a.member) {
+    Vec6<Int> sum{0, 0, 0, 0, 0, 0};
+    Int total = 0;
+    bool nonneg = true;
+    for (size_t j = 0; j < rows.size(); ++j) {
+      nonneg = nonneg && a.lambda[j] >= 0;
+      total += a.lambda[j];
+      for (int k = 0; k < 6; ++k) sum[k] += a.lambda[j] * rows[j][k];
+    }
+    f.certified = nonneg && total > 0 && is_zero(sum);
+  } else if (a.witness.size() == 7) {
+    Vec6<Int> x;
+    for (int k = 0; k < 6; ++k) x[k] = -a.witness[static_cast<size_t>(k)];
+    f.certified = true;
+    for (const auto& r : rows) f.certified = f.certified && sgn(dot(r, x)) > 0;
+  }
+  return f;
 }
 
-long count_cells(const PspTree& t, const Arrangement& a, SplitMix64& g) {
+struct CellCount {
+  long cells = 0, interior_points = 0, gordan = 0, uncertified = 0;
+};
+
+CellCount count_cells(const PspTree& t, const Arrangement& a, SplitMix64& g) {
   const auto header = header_normals(t.window);
   // A generic interior point to start: a random real line through the window.
   std::vector<int> start;
@@ -260,40 +298,57 @@ long count_cells(const PspTree& t, const Arrangement& a, SplitMix64& g) {
     for (size_t j = 0; j < s.size(); ++j) rows.push_back(s[j] > 0 ? a.planes[j] : negated(a.planes[j]));
     return rows;
   };
-  std::set<std::vector<int>> seen{start};
+  // Breadth-first over sign vectors, flipping one sign at a time: the cells
+  // of an arrangement are connected through their facets.
+  CellCount c;
+  std::set<std::vector<int>> seen{start}, rejected;
   std::vector<std::vector<int>> todo{start};
+  ++c.interior_points;  // the start: a real line, strictly inside
   while (!todo.empty()) {
     const auto s = todo.back();
     todo.pop_back();
     for (size_t j = 0; j < s.size(); ++j) {
       auto n = s;
       n[j] = -n[j];
-      if (seen.count(n) || !strictly_feasible(rows_of(n))) continue;
+      if (seen.count(n) || rejected.count(n)) continue;
+      const Feasibility f = strictly_feasible(rows_of(n));
+      if (!f.certified) ++c.uncertified;
+      if (!f.feasible) {
+        ++c.gordan;
+        rejected.insert(n);
+        continue;
+      }
+      ++c.interior_points;
       seen.insert(n);
       todo.push_back(n);
     }
   }
-  return static_cast<long>(seen.size());
+  c.cells = static_cast<long>(seen.size());
+  return c;
 }
 
 TheoremResult arrangement_cells(const TheoremOptions& o) {
   TheoremResult r;
   r.name = "arrangement-cells";
   long scenes = 0, cells = 0, orders = 0, height_changes = 0, c_changes = 0;
+  long interior = 0, gordan = 0, uncertified = 0;
   SplitMix64 g(o.seed);
-  for (const Scene& s : scenes_for(o)) {
+  for_each_scene(o, [&](const Scene& s) {
     const PspTree t = build(s, false);
     const Arrangement a = arrangement_of(t);
     const auto signs = leaf_signs(t, a);
-    const long count = count_cells(t, a, g);
+    const CellCount count = count_cells(t, a, g);
     ++scenes;
-    cells += count;
-    if (static_cast<long>(signs.size()) != t.stats().leaves || count != t.stats().leaves) {
+    cells += count.cells;
+    interior += count.interior_points;
+    gordan += count.gordan;
+    uncertified += count.uncertified;
+    if (static_cast<long>(signs.size()) != t.stats().leaves || count.cells != t.stats().leaves) {
       r.holds = false;
       r.lines.push_back("COUNTEREXAMPLE " + s.source + ": " + str(t.stats().leaves) + " leaves, " +
-                        str(static_cast<long>(signs.size())) + " distinct sign vectors, " + str(count) +
+                        str(static_cast<long>(signs.size())) + " distinct sign vectors, " + str(count.cells) +
                         " cells counted by LP");
-      continue;
+      return;
     }
     // Other insertion orders: the same cells, maybe another height and C size.
     for (int k = 0; k < 3; ++k) {
@@ -312,9 +367,16 @@ TheoremResult arrangement_cells(const TheoremOptions& o) {
       height_changes += u.stats().height != t.stats().height;
       c_changes += trim(u, Trim::C).stats().nodes != trim(t, Trim::C).stats().nodes;
     }
+  });
+  if (uncertified) {
+    r.holds = false;
+    r.lines.push_back("FAILED: " + str(uncertified) + " LP answers came without a valid certificate");
   }
   r.lines.push_back(str(scenes) + " scenes: leaves = distinct sign vectors = cells counted independently by "
                     "exact LP over sign vectors (" + str(cells) + " cells in all)");
+  r.lines.push_back("certificates, checked by exact dot products: " + str(interior) +
+                    " cells with a strictly interior point, " + str(gordan) +
+                    " sign vectors refuted by Gordan multipliers, " + str(uncertified) + " uncertified");
   r.lines.push_back(str(orders) + " shuffled insertion orders: the same cells every time; the height changed in " +
                     str(height_changes) + " and the C-trimmed size in " + str(c_changes) + " of them");
   return r;
@@ -422,11 +484,37 @@ TheoremResult trims_preserve_visibility(const TheoremOptions& o) {
   std::map<std::string, long> agree;
   long lines = 0, boundary = 0;
   SplitMix64 g(o.seed);
-  for (const Scene& s : scenes_for(o)) {
+  long certified = 0;
+  for_each_scene(o, [&](const Scene& s) {
     const Window w = default_window(s);
-    const PspTree base = build(s, true);
+    // The base tree with its certificate, left open for a visibility section.
+    PspTree base = empty_tree(s, w);
+    std::ostringstream build_cert;
+    CertifyingEngine engine(build_cert, LeafAnalysisOptions{true, false});
+    build_depth_first(base, engine);
+    engine.finish(false);
     std::vector<PspTree> trees;
-    for (Trim m : modes) trees.push_back(trim(base, m));
+    for (Trim m : modes) {
+      if (m != Trim::V && m != Trim::CGV) {
+        trees.push_back(trim(base, m));
+        continue;
+      }
+      // V and CGV are certified and checked by the independent checker.
+      std::ostringstream cert;
+      cert << build_cert.str();
+      CellCertifier cells;
+      trees.push_back(m == Trim::V ? trim_visibility(base, s, false, nullptr, &cert, &cells)
+                                   : trim_visibility(trim_empty(base), s, true, nullptr, &cert, &cells));
+      cert << "end\n";
+      std::istringstream tree_in(tree_text(trees.back(), m, false)), cert_in(cert.str());
+      const check::Verdict v = check::check(s, tree_in, s.source + " " + to_string(m), &cert_in, "certificate");
+      if (v.verified) {
+        ++certified;
+      } else {
+        r.holds = false;
+        r.lines.push_back("FAILED to certify the " + to_string(m) + " tree of " + s.source + ": " + v.message);
+      }
+    }
     for (int i = 0; i < o.lines; ++i) {
       const auto [p, q] = window_line(g, w);
       const Vec6<Int> l = plucker_integer(p, q);
@@ -468,11 +556,12 @@ TheoremResult trims_preserve_visibility(const TheoremOptions& o) {
         }
       }
     }
-  }
+  });
   std::string per;
   for (Trim m : modes) per += " " + to_string(m) + " " + str(agree[to_string(m)]);
   r.lines.push_back(str(lines) + " sampled real lines (" + str(boundary) + " on an edge line skipped): the visible "
                     "polygon from each tree agrees with exact ray shooting:" + per);
+  r.lines.push_back(str(certified) + " V and CGV trees certified and verified by the independent checker");
   return r;
 }
 
@@ -488,7 +577,7 @@ TheoremResult size_bound(const TheoremOptions& o) {
   r.name = "size-bound";
   std::map<int, std::pair<double, double>> by_n;  // n -> (max ratio, sum ratio)
   std::map<int, int> count;
-  for (const Scene& s : scenes_for(o)) {
+  for_each_scene(o, [&](const Scene& s) {
     const PspTree t = build(s, false);
     const long m = static_cast<long>(arrangement_of(t).planes.size());
     Int bound = 0;
@@ -503,7 +592,7 @@ TheoremResult size_bound(const TheoremOptions& o) {
     by_n[n].first = std::max(by_n[n].first, ratio);
     by_n[n].second += ratio;
     ++count[n];
-  }
+  });
   for (const auto& [n, x] : by_n) {
     const long m = 3L * n;
     Int bound = 0;
@@ -545,7 +634,7 @@ TheoremResult depth_first_equals_fig4(const TheoremOptions& o) {
 const std::vector<TheoremInfo>& theorems() {
   static const std::vector<TheoremInfo> list = {
       {"skeleton-lemma", "a Plücker polyhedron misses the Grassmann quadric iff its 1-skeleton does (paper, 3.2)",
-       "proofs-notes/skeleton-lemma.md"},
+       "proofs-notes/skeleton-lemma.md", false},
       {"arrangement-cells", "the untrimmed tree's leaves are exactly the cells of the arrangement of the inserted "
                             "hyperplanes inside the header, whatever the insertion order",
        "proofs-notes/arrangement.md"},

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct TheoremOptions {
   long trials = 50000;      // adversarial cones (skeleton-lemma)
   int lines = 400;          // sampled lines per scene
   std::string out = "theorem-output";  // where counterexamples go
+  std::function<void(double, const std::string&)> progress;  // fraction done, what
 };
 
 struct TheoremResult {
@@ -24,10 +26,12 @@ struct TheoremResult {
   bool holds = true;              // false: refuted (a counterexample is given)
   std::vector<std::string> lines;  // what was verified, or the counterexample
   std::string counterexample;     // a file the checker accepts, when refuted
+  bool counterexample_verified = false;  // the independent checker accepted it
 };
 
 struct TheoremInfo {
   std::string name, claim, note;
+  bool expected_to_hold = true;  // what the note proves; false: the note refutes it
 };
 
 const std::vector<TheoremInfo>& theorems();

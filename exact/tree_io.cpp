@@ -5,21 +5,30 @@
 namespace psp {
 
 void write_tree(std::ostream& out, const PspTree& t, Trim trim, bool with_records) {
-  out << "PSPTREE 1.0\n";
+  const bool v = trim == Trim::V || trim == Trim::CGV;
+  out << (v ? "PSPTREE 1.1\n" : "PSPTREE 1.0\n");
   out << "window " << to_string(t.window.x0) << ' ' << to_string(t.window.y0) << ' '
       << to_string(t.window.x1) << ' ' << to_string(t.window.y1) << ' ' << to_string(t.window.z)
       << '\n';
   out << "lines " << t.lines.size() << '\n';
   out << "trim " << to_string(trim) << '\n';
+  if (v) {
+    out << "separators " << t.separators.size() << '\n';
+    for (size_t k = 0; k < t.separators.size(); ++k) {
+      const Separator& s = t.separators[k];
+      out << "s " << t.lines.size() + k << ' ' << s.first << ' ' << s.second << ' ' << s.normal[0] << ' '
+          << s.normal[1] << ' ' << s.normal[2] << '\n';
+    }
+  }
   out << "nodes " << t.nodes.size() << '\n';
-  for (size_t v = 0; v < t.nodes.size(); ++v) {
-    const Node& n = t.nodes[v];
+  for (size_t id = 0; id < t.nodes.size(); ++id) {
+    const Node& n = t.nodes[id];
     if (!n.is_leaf()) {
-      out << "i " << v << ' ' << n.split << ' ' << n.child[0] << ' ' << n.child[1] << '\n';
+      out << "i " << id << ' ' << n.split << ' ' << n.child[0] << ' ' << n.child[1] << '\n';
       continue;
     }
     const char e = n.emptiness == Emptiness::Empty ? 'e' : n.emptiness == Emptiness::NonEmpty ? 'n' : 'u';
-    out << "l " << v << ' ' << e << ' ' << n.stabs.size();
+    out << "l " << id << ' ' << e << ' ' << n.stabs.size();
     for (const auto& s : n.stabs) out << ' ' << s.polygon << ':' << (s.direction > 0 ? '+' : '-');
     out << '\n';
   }

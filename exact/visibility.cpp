@@ -1,5 +1,6 @@
 #include "exact/visibility.hpp"
 
+#include "exact/certify.hpp"
 #include "exact/grassmann.hpp"
 #include "exact/ray_engine.hpp"
 
@@ -78,8 +79,9 @@ namespace {
 
 class VisibilitySplitter {
  public:
-  VisibilitySplitter(PspTree& out, const Scene& scene, bool emptiness, VisibilityStats& stats)
-      : t_(out), scene_(scene), emptiness_(emptiness), stats_(stats) {}
+  VisibilitySplitter(PspTree& out, const Scene& scene, bool emptiness, VisibilityStats& stats,
+                     std::ostream* certificate, CellCertifier* cells)
+      : t_(out), scene_(scene), emptiness_(emptiness), stats_(stats), out_(certificate), cells_(cells) {}
 
   // Index of the separator with P before Q on its positive side (made on demand).
   int separator(int p, int q) {
@@ -124,6 +126,7 @@ class VisibilitySplitter {
         const int id = separator(pi, pj);
         const Separator& s = t_.separators[static_cast<size_t>(id) - t_.lines.size()];
         const Side side = classify(cell, Hyperplane<Int>(s.normal));
+        if (out_) certify_side(cell, id, s.normal, side);
         const int i_first = (s.first == stabs[i].polygon) ? 1 : -1;
         const int f = side == Side::Cut ? 0 : (side == Side::Positive ? i_first : -i_first);
         first[i][j] = f;
@@ -142,8 +145,53 @@ class VisibilitySplitter {
       split(v, cut.second, cell);
       return;
     }
-    throw std::logic_error("visibility: no polygon is first on a cell no separator cuts");
+    // Every pair in one order on the whole cell, yet no polygon first: the
+    // order is cyclic, which no real line can realise (along a line the hits
+    // are totally ordered), so the cell holds no real line
+    // (proofs-notes/visibility-map.md).
+    ++stats_.cyclic_pieces;
+    finish(v, -1);
+    t_.nodes[static_cast<size_t>(v)].emptiness = Emptiness::Empty;
   }
+
+ private:
+  void certify_side(const Cone<Int>& cell, int id, const Vec6<Int>& normal, Side side) {
+    if (side == Side::Cut) {
+      *out_ << "cut " << id << ' ' << cells_->cut_points(cell, normal, key_) << '\n';
+    } else {
+      *out_ << "side " << id << ' ' << (side == Side::Positive ? '+' : '-') << ' '
+            << cells_->farkas(cell, side == Side::Positive ? normal : negated(normal)) << '\n';
+      ++cells_->stats.side;
+    }
+  }
+
+  void certify_emptiness(const Cone<Int>& half, const EmptinessResult<Int>& r) {
+    if (r.verdict == Emptiness::NonEmpty) {
+      if (const auto line = cells_->real_line(half, r, key_)) {
+        *out_ << "piece-nonempty " << *line << '\n';
+        ++cells_->stats.nonempty;
+      } else {
+        *out_ << "piece-unknown\n";  // rejected by the checker; counted as uncertified
+      }
+    } else if (r.verdict == Emptiness::Empty) {
+      std::optional<Vec6<Int>> zero;
+      if (r.zero) zero = primitive_integer_multiple(*r.zero);
+      long splits = 0;
+      *out_ << "piece-empty " << half.facet_count();
+      for (const int tag : half.facet_tags) *out_ << ' ' << tag;
+      *out_ << ' ' << cells_->empty(half, r.q_sign, zero, splits) << '\n';
+      ++cells_->stats.empty;
+      cells_->stats.empty_splits += splits;
+      cells_->stats.zero += zero ? 1 : 0;
+    } else {
+      *out_ << "piece-unknown\n";
+      ++cells_->stats.uncertified;
+    }
+  }
+
+ public:
+  // A new cell: the certifier's cached interior point is stale.
+  void next_cell() { --key_; }
 
  private:
   void finish(std::int32_t v, int index) {
@@ -168,7 +216,9 @@ class VisibilitySplitter {
     n.child[0] = c0;
     n.child[1] = c0 + 1;
     const std::vector<Stab> stabs = n.stabs;
-    const Emptiness e = n.emptiness;
+    // Without the emptiness test a piece of an empty cell is empty, of a
+    // non-empty one unknown.
+    const Emptiness e = n.emptiness == Emptiness::Empty ? Emptiness::Empty : Emptiness::Unknown;
     for (int i = 0; i < 2; ++i) {
       Node& c = t_.nodes[static_cast<size_t>(c0 + i)];
       c.parent = v;
@@ -180,11 +230,15 @@ class VisibilitySplitter {
     Cone<Int> pos, neg;
     const size_t mark = cell.store->mark();
     split_cone(cell, Hyperplane<Int>(t_.separators[static_cast<size_t>(id) - t_.lines.size()].normal), pos, neg);
+    int nonempty = 0;
     for (int i = 0; i < 2; ++i) {
       const Cone<Int>& half = i == 0 ? pos : neg;
+      next_cell();
       if (emptiness_) {
         const auto r = decide_emptiness(half);
+        if (out_) certify_emptiness(half, r);
         t_.nodes[static_cast<size_t>(c0 + i)].emptiness = r.verdict;
+        nonempty += r.verdict == Emptiness::NonEmpty;
         if (r.verdict == Emptiness::Empty) {
           ++stats_.empty_pieces;
           finish(c0 + i, -1);
@@ -193,6 +247,7 @@ class VisibilitySplitter {
       }
       resolve(c0 + i, half);
     }
+    stats_.real_splits += nonempty == 2;
     cell.store->rollback(mark);
   }
 
@@ -200,6 +255,9 @@ class VisibilitySplitter {
   const Scene& scene_;
   bool emptiness_;
   VisibilityStats& stats_;
+  std::ostream* out_;
+  CellCertifier* cells_;
+  long key_ = -2;  // the certifier's interior cache key of the current cell (node ids are >= 0)
   std::map<std::pair<int, int>, int> index_;
 };
 
@@ -269,20 +327,32 @@ PspTree merge_visible(const PspTree& t, bool remove_empty, VisibilityStats& stat
 }  // namespace
 
 PspTree trim_visibility(const PspTree& tree, const Scene& scene, bool with_emptiness,
-                        VisibilityStats* stats) {
+                        VisibilityStats* stats, std::ostream* certificate, CellCertifier* cells) {
   if (auto why = visibility_unsupported(scene, tree.window)) throw std::invalid_argument(*why);
+  if (certificate && !cells) throw std::invalid_argument("trim_visibility: a certificate needs a CellCertifier");
   VisibilityStats local;
   VisibilityStats& st = stats ? *stats : local;
   PspTree t = tree;
-  VisibilitySplitter splitter(t, scene, with_emptiness, st);
-  const size_t leaves = t.nodes.size();
-  for (size_t v = 0; v < leaves; ++v) {
-    if (!t.nodes[v].is_leaf()) continue;
-    if (t.nodes[v].stabs.size() >= 2) {
+  VisibilitySplitter splitter(t, scene, with_emptiness, st, certificate, cells);
+  if (certificate) *certificate << "visibility " << (with_emptiness ? "CGV" : "V") << '\n';
+  // The leaves in pre-order (the order the certificate names them in).
+  std::vector<std::int32_t> leaves, todo{0};
+  while (!todo.empty()) {
+    const std::int32_t v = todo.back();
+    todo.pop_back();
+    const Node& n = t.nodes[static_cast<size_t>(v)];
+    if (n.is_leaf()) leaves.push_back(v);
+    else todo.insert(todo.end(), {n.child[1], n.child[0]});
+  }
+  for (size_t k = 0; k < leaves.size(); ++k) {
+    const std::int32_t v = leaves[k];
+    if (t.nodes[static_cast<size_t>(v)].stabs.size() >= 2) {
       ++st.leaves_split;
-      splitter.resolve(static_cast<std::int32_t>(v), node_cone(t, static_cast<std::int32_t>(v)));
+      if (certificate) *certificate << "vleaf " << k << '\n';
+      splitter.next_cell();
+      splitter.resolve(v, node_cone(t, v));
     } else {
-      Node& n = t.nodes[v];
+      Node& n = t.nodes[static_cast<size_t>(v)];
       n.visible = n.stabs.empty() ? -1 : n.stabs[0].polygon;
     }
   }

@@ -10,10 +10,13 @@
 #include "exact/tree.hpp"
 
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
 namespace psp {
+
+class CellCertifier;
 
 // A plane n . x = c with P in n . x <= c and P' in n . x >= c, neither
 // polygon inside the plane (so their relative interiors are strictly
@@ -33,7 +36,8 @@ bool coplanar(const Polygon& p, const Polygon& q);
 std::optional<std::string> visibility_unsupported(const Scene& scene, const Window& w);
 
 struct VisibilityStats {
-  long leaves_split = 0, separator_splits = 0, empty_pieces = 0, merges = 0;
+  long leaves_split = 0, separator_splits = 0, empty_pieces = 0, merges = 0, cyclic_pieces = 0;
+  long real_splits = 0;  // with emptiness: splits both of whose pieces hold a real line
 };
 
 // V: every leaf of `tree` (untrimmed, or G-trimmed when with_emptiness) that
@@ -43,7 +47,13 @@ struct VisibilityStats {
 // sibling leaves with the same visible polygon (or none) merge, upwards.
 // Every leaf's `visible` is set; `stabs` keeps only the visible polygon.
 // Throws std::invalid_argument for an unsupported scene.
+//
+// With `certificate`, writes the visibility section of the certificate
+// (docs/certificate-format.md): for each leaf that is split, in pre-order
+// of the input tree's leaves, the side or cut of every separator it tests
+// and, with emptiness, each new piece's emptiness.
 PspTree trim_visibility(const PspTree& tree, const Scene& scene, bool with_emptiness,
-                        VisibilityStats* stats = nullptr);
+                        VisibilityStats* stats = nullptr, std::ostream* certificate = nullptr,
+                        CellCertifier* cells = nullptr);
 
 }  // namespace psp

@@ -19,6 +19,7 @@ add_executable(psp_tests
   test_certify.cpp
   test_arith.cpp
   test_visibility.cpp
+  test_theorems.cpp
 )
 target_link_libraries(psp_tests PRIVATE psp_exact psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
@@ -39,3 +40,13 @@ catch_discover_tests(psp_tests EXTRA_ARGS --rng-seed 20261214)
 # The command line, end to end (exit codes, messages, nothing half-written).
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Every claim of `psp theorem` on a small budget, as the README runs it.
+add_test(NAME theorem_all_small
+  COMMAND psp theorem all --scenes 3 --max-n 4 --lines 100 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/theorem-output)
+
+# A bounded differential fuzz campaign: 72 scenes of all families (about 30 s),
+# exact against float builds; exits 1 on any exact-build failure (a bug), while
+# float disagreements are findings written to the output directory.
+add_test(NAME fuzz_campaign_bounded
+  COMMAND psp fuzz --max-scenes 72 --seconds 600 --seed 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz-findings)

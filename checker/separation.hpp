@@ -1,0 +1,28 @@
+// The checker's own 3-D facts for the visibility trim (issue 6), written
+// without the solver's code: that a plane separates two polygons so that a
+// directed line crossing both meets `first` first exactly when d . n > 0,
+// and which polygons lie in one plane (proofs-notes/visibility-map.md).
+#pragma once
+
+#include "exact/scene.hpp"
+#include "exact/window.hpp"
+
+#include <optional>
+#include <string>
+
+namespace psp::check {
+
+// Why n does not separate `first` (below, n . x <= c) from `second` (above,
+// n . x >= c) with their relative interiors strictly apart, or nullopt if it
+// does.
+std::optional<std::string> separation_defect(const Polygon& first, const Polygon& second, const Rat n[3]);
+
+// Do all vertices of both polygons lie in one plane?
+bool in_one_plane(const Polygon& a, const Polygon& b);
+
+// Why the scene and window do not fit the visibility trim (a polygon not
+// strictly above the window, or the header cone not holding the upward
+// lines), or nullopt.
+std::optional<std::string> visibility_precondition(const Scene& scene, const Window& w);
+
+}  // namespace psp::check
