@@ -21,6 +21,7 @@ namespace {
 
 struct FamilyStats {
   long scenes = 0, float_trees = 0, float_trims = 0, float_errors = 0, exact_failures = 0;
+  long visibility = 0;  // scenes whose CGV tree was certified and checked
   long decisions = 0, wrong_decisions = 0;
   std::map<std::string, long> degenerate;  // kind -> scenes with it
 };
@@ -126,6 +127,7 @@ int cmd_fuzz(int argc, char** argv) {
     st.float_errors += r.float_error;
     st.float_trees += r.float_tree_differs;
     st.float_trims += r.float_trim_differs;
+    st.visibility += r.visibility_checked;
     for (const auto& [k, n] : r.degenerate) st.degenerate[k] += n > 0;
     auto record = [&](const std::string& kind, const std::function<bool(const fuzz::Outcome&)>& still) {
       if (written[kind + family]++ >= 3) return;  // a few reproducers per kind and family
@@ -147,16 +149,16 @@ int cmd_fuzz(int argc, char** argv) {
     progress.update(elapsed / seconds, std::to_string(scenes) + " scenes, " + std::to_string(bugs) + " bugs");
   }
   progress.finish();
-  std::printf("%-10s %7s %11s %11s %8s %10s %9s %9s %9s %9s %7s\n", "family", "scenes", "float_trees",
-              "float_trims", "errors", "decisions%", "meets", "plane/ray", "ray/quad", "boundary", "BUGS");
+  std::printf("%-10s %7s %11s %11s %8s %10s %9s %9s %9s %9s %6s %7s\n", "family", "scenes", "float_trees",
+              "float_trims", "errors", "decisions%", "meets", "plane/ray", "ray/quad", "boundary", "CGV", "BUGS");
   for (const auto& f : families) {
     const FamilyStats& st = stats[f];
     auto deg = [&](const char* k) { auto it = st.degenerate.find(k); return it == st.degenerate.end() ? 0L : it->second; };
-    std::printf("%-10s %7ld %11ld %11ld %8ld %10.4f %9ld %9ld %9ld %9ld %7ld\n", f.c_str(), st.scenes,
+    std::printf("%-10s %7ld %11ld %11ld %8ld %10.4f %9ld %9ld %9ld %9ld %6ld %7ld\n", f.c_str(), st.scenes,
                 st.float_trees, st.float_trims, st.float_errors,
                 st.decisions ? 100.0 * static_cast<double>(st.wrong_decisions) / static_cast<double>(st.decisions) : 0.0,
                 deg("edge lines meeting"), deg("hyperplane through a ray"), deg("ray on the quadric"),
-                deg("real line only on a boundary"), st.exact_failures);
+                deg("real line only on a boundary"), st.visibility, st.exact_failures);
   }
   std::printf("%ld scenes in %.0f s; float disagreements are findings (in %s/), exact-build failures are bugs: %ld\n",
               scenes, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),

@@ -3,6 +3,7 @@
 #include "checker/checker.hpp"
 #include "exact/builder.hpp"
 #include "exact/pipeline.hpp"
+#include "exact/visibility.hpp"
 #include "exact/ray_engine.hpp"
 #include "exact/tree_io.hpp"
 
@@ -99,11 +100,32 @@ Outcome run_scene(const FuzzScene& s, const DiffOptions& o) {
       PipelineOptions po;
       po.leaves.skeleton = false;
       po.certificate = &cert;
+      po.certificate_open = true;  // the visibility section may follow
       const PipelineResult c = build_tree(s.scene, s.window, po);
+      const std::string base = cert.str();
       for (Trim m : {Trim::None, Trim::CG}) {
-        std::istringstream t(tree_text(trim(c.tree, m), m, m == Trim::None)), k(cert.str());
+        std::istringstream t(tree_text(trim(c.tree, m), m, m == Trim::None)), k(base + "end\n");
         const check::Verdict v = check::check(s.scene, t, "tree", &k, "certificate");
         if (!v.verified) out.exact_failure = "the checker rejects the certificate (" + to_string(m) + "): " + v.message;
+      }
+      // The visibility map too, where the scene allows one (polygons above
+      // the window, pairwise separable).
+      if (out.exact_failure.empty() && !visibility_unsupported(s.scene, s.window)) {
+        std::ostringstream vcert;
+        vcert << base;
+        std::optional<TrimResult> v;
+        try {
+          v = timed_trim(c.tree, Trim::CGV, &vcert);
+        } catch (const std::invalid_argument&) {
+          ++out.degenerate["no separating plane (V skipped)"];
+        }
+        if (v) {
+          std::istringstream t(tree_text(v->tree, Trim::CGV, false)), k(vcert.str());
+          const check::Verdict cv = check::check(s.scene, t, "tree", &k, "certificate");
+          if (!cv.verified) out.exact_failure = "the checker rejects the certificate (CGV): " + cv.message;
+          out.visibility_checked = cv.verified;
+          out.degenerate["cyclic visibility piece"] += v->visibility.cyclic_pieces;
+        }
       }
     }
     SplitMix64 rng(s.seed + 17);

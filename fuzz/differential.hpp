@@ -33,6 +33,7 @@ struct Outcome {
   long decisions = 0, differing_decisions = 0;
   // The exact build.
   std::string exact_failure;       // empty when none
+  bool visibility_checked = false; // its CGV tree was certified and verified
   std::map<std::string, long> degenerate;  // kind -> count
   long nodes = 0;
   double exact_seconds = 0, float_seconds = 0;
