@@ -1,6 +1,7 @@
 #include "checker/cone_check.hpp"
 
 #include "checker/linalg.hpp"
+#include "checker/lines.hpp"
 
 #include <chrono>
 #include <set>
@@ -9,16 +10,6 @@
 namespace psp::check {
 
 namespace {
-
-struct Fail {
-  std::string what;
-};
-
-Rat rational(const std::string& s, const std::string& where) {
-  auto r = parse_rational(s);
-  if (!r.ok) throw Fail{where + ": " + r.error};
-  return r.value;
-}
 
 int sign_of_dot(const Vec6<Int>& a, const Vec6<Int>& b) {
   Int s = 0;
@@ -53,52 +44,35 @@ bool segment_meets(const Vec6<Int>& u, const Vec6<Int>& v) {
 Verdict check_cone(std::istream& in, const std::string& name) {
   const auto start = std::chrono::steady_clock::now();
   Verdict v;
-  int number = 0;
-  auto next = [&](std::vector<std::string>& tok) {
-    std::string raw;
-    while (std::getline(in, raw)) {
-      ++number;
-      if (auto h = raw.find('#'); h != std::string::npos) raw.erase(h);
-      std::istringstream w(raw);
-      tok.clear();
-      std::string t;
-      while (w >> t) tok.push_back(t);
-      if (!tok.empty()) return true;
-    }
-    return false;
-  };
   try {
-    auto at = [&]() { return name + ":" + std::to_string(number); };
+    Lines l(in, name);
     std::vector<std::string> tok;
-    if (!next(tok) || tok.size() != 2 || tok[0] != "PSPCONE" || tok[1].rfind("1.", 0) != 0)
-      throw Fail{at() + ": expected 'PSPCONE 1.x'"};
-    if (!next(tok) || tok.size() != 2 || tok[0] != "facets") throw Fail{at() + ": expected 'facets K'"};
-    const long k = std::stol(tok[1]);
-    if (k < 6 || k > 64) throw Fail{at() + ": between 6 and 64 facets"};
+    l.expect(tok, "PSPCONE", 2);
+    if (tok[1].rfind("1.", 0) != 0) l.fail("unsupported cone format version '" + tok[1] + "' (1.x)");
+    l.expect(tok, "facets", 2);
+    const long k = l.small(tok[1], 6, 64);
+    auto point = [&](size_t at) { return Point3{l.rational(tok[at]), l.rational(tok[at + 1]), l.rational(tok[at + 2])}; };
     std::vector<Vec6<Int>> a;
     for (long i = 0; i < k; ++i) {
-      if (!next(tok) || tok.size() != 8 || tok[0] != "f" || (tok[7] != "+" && tok[7] != "-"))
-        throw Fail{at() + ": expected 'f px py pz qx qy qz +|-'"};
-      const Point3 p{rational(tok[1], at()), rational(tok[2], at()), rational(tok[3], at())};
-      const Point3 q{rational(tok[4], at()), rational(tok[5], at()), rational(tok[6], at())};
-      if (p == q) throw Fail{at() + ": the two points coincide"};
+      l.expect(tok, "f", 8);
+      if (tok[7] != "+" && tok[7] != "-") l.fail("expected 'f px py pz qx qy qz +|-'");
+      const Point3 p = point(1), q = point(4);
+      if (p == q) l.fail("the two points coincide");
       Vec6<Int> h = hyperplane_normal(plucker_integer(p, q));  // a real line's halfspace
       if (tok[7] == "-") h = negated(h);
       a.push_back(h);
     }
-    if (!next(tok) || tok.size() != 7 || tok[0] != "inside") throw Fail{at() + ": expected 'inside p q'"};
-    const Point3 p{rational(tok[1], at()), rational(tok[2], at()), rational(tok[3], at())};
-    const Point3 q{rational(tok[4], at()), rational(tok[5], at()), rational(tok[6], at())};
-    if (p == q) throw Fail{at() + ": the two points coincide"};
+    l.expect(tok, "inside", 7);
+    const Point3 p = point(1), q = point(4);
+    if (p == q) l.fail("the two points coincide");
     const Vec6<Int> line = plucker_integer(p, q);
     for (size_t i = 0; i < a.size(); ++i)
-      if (sign_of_dot(a[i], line) <= 0)
-        throw Fail{at() + ": the real line is not strictly inside facet " + std::to_string(i)};
-    if (!next(tok) || tok.size() != 2 || tok[0] != "claim" || tok[1] != "skeleton-misses")
-      throw Fail{at() + ": expected 'claim skeleton-misses'"};
-    if (!next(tok) || tok.size() != 1 || tok[0] != "end") throw Fail{at() + ": expected 'end'"};
+      if (sign_of_dot(a[i], line) <= 0) l.fail("the real line is not strictly inside facet " + std::to_string(i));
+    l.expect(tok, "claim", 2);
+    if (tok[1] != "skeleton-misses") l.fail("expected 'claim skeleton-misses'");
+    l.expect(tok, "end", 1);
     // The rays: kernels of five independent facets that satisfy all facets.
-    if (rank(a) < 6) throw Fail{name + ": the cone is not pointed"};
+    if (rank(a) < 6) throw Reject{name + ": the cone is not pointed"};
     std::set<Vec6<Int>> rays;
     for_each_kernel_of_five(a, [&](const Vec6<Int>& r) {
       int s = 0;
@@ -115,7 +89,7 @@ Verdict check_cone(std::istream& in, const std::string& name) {
     const std::vector<Vec6<Int>> r(rays.begin(), rays.end());
     long edges = 0;
     for (size_t i = 0; i < r.size(); ++i) {
-      if (side6(r[i], r[i]) == 0) throw Fail{name + ": a ray lies on the quadric"};
+      if (side6(r[i], r[i]) == 0) throw Reject{name + ": a ray lies on the quadric"};
       for (size_t j = i + 1; j < r.size(); ++j) {
         // Adjacent iff the facets tight at both have rank 4 (a 2-face).
         std::vector<Vec6<Int>> common;
@@ -123,7 +97,7 @@ Verdict check_cone(std::istream& in, const std::string& name) {
           if (sign_of_dot(c, r[i]) == 0 && sign_of_dot(c, r[j]) == 0) common.push_back(c);
         if (rank(common) != 4) continue;
         ++edges;
-        if (segment_meets(r[i], r[j])) throw Fail{name + ": an edge of the cone meets the quadric"};
+        if (segment_meets(r[i], r[j])) throw Reject{name + ": an edge of the cone meets the quadric"};
       }
     }
     v.verified = true;
@@ -133,10 +107,10 @@ Verdict check_cone(std::istream& in, const std::string& name) {
     v.message = "VERIFIED: none of the " + std::to_string(r.size()) + " rays and " + std::to_string(edges) +
                 " edges of the cone meets the Grassmann quadric, yet the real line " +
                 "lies strictly inside it: the 1-skeleton lemma fails for this cone";
-  } catch (const Fail& f) {
+  } catch (const Reject& f) {
     v.message = "REJECTED: " + f.what;
   } catch (const std::exception& e) {
-    v.message = std::string("REJECTED: ") + name + ":" + std::to_string(number) + ": " + e.what();
+    v.message = std::string("REJECTED: ") + name + ": " + e.what();
   }
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return v;

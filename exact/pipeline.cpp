@@ -48,6 +48,16 @@ class RoundToNearest {
   int saved_;
 };
 
+// The ray engines, exact or float: one build, the same counters.
+template <class Engine>
+void build_with_rays(Engine& e, const PipelineOptions& o, PipelineResult& r) {
+  r.build_seconds = build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
+  r.cut_tests = e.cut_tests;
+  r.dd_steps = e.dd_steps;
+  r.leaves = e.leaves;
+  r.signs = e.sign_counters();
+}
+
 }  // namespace
 
 PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o) {
@@ -66,20 +76,10 @@ PipelineResult build_tree(const Scene& scene, const Window& window, const Pipeli
     r.certificate = e.stats;
   } else if (o.cut == CutMethod::Rays && o.arith == ArithMode::Double) {
     FloatRayEngine e(o.leaves, ArithOptions{false, o.tolerance});
-    r.build_seconds =
-        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
-    r.cut_tests = e.cut_tests;
-    r.dd_steps = e.dd_steps;
-    r.leaves = e.leaves;
-    r.signs = e.sign_counters();
+    build_with_rays(e, o, r);
   } else if (o.cut == CutMethod::Rays) {
     RayEngine e(o.leaves, ArithOptions{o.arith == ArithMode::Filtered, 0});
-    r.build_seconds =
-        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
-    r.cut_tests = e.cut_tests;
-    r.dd_steps = e.dd_steps;
-    r.leaves = e.leaves;
-    r.signs = e.sign_counters();
+    build_with_rays(e, o, r);
   } else {
     if (o.arith == ArithMode::Double) throw std::invalid_argument("--cut lp has no float build");
     LpEngine e(o.lp, o.witness_reuse, o.leaves);

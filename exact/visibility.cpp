@@ -1,5 +1,6 @@
 #include "exact/visibility.hpp"
 
+#include "exact/builder.hpp"
 #include "exact/certify.hpp"
 #include "exact/grassmann.hpp"
 #include "exact/ray_engine.hpp"
@@ -208,21 +209,14 @@ class VisibilitySplitter {
 
   void split(std::int32_t v, int id, const Cone<Int>& cell) {
     ++stats_.separator_splits;
-    const auto c0 = static_cast<std::int32_t>(t_.nodes.size());
-    t_.nodes.emplace_back();
-    t_.nodes.emplace_back();
-    Node& n = t_.nodes[static_cast<size_t>(v)];
-    n.split = id;
-    n.child[0] = c0;
-    n.child[1] = c0 + 1;
-    const std::vector<Stab> stabs = n.stabs;
+    const std::vector<Stab> stabs = t_.nodes[static_cast<size_t>(v)].stabs;
     // Without the emptiness test a piece of an empty cell is empty, of a
     // non-empty one unknown.
-    const Emptiness e = n.emptiness == Emptiness::Empty ? Emptiness::Empty : Emptiness::Unknown;
+    const Emptiness e =
+        t_.nodes[static_cast<size_t>(v)].emptiness == Emptiness::Empty ? Emptiness::Empty : Emptiness::Unknown;
+    const std::int32_t c0 = detail::add_children(t_, v, id);
     for (int i = 0; i < 2; ++i) {
       Node& c = t_.nodes[static_cast<size_t>(c0 + i)];
-      c.parent = v;
-      c.depth = t_.nodes[static_cast<size_t>(v)].depth + 1;
       c.stabs = stabs;
       c.emptiness = e;
     }
