@@ -1,6 +1,6 @@
 // psp_bench: prints measured numbers (it never fails on a slow machine).
 //
-//   psp_bench [--sections lp,tree,cut,dd] [--max-n 10] [--seeds 3]
+//   psp_bench [--sections lp,tree,cut,dd,...] [--min-n 1] [--max-n 10] [--seeds 3]
 //             [--backends simplex,cgal]
 //
 //   lp    issue 2: median build time, leaves and LP solves per LP backend
@@ -21,6 +21,8 @@
 //         perturbation of degenerate scenes, for several tolerances.
 //   With --out DIR the modes and error tables go to CSV files there and are
 //   plotted (scripts/plot_bench.py).
+#include <unistd.h>
+
 #include "exact/atomic_file.hpp"
 #include "bench/bench_util.hpp"
 #include "checker/checker.hpp"
@@ -56,6 +58,7 @@ using namespace psp::bench;
 namespace {
 
 struct Options {
+  int min_n = 1;  // the per-n sections start here (to resume or split a long run)
   int max_n = 10;
   int seeds = 3;
   std::vector<std::string> backends = {"simplex", "cgal"};
@@ -82,7 +85,8 @@ Options parse(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--max-n") o.max_n = std::atoi(value().c_str());
+    if (a == "--min-n") o.min_n = std::atoi(value().c_str());
+    else if (a == "--max-n") o.max_n = std::atoi(value().c_str());
     else if (a == "--seeds") o.seeds = std::atoi(value().c_str());
     else if (a == "--backends") o.backends = split_list(value());
     else if (a == "--out") o.out = value();
@@ -91,7 +95,7 @@ Options parse(int argc, char** argv) {
       o.sections = std::set<std::string>(v.begin(), v.end());
     } else {
       std::fprintf(stderr,
-                   "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error] [--max-n N] "
+                   "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error] [--min-n N] [--max-n N] "
                    "[--seeds K] [--backends simplex,cgal] [--out DIR]\n");
       std::exit(2);
     }
@@ -118,7 +122,7 @@ void lp_section(const Options& o) {
               "lp_solves", "us_per_solve", "nodes");
   for (const auto& name : o.backends) {
     const LpBackend backend = parse_lp_backend(name);
-    for (int n = 1; n <= o.max_n; ++n) {
+    for (int n = o.min_n; n <= o.max_n; ++n) {
       std::vector<double> secs, per_solve;
       std::vector<long> leaves, solves, nodes;
       for (int seed = 1; seed <= o.seeds; ++seed) {
@@ -145,7 +149,7 @@ void tree_section(const Options& o) {
               "of the process after that n\n", o.seeds);
   std::printf("%3s %10s %10s %9s %9s %9s %9s %10s %8s %9s\n", "n", "build_s", "leaf_s", "nodes",
               "cg_nodes", "dd_steps", "us/node", "trim_s", "empty%", "rss_MB");
-  for (int n = 1; n <= o.max_n; ++n) {
+  for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> secs, leaf, per_node, trims, empty;
     std::vector<long> nodes, cg, dd;
     for (int seed = 1; seed <= o.seeds; ++seed) {
@@ -293,8 +297,9 @@ void certify_section(const Options& o) {
   std::printf("\n# Certificates (issue 4): median over seeds 1..%d; every tree checked in trim CG\n", o.seeds);
   std::printf("%3s %10s %10s %7s %10s %7s %10s %9s %8s\n", "n", "build_s", "certify_s", "ratio",
               "check_s", "ratio", "cert_MB", "empty%", "checked");
-  const std::string file = "/tmp/psp_bench_certificate.pspcert";
-  for (int n = 1; n <= o.max_n; ++n) {
+  // One file per process, so two shards of a long run can share /tmp.
+  const std::string file = "/tmp/psp_bench_certificate." + std::to_string(getpid()) + ".pspcert";
+  for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> plain, certified, checked, mb, ratio_b, ratio_c, empty_share;
     int verified = 0;
     for (int seed = 1; seed <= o.seeds; ++seed) {
@@ -410,7 +415,7 @@ void modes_section(const Options& o) {
   std::FILE* csv = open_csv(o, "modes.csv",
                             "n,exact_s,filtered_s,double_s,filtered_over_double,exact_over_double,"
                             "exact_over_filtered,decision_error,tree_error,audit_pass");
-  for (int n = 1; n <= o.max_n; ++n) {
+  for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> te, tf, td, r1, r2, r3, dec;
     double trees = 0, audits = 0;
     for (int seed = 1; seed <= o.seeds; ++seed) {
