@@ -13,6 +13,7 @@
 #include "exact/tree_io.hpp"
 #include "exact/trim.hpp"
 #include "exact/visibility.hpp"
+#include "exact/window.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -565,6 +566,95 @@ TheoremResult trims_preserve_visibility(const TheoremOptions& o) {
   return r;
 }
 
+// The real lines "piece-nonempty px py pz qx qy qz" a visibility section
+// certifies, as point pairs.
+std::vector<std::pair<Point3, Point3>> certified_real_lines(const std::string& certificate) {
+  std::vector<std::pair<Point3, Point3>> out;
+  std::istringstream in(certificate);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string head;
+    words >> head;
+    if (head != "piece-nonempty") continue;
+    Rat c[6];
+    bool ok = true;
+    for (Rat& x : c) {
+      std::string w;
+      words >> w;
+      const ParsedRational r = parse_rational(w);
+      ok = ok && r.ok;
+      x = r.value;
+    }
+    if (ok) out.push_back({Point3{c[0], c[1], c[2]}, Point3{c[3], c[4], c[5]}});
+  }
+  return out;
+}
+
+TheoremResult visible_polygon_per_cell(const TheoremOptions& o) {
+  TheoremResult r;
+  r.name = "visible-polygon-per-cell";
+  // The CGV trim certifies a real line in each piece it keeps; two of them
+  // with the same strict sign against every edge line lie in one cell of
+  // the edge lines' arrangement, hence in one leaf of any PSP tree of the
+  // scene. Exact 3-D ray shooting then says which polygon each one sees.
+  // Small scenes suffice, so this claim searches more seeds than the others.
+  const int seeds = std::max(o.scenes * 10, 50);
+  long scenes = 0, pieces = 0, real_splits = 0;
+  for (int n = 2; n <= std::max(2, o.max_n); ++n)
+    for (int k = 0; k < seeds; ++k) {
+      const Scene s = random_of(n, o.seed + static_cast<std::uint64_t>(k));
+      const Window w = default_window(s);
+      if (o.progress) o.progress(static_cast<double>(k) / seeds, s.source);
+      if (visibility_unsupported(s, w)) continue;
+      ++scenes;
+      const PspTree base = build(s, true);
+      VisibilityStats stats;
+      std::ostringstream cert;
+      CellCertifier cells;
+      trim_visibility(trim_empty(base), s, true, &stats, &cert, &cells);
+      real_splits += stats.real_splits;
+      std::map<std::vector<int>, std::pair<std::pair<Point3, Point3>, int>> seen;  // cell -> a line, its polygon
+      for (const auto& [p, q] : certified_real_lines(cert.str())) {
+        ++pieces;
+        const Vec6<Int> l = plucker_integer(p, q);
+        std::vector<int> signs;
+        for (const auto& e : base.lines) signs.push_back(sgn(side(l, e.plucker)));
+        if (std::count(signs.begin(), signs.end(), 0)) continue;
+        const int sees = shoot(s, w, p, q);
+        const auto it = seen.find(signs);
+        if (it == seen.end()) {
+          seen[signs] = {{p, q}, sees};
+          continue;
+        }
+        if (it->second.second == sees) continue;
+        // Two real lines strictly inside one cell that see different polygons.
+        make_directories(o.out);
+        const std::string scene_file = o.out + "/visible-polygon-per-cell.off";
+        const std::string lines_file = o.out + "/visible-polygon-per-cell.jsonl";
+        write_file_atomically(scene_file, to_off(s, &w));
+        std::ostringstream jl;
+        for (const auto& [a, b] : {it->second.first, std::make_pair(p, q)})
+          jl << "{\"line\": [\"" << to_string(a.x) << "\", \"" << to_string(a.y) << "\", \"" << to_string(a.z)
+             << "\", \"" << to_string(b.x) << "\", \"" << to_string(b.y) << "\", \"" << to_string(b.z) << "\"]}\n";
+        write_file_atomically(lines_file, jl.str());
+        r.holds = false;
+        r.counterexample = scene_file;
+        r.counterexample_verified = verify_cell_counterexample(scene_file, lines_file);
+        r.lines.push_back("COUNTEREXAMPLE " + s.source + ": two real lines with the same strict side against all " +
+                          str(static_cast<long>(base.lines.size())) + " edge lines (one cell, one leaf of the "
+                          "untrimmed tree) see polygon " + str(it->second.second) + " and polygon " + str(sees));
+        r.lines.push_back("scene " + scene_file + ", lines " + lines_file + " (psp query SCENE --batch < LINES)");
+        r.lines.push_back("searched " + str(scenes) + " scenes, " + str(pieces) + " certified real lines, " +
+                          str(real_splits) + " separator splits with real lines on both sides");
+        return r;
+      }
+    }
+  r.lines.push_back("no counterexample: " + str(scenes) + " scenes, " + str(pieces) +
+                    " certified real lines, each cell's lines see one polygon");
+  return r;
+}
+
 Int binomial(long n, long k) {
   if (k < 0 || n < k) return 0;
   Int b;
@@ -631,6 +721,48 @@ TheoremResult depth_first_equals_fig4(const TheoremOptions& o) {
 
 }  // namespace
 
+// Re-reads a visible-polygon-per-cell counterexample from its files and
+// checks it with the side signs and exact 3-D ray shooting alone (no tree,
+// no trim): both lines pass strictly through the window, have the same
+// nonzero side against every edge line, and see different polygons.
+bool verify_cell_counterexample(const std::string& scene_file, const std::string& lines_file) {
+  const Scene s = read_scene(scene_file);
+  if (!s.window_hint) return false;
+  const Window w = parse_window(*s.window_hint);
+  std::ifstream in(lines_file);
+  std::vector<std::pair<Point3, Point3>> lines;
+  std::string text;
+  while (std::getline(in, text)) {
+    std::vector<Rat> c;
+    for (size_t a = text.find('"', text.find('[')); a != std::string::npos && c.size() < 6;
+         a = text.find('"', text.find('"', a + 1) + 1)) {
+      const size_t b = text.find('"', a + 1);
+      const ParsedRational r = parse_rational(text.substr(a + 1, b - a - 1));
+      if (!r.ok) return false;
+      c.push_back(r.value);
+    }
+    if (c.size() != 6) return false;
+    lines.push_back({Point3{c[0], c[1], c[2]}, Point3{c[3], c[4], c[5]}});
+  }
+  if (lines.size() != 2) return false;
+  std::vector<int> signs[2];
+  int sees[2];
+  for (int i = 0; i < 2; ++i) {
+    const auto& [p, q] = lines[static_cast<size_t>(i)];
+    if (p.z == q.z) return false;
+    const Rat t = (w.z - p.z) / (q.z - p.z);
+    const Rat x = p.x + t * (q.x - p.x), y = p.y + t * (q.y - p.y);
+    if (!(w.x0 < x && x < w.x1 && w.y0 < y && y < w.y1)) return false;  // strictly through the window
+    const Vec6<Int> l = plucker_integer(p, q);
+    for (const auto& e : edge_lines(s)) {
+      signs[i].push_back(sgn(side(l, e.plucker)));
+      if (signs[i].back() == 0) return false;
+    }
+    sees[i] = shoot(s, w, p, q);
+  }
+  return signs[0] == signs[1] && sees[0] != sees[1];
+}
+
 const std::vector<TheoremInfo>& theorems() {
   static const std::vector<TheoremInfo> list = {
       {"skeleton-lemma", "a Plücker polyhedron misses the Grassmann quadric iff its 1-skeleton does (paper, 3.2)",
@@ -642,6 +774,9 @@ const std::vector<TheoremInfo>& theorems() {
        "proofs-notes/stabbing.md"},
       {"trims-preserve-visibility", "the none, C, G, CG, V and CGV trees see what exact ray shooting sees",
        "proofs-notes/trims-preserve-visibility.md, proofs-notes/visibility-map.md"},
+      {"visible-polygon-per-cell", "all real lines of one cell of the untrimmed tree see the same polygon first "
+                                   "(so a cell could carry its visible polygon without separator splits)",
+       "proofs-notes/visibility-map.md", false},
       {"size-bound", "leaves <= 2 sum_{i<=5} C(m-1, i) for m hyperplanes in 6-D", "proofs-notes/arrangement.md"},
       {"depth-first-equals-fig4", "the depth-first builder builds Fig. 4's tree", "proofs-notes/depth-first-equals-fig4.md"},
   };
@@ -653,6 +788,7 @@ TheoremResult run_theorem(const std::string& name, const TheoremOptions& o) {
   if (name == "arrangement-cells") return arrangement_cells(o);
   if (name == "stabbing-polyhedron") return stabbing_polyhedron(o);
   if (name == "trims-preserve-visibility") return trims_preserve_visibility(o);
+  if (name == "visible-polygon-per-cell") return visible_polygon_per_cell(o);
   if (name == "size-bound") return size_bound(o);
   if (name == "depth-first-equals-fig4") return depth_first_equals_fig4(o);
   throw std::invalid_argument("unknown theorem '" + name + "' (psp theorem --list)");

@@ -35,6 +35,13 @@ struct TheoremInfo {
 };
 
 const std::vector<TheoremInfo>& theorems();
+// The visible-polygon-per-cell counterexample files (a scene with its window
+// comment, two JSON lines {"line": ["px", ..., "qz"]}), checked with side
+// signs and exact 3-D ray shooting only: true when both lines cross the
+// window, share one strict sign vector against all edge lines and see
+// different polygons.
+bool verify_cell_counterexample(const std::string& scene_file, const std::string& lines_file);
+
 // Throws std::invalid_argument for an unknown name.
 TheoremResult run_theorem(const std::string& name, const TheoremOptions& o);
 

@@ -122,3 +122,33 @@ TEST_CASE("every claim gives the verdict its note proves on a small budget", "[t
   }
   CHECK_THROWS_AS(run_theorem("no-such-claim", o), std::invalid_argument);
 }
+
+TEST_CASE("one cell of the untrimmed tree holds real lines that see different polygons", "[theorem][visibility]") {
+  // SPEC §7's scene n = 2, seed 8 is the first the search meets.
+  TheoremOptions o;
+  o.max_n = 2;
+  o.scenes = 1;
+  o.seed = 1;
+  o.out = "theorem-test-output/cell";
+  const TheoremResult r = run_theorem("visible-polygon-per-cell", o);
+  REQUIRE_FALSE(r.holds);
+  REQUIRE(r.counterexample_verified);
+  const std::string lines_file = o.out + "/visible-polygon-per-cell.jsonl";
+  CHECK(verify_cell_counterexample(r.counterexample, lines_file));
+  // Mutations: the same line twice sees one polygon; a line moved to the
+  // other side of an edge line is in another cell; a missing line.
+  std::istringstream both(read_all(lines_file));
+  std::string first, second;
+  std::getline(both, first);
+  std::getline(both, second);
+  const auto write = [](const std::string& path, const std::string& text) {
+    std::ofstream(path) << text;
+    return path;
+  };
+  CHECK_FALSE(verify_cell_counterexample(r.counterexample, write(o.out + "/twice.jsonl", first + "\n" + first + "\n")));
+  CHECK_FALSE(verify_cell_counterexample(r.counterexample, write(o.out + "/one.jsonl", first + "\n")));
+  // Any other line (here vertical through the origin) is outside that cell
+  // or misses the window.
+  const std::string up = "{\"line\": [\"0\", \"0\", \"0\", \"0\", \"0\", \"1\"]}";
+  CHECK_FALSE(verify_cell_counterexample(r.counterexample, write(o.out + "/other.jsonl", first + "\n" + up + "\n")));
+}
