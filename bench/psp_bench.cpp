@@ -61,6 +61,7 @@ struct Options {
   int min_n = 1;  // the per-n sections start here (to resume or split a long run)
   int max_n = 10;
   int seeds = 3;
+  int first_seed = 1;  // the per-n sections use seeds first_seed .. first_seed + seeds - 1
   std::vector<std::string> backends = {"simplex", "cgal"};
   std::set<std::string> sections = {"lp", "tree", "cut", "dd", "certify", "modes", "error"};
   std::string out;  // CSV and plots of modes/error
@@ -87,6 +88,7 @@ Options parse(int argc, char** argv) {
     };
     if (a == "--min-n") o.min_n = std::atoi(value().c_str());
     else if (a == "--max-n") o.max_n = std::atoi(value().c_str());
+    else if (a == "--first-seed") o.first_seed = std::atoi(value().c_str());
     else if (a == "--seeds") o.seeds = std::atoi(value().c_str());
     else if (a == "--backends") o.backends = split_list(value());
     else if (a == "--out") o.out = value();
@@ -96,19 +98,14 @@ Options parse(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error] [--min-n N] [--max-n N] "
-                   "[--seeds K] [--backends simplex,cgal] [--out DIR]\n");
+                   "[--seeds K] [--first-seed K] [--backends simplex,cgal] [--out DIR]\n");
       std::exit(2);
     }
   }
   return o;
 }
 
-Scene scene(int n, int seed) {
-  RandomSceneOptions ro;
-  ro.triangles = n;
-  ro.seed = static_cast<std::uint64_t>(seed);
-  return random_scene(ro);
-}
+Scene scene(int n, int seed) { return random_scene(n, static_cast<std::uint64_t>(seed)); }
 
 double peak_rss_mb() {
   rusage u{};
@@ -117,7 +114,7 @@ double peak_rss_mb() {
 }
 
 void lp_section(const Options& o) {
-  std::printf("\n# LP cut test (issue 2): median over seeds 1..%d, no leaf analysis\n", o.seeds);
+  std::printf("\n# LP cut test (issue 2): median over seeds %d..%d, no leaf analysis\n", o.first_seed, o.first_seed + o.seeds - 1);
   std::printf("%-8s %3s %10s %9s %10s %12s %11s\n", "backend", "n", "build_s", "leaves",
               "lp_solves", "us_per_solve", "nodes");
   for (const auto& name : o.backends) {
@@ -125,7 +122,7 @@ void lp_section(const Options& o) {
     for (int n = o.min_n; n <= o.max_n; ++n) {
       std::vector<double> secs, per_solve;
       std::vector<long> leaves, solves, nodes;
-      for (int seed = 1; seed <= o.seeds; ++seed) {
+      for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
         const Scene s = scene(n, seed);
         PspTree t = empty_tree(s, default_window(s));
         LpEngine e(backend);
@@ -145,14 +142,14 @@ void lp_section(const Options& o) {
 
 void tree_section(const Options& o) {
   std::printf("\n# Exact build (issue 3): ray cut test + double description + complete "
-              "emptiness + 1-skeleton test,\n# all trims; median over seeds 1..%d; peak RSS "
-              "of the process after that n\n", o.seeds);
+              "emptiness + 1-skeleton test,\n# all trims; median over seeds %d..%d; peak RSS "
+              "of the process after that n\n", o.first_seed, o.first_seed + o.seeds - 1);
   std::printf("%3s %10s %10s %9s %9s %9s %9s %10s %8s %9s\n", "n", "build_s", "leaf_s", "nodes",
               "cg_nodes", "dd_steps", "us/node", "trim_s", "empty%", "rss_MB");
   for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> secs, leaf, per_node, trims, empty;
     std::vector<long> nodes, cg, dd;
-    for (int seed = 1; seed <= o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
       const Scene s = scene(n, seed);
       const PipelineResult r = build_tree(s, default_window(s), PipelineOptions{});
       double trim_s = 0;
@@ -294,7 +291,8 @@ void dd_section(const Options& o) {
 }
 
 void certify_section(const Options& o) {
-  std::printf("\n# Certificates (issue 4): median over seeds 1..%d; every tree checked in trim CG\n", o.seeds);
+  std::printf("\n# Certificates (issue 4): median over seeds %d..%d; every tree checked in trim CG\n", o.first_seed,
+              o.first_seed + o.seeds - 1);
   std::printf("%3s %10s %10s %7s %10s %7s %10s %9s %8s\n", "n", "build_s", "certify_s", "ratio",
               "check_s", "ratio", "cert_MB", "empty%", "checked");
   // One file per process, so two shards of a long run can share /tmp.
@@ -302,7 +300,7 @@ void certify_section(const Options& o) {
   for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> plain, certified, checked, mb, ratio_b, ratio_c, empty_share;
     int verified = 0;
-    for (int seed = 1; seed <= o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
       const Scene s = scene(n, seed);
       const Window w = default_window(s);
       PipelineOptions po;
@@ -329,6 +327,9 @@ void certify_section(const Options& o) {
       ratio_c.push_back(v.seconds / std::max(1e-9, a.build_seconds));
       std::ifstream sz(file, std::ios::ate | std::ios::binary);
       mb.push_back(static_cast<double>(sz.tellg()) / 1e6);
+      // One row per verified tree on stderr, so split runs can be pooled.
+      std::fprintf(stderr, "certified n=%d seed=%d build_s=%.4f certify_s=%.4f check_s=%.4f cert_MB=%.2f\n", n, seed,
+                   a.build_seconds, cert_s, v.seconds, mb.back());
       empty_share.push_back(100.0 * static_cast<double>(v.certified_empty_leaves) / static_cast<double>(v.leaves));
     }
     std::printf("%3d %10.4f %10.4f %7.2f %10.4f %7.2f %10.2f %9.1f %8d\n", n, median(plain), median(certified),
@@ -408,8 +409,9 @@ std::FILE* open_csv(const Options& o, const std::string& name, const char* heade
 }
 
 void modes_section(const Options& o) {
-  std::printf("\n# Arithmetic modes side by side (issue 5), SPEC §7 scenes, median over seeds 1..%d\n"
-              "# (build with the complete emptiness test, no 1-skeleton test; float tolerance 1e-9)\n", o.seeds);
+  std::printf("\n# Arithmetic modes side by side (issue 5), SPEC §7 scenes, median over seeds %d..%d\n"
+              "# (build with the complete emptiness test, no 1-skeleton test; float tolerance 1e-9)\n",
+              o.first_seed, o.first_seed + o.seeds - 1);
   std::printf("%3s %10s %11s %10s %9s %9s %10s %9s %9s %8s\n", "n", "exact_s", "filtered_s", "double_s",
               "filt/dbl", "exact/dbl", "exact/filt", "dec_err%", "trees%", "audit%");
   std::FILE* csv = open_csv(o, "modes.csv",
@@ -418,7 +420,7 @@ void modes_section(const Options& o) {
   for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> te, tf, td, r1, r2, r3, dec;
     double trees = 0, audits = 0;
-    for (int seed = 1; seed <= o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
       const Scene s = scene(n, seed);
       const Window w = default_window(s);
       const PipelineResult e = build_mode(s, w, ArithMode::Exact);

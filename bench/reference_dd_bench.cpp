@@ -251,10 +251,7 @@ void reference_dd_section(int max_n) {
   std::map<int, std::vector<Sample>> at_depth;
   for (int n = n_lo; n <= max_n; ++n)
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
-      RandomSceneOptions ro;
-      ro.triangles = n;
-      ro.seed = seed;
-      const Scene s = random_scene(ro);
+      const Scene s = random_scene(n, seed);
       trees.push_back(empty_tree(s, default_window(s)));
       RayEngine e(LeafAnalysisOptions{false, false});
       build_depth_first(trees.back(), e);

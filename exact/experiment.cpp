@@ -29,11 +29,7 @@ const std::vector<std::string>& scene_columns() {
 
 SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size, std::string* scene_off,
                    std::string* disagreements) {
-  RandomSceneOptions ro;
-  ro.triangles = n;
-  ro.seed = seed;
-  ro.size = size;
-  const Scene scene = random_scene(ro);
+  const Scene scene = random_scene(n, seed, size);
   PipelineOptions o;
   const Window window = default_window(scene);
   const PipelineResult r = build_tree(scene, window, o);

@@ -110,4 +110,12 @@ Scene random_scene(const RandomSceneOptions& o) {
   return scene;
 }
 
+Scene random_scene(int triangles, std::uint64_t seed, std::int64_t size) {
+  RandomSceneOptions o;
+  o.triangles = triangles;
+  o.seed = seed;
+  o.size = size;
+  return random_scene(o);
+}
+
 }  // namespace psp

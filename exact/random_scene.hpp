@@ -38,6 +38,9 @@ struct RandomSceneOptions {
 // Throws std::invalid_argument for n < 0, S < 2 or S > 2^40.
 Scene random_scene(const RandomSceneOptions& options);
 
+// The same, for the common case: n triangles, a seed, the box size.
+Scene random_scene(int triangles, std::uint64_t seed, std::int64_t size = 65536);
+
 // Exact test (CGAL's exact kernel): do the two triangles share any point?
 // Defined in disjoint_cgal.cpp.
 bool triangles_touch(const Polygon& a, const Polygon& b);

@@ -30,13 +30,7 @@ namespace {
 
 std::string str(long x) { return std::to_string(x); }
 
-Scene random_of(int n, std::uint64_t seed, std::int64_t size = 65536) {
-  RandomSceneOptions o;
-  o.triangles = n;
-  o.seed = seed;
-  o.size = size;
-  return random_scene(o);
-}
+Scene random_of(int n, std::uint64_t seed, std::int64_t size = 65536) { return random_scene(n, seed, size); }
 
 // The scenes a theorem runs on: SPEC §7's for n = 1..max_n, with progress.
 void for_each_scene(const TheoremOptions& o, const std::function<void(const Scene&)>& f) {

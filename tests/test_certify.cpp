@@ -48,12 +48,7 @@ check::Verdict run_check(const Certified& c, const std::string& tree_text, const
 
 std::string tree_of(const Certified& c, Trim m) { return tree_text(trim(c.tree, m), m, m == Trim::None); }
 
-Scene random(int n, std::uint64_t seed) {
-  RandomSceneOptions o;
-  o.triangles = n;
-  o.seed = seed;
-  return random_scene(o);
-}
+Scene random(int n, std::uint64_t seed) { return random_scene(n, seed); }
 
 // Replaces the first line of text matching `pattern` by f(line).
 std::string edit_first(const std::string& text, const std::regex& pattern,

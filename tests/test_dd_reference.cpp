@@ -64,12 +64,7 @@ PspTree ray_tree(const Scene& s, const Window& w, RecordingEngine& e) {
   return t;
 }
 
-Scene random_of(int n, std::uint64_t seed) {
-  RandomSceneOptions o;
-  o.triangles = n;
-  o.seed = seed;
-  return random_scene(o);
-}
+Scene random_of(int n, std::uint64_t seed) { return random_scene(n, seed); }
 
 // Everything that can differ between a cone of ours and cdd's.
 std::string differences(const OurCone& ours, const ReferenceCone& ref) {

@@ -76,10 +76,7 @@ TEST_CASE("sampled lines land in leaves whose labels match exact 3-D intersectio
 TEST_CASE("sampled lines land in leaves whose labels match exact 3-D intersection (random)",
           "[exact][oracle]") {
   for (int n = 1; n <= 5; ++n) {
-    RandomSceneOptions o;
-    o.triangles = n;
-    o.seed = static_cast<std::uint64_t>(10 + n);
-    const Scene s = random_scene(o);
+    const Scene s = random_scene(n, static_cast<std::uint64_t>(10 + n));
     const PspTree t = build(s, default_window(s));
     CAPTURE(n);
     const auto r = run_oracle(t, s, 77, 1500);
@@ -111,10 +108,7 @@ TEST_CASE("trimmed trees answer sampled real lines like exact 3-D intersection",
   std::vector<std::pair<Scene, Window>> cases;
   for (const auto& v : load_vectors()) cases.emplace_back(v.scene, v.window);
   for (int n = 2; n <= 5; ++n) {
-    RandomSceneOptions o;
-    o.triangles = n;
-    o.seed = static_cast<std::uint64_t>(30 + n);
-    Scene s = random_scene(o);
+    Scene s = random_scene(n, static_cast<std::uint64_t>(30 + n));
     const Window w = default_window(s);
     cases.emplace_back(std::move(s), w);
   }

@@ -88,10 +88,7 @@ TEST_CASE("the exact simplex and CGAL agree on thousands of tree cells", "[exact
   std::vector<std::pair<std::vector<Vec6<Int>>, Vec6<Int>>> log;
   for (int n = 2; n <= 4; ++n)
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      RandomSceneOptions o;
-      o.triangles = n;
-      o.seed = seed;
-      Scene s = random_scene(o);
+      Scene s = random_scene(n, seed);
       PspTree t = empty_tree(s, default_window(s));
       RecordingEngine e(&log);
       build_depth_first(t, e);

@@ -17,13 +17,7 @@ PspTree build(const Scene& s, const Window& w, LpBackend b = LpBackend::Simplex)
   build_depth_first(t, e);
   return t;
 }
-Scene random(int n, std::uint64_t seed, std::int64_t size = 65536) {
-  RandomSceneOptions o;
-  o.triangles = n;
-  o.seed = seed;
-  o.size = size;
-  return random_scene(o);
-}
+Scene random(int n, std::uint64_t seed, std::int64_t size = 65536) { return random_scene(n, seed, size); }
 }  // namespace
 
 TEST_CASE("the untrimmed trees of the shared test vectors match node for node counts",

@@ -58,10 +58,7 @@ TEST_CASE("V and CGV leaves name the polygon every real line sees first", "[exac
   for (const auto& v : load_vectors())
     if (!visibility_unsupported(v.scene, v.window)) cases.emplace_back(v.scene, v.window);
   for (int n = 2; n <= 5; ++n) {
-    RandomSceneOptions o;
-    o.triangles = n;
-    o.seed = static_cast<std::uint64_t>(40 + n);
-    Scene s = random_scene(o);
+    Scene s = random_scene(n, static_cast<std::uint64_t>(40 + n));
     const Window w = default_window(s);
     cases.emplace_back(std::move(s), w);
   }
@@ -161,10 +158,7 @@ TEST_CASE("V and CGV trees certify and the checker verifies them", "[exact][visi
   std::vector<std::pair<Scene, Window>> cases;
   for (int n = 2; n <= 5; ++n)
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      RandomSceneOptions o;
-      o.triangles = n;
-      o.seed = seed;
-      Scene s = random_scene(o);
+      Scene s = random_scene(n, seed);
       const Window w = default_window(s);
       cases.emplace_back(std::move(s), w);
     }
