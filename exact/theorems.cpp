@@ -4,6 +4,7 @@
 #include "exact/atomic_file.hpp"
 #include "checker/checker.hpp"
 #include "exact/builder.hpp"
+#include "exact/json_read.hpp"
 #include "exact/certify.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/random_scene.hpp"
@@ -728,12 +729,15 @@ bool verify_cell_counterexample(const std::string& scene_file, const std::string
   std::string text;
   while (std::getline(in, text)) {
     std::vector<Rat> c;
-    for (size_t a = text.find('"', text.find('[')); a != std::string::npos && c.size() < 6;
-         a = text.find('"', text.find('"', a + 1) + 1)) {
-      const size_t b = text.find('"', a + 1);
-      const ParsedRational r = parse_rational(text.substr(a + 1, b - a - 1));
-      if (!r.ok) return false;
-      c.push_back(r.value);
+    try {
+      const JsonValue v = parse_json(text);  // kept alive for the loop below
+      for (const JsonValue& x : v["line"].items) {
+        const ParsedRational r = parse_rational(x.text);
+        if (!r.ok) return false;
+        c.push_back(r.value);
+      }
+    } catch (const std::exception&) {
+      return false;  // not a JSON object with a "line" array
     }
     if (c.size() != 6) return false;
     lines.push_back({Point3{c[0], c[1], c[2]}, Point3{c[3], c[4], c[5]}});
