@@ -1,7 +1,7 @@
 // psp_bench: prints measured numbers (it never fails on a slow machine).
 //
 //   psp_bench [--sections lp,tree,cut,dd,...] [--min-n 1] [--max-n 10] [--seeds 3]
-//             [--backends simplex,cgal]
+//             [--first-seed 1] [--backends simplex,cgal]
 //
 //   lp    issue 2: median build time, leaves and LP solves per LP backend
 //         (the LP cut test, no leaf analysis).
@@ -61,10 +61,11 @@ struct Options {
   int min_n = 1;  // the per-n sections start here (to resume or split a long run)
   int max_n = 10;
   int seeds = 3;
-  int first_seed = 1;  // the per-n sections use seeds first_seed .. first_seed + seeds - 1
+  int first_seed = 1;  // the per-n sections use seeds first_seed .. last_seed()
   std::vector<std::string> backends = {"simplex", "cgal"};
   std::set<std::string> sections = {"lp", "tree", "cut", "dd", "certify", "modes", "error"};
   std::string out;  // CSV and plots of modes/error
+  int last_seed() const { return first_seed + seeds - 1; }
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -114,7 +115,7 @@ double peak_rss_mb() {
 }
 
 void lp_section(const Options& o) {
-  std::printf("\n# LP cut test (issue 2): median over seeds %d..%d, no leaf analysis\n", o.first_seed, o.first_seed + o.seeds - 1);
+  std::printf("\n# LP cut test (issue 2): median over seeds %d..%d, no leaf analysis\n", o.first_seed, o.last_seed());
   std::printf("%-8s %3s %10s %9s %10s %12s %11s\n", "backend", "n", "build_s", "leaves",
               "lp_solves", "us_per_solve", "nodes");
   for (const auto& name : o.backends) {
@@ -122,7 +123,7 @@ void lp_section(const Options& o) {
     for (int n = o.min_n; n <= o.max_n; ++n) {
       std::vector<double> secs, per_solve;
       std::vector<long> leaves, solves, nodes;
-      for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
+      for (int seed = o.first_seed; seed <= o.last_seed(); ++seed) {
         const Scene s = scene(n, seed);
         PspTree t = empty_tree(s, default_window(s));
         LpEngine e(backend);
@@ -143,13 +144,13 @@ void lp_section(const Options& o) {
 void tree_section(const Options& o) {
   std::printf("\n# Exact build (issue 3): ray cut test + double description + complete "
               "emptiness + 1-skeleton test,\n# all trims; median over seeds %d..%d; peak RSS "
-              "of the process after that n\n", o.first_seed, o.first_seed + o.seeds - 1);
+              "of the process after that n\n", o.first_seed, o.last_seed());
   std::printf("%3s %10s %10s %9s %9s %9s %9s %10s %8s %9s\n", "n", "build_s", "leaf_s", "nodes",
               "cg_nodes", "dd_steps", "us/node", "trim_s", "empty%", "rss_MB");
   for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> secs, leaf, per_node, trims, empty;
     std::vector<long> nodes, cg, dd;
-    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed <= o.last_seed(); ++seed) {
       const Scene s = scene(n, seed);
       const PipelineResult r = build_tree(s, default_window(s), PipelineOptions{});
       double trim_s = 0;
@@ -292,7 +293,7 @@ void dd_section(const Options& o) {
 
 void certify_section(const Options& o) {
   std::printf("\n# Certificates (issue 4): median over seeds %d..%d; every tree checked in trim CG\n", o.first_seed,
-              o.first_seed + o.seeds - 1);
+              o.last_seed());
   std::printf("%3s %10s %10s %7s %10s %7s %10s %9s %8s\n", "n", "build_s", "certify_s", "ratio",
               "check_s", "ratio", "cert_MB", "empty%", "checked");
   // One file per process, so two shards of a long run can share /tmp.
@@ -300,7 +301,7 @@ void certify_section(const Options& o) {
   for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> plain, certified, checked, mb, ratio_b, ratio_c, empty_share;
     int verified = 0;
-    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed <= o.last_seed(); ++seed) {
       const Scene s = scene(n, seed);
       const Window w = default_window(s);
       PipelineOptions po;
@@ -411,7 +412,7 @@ std::FILE* open_csv(const Options& o, const std::string& name, const char* heade
 void modes_section(const Options& o) {
   std::printf("\n# Arithmetic modes side by side (issue 5), SPEC §7 scenes, median over seeds %d..%d\n"
               "# (build with the complete emptiness test, no 1-skeleton test; float tolerance 1e-9)\n",
-              o.first_seed, o.first_seed + o.seeds - 1);
+              o.first_seed, o.last_seed());
   std::printf("%3s %10s %11s %10s %9s %9s %10s %9s %9s %8s\n", "n", "exact_s", "filtered_s", "double_s",
               "filt/dbl", "exact/dbl", "exact/filt", "dec_err%", "trees%", "audit%");
   std::FILE* csv = open_csv(o, "modes.csv",
@@ -420,7 +421,7 @@ void modes_section(const Options& o) {
   for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> te, tf, td, r1, r2, r3, dec;
     double trees = 0, audits = 0;
-    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed <= o.last_seed(); ++seed) {
       const Scene s = scene(n, seed);
       const Window w = default_window(s);
       const PipelineResult e = build_mode(s, w, ArithMode::Exact);

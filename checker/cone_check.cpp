@@ -44,8 +44,8 @@ bool segment_meets(const Vec6<Int>& u, const Vec6<Int>& v) {
 Verdict check_cone(std::istream& in, const std::string& name) {
   const auto start = std::chrono::steady_clock::now();
   Verdict v;
+  Lines l(in, name);
   try {
-    Lines l(in, name);
     std::vector<std::string> tok;
     l.expect(tok, "PSPCONE", 2);
     if (tok[1].rfind("1.", 0) != 0) l.fail("unsupported cone format version '" + tok[1] + "' (1.x)");
@@ -110,7 +110,7 @@ Verdict check_cone(std::istream& in, const std::string& name) {
   } catch (const Reject& f) {
     v.message = "REJECTED: " + f.what;
   } catch (const std::exception& e) {
-    v.message = std::string("REJECTED: ") + name + ": " + e.what();
+    v.message = std::string("REJECTED: ") + name + ":" + std::to_string(l.number()) + ": " + e.what();
   }
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return v;

@@ -20,6 +20,7 @@
 #include <cerrno>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <fstream>
@@ -561,6 +562,18 @@ TheoremResult trims_preserve_visibility(const TheoremOptions& o) {
   return r;
 }
 
+// "px py pz qx qy qz" as exact rationals; nullopt unless six valid ones.
+std::optional<std::pair<Point3, Point3>> line_of(const std::vector<std::string>& values) {
+  if (values.size() != 6) return std::nullopt;
+  Rat c[6];
+  for (size_t i = 0; i < 6; ++i) {
+    const ParsedRational r = parse_rational(values[i]);
+    if (!r.ok) return std::nullopt;
+    c[i] = r.value;
+  }
+  return std::make_pair(Point3{c[0], c[1], c[2]}, Point3{c[3], c[4], c[5]});
+}
+
 // The real lines "piece-nonempty px py pz qx qy qz" a visibility section
 // certifies, as point pairs.
 std::vector<std::pair<Point3, Point3>> certified_real_lines(const std::string& certificate) {
@@ -572,16 +585,9 @@ std::vector<std::pair<Point3, Point3>> certified_real_lines(const std::string& c
     std::string head;
     words >> head;
     if (head != "piece-nonempty") continue;
-    Rat c[6];
-    bool ok = true;
-    for (Rat& x : c) {
-      std::string w;
-      words >> w;
-      const ParsedRational r = parse_rational(w);
-      ok = ok && r.ok;
-      x = r.value;
-    }
-    if (ok) out.push_back({Point3{c[0], c[1], c[2]}, Point3{c[3], c[4], c[5]}});
+    std::vector<std::string> values;
+    for (std::string w; words >> w;) values.push_back(w);
+    if (auto l = line_of(values)) out.push_back(*l);
   }
   return out;
 }
@@ -718,7 +724,7 @@ TheoremResult depth_first_equals_fig4(const TheoremOptions& o) {
 
 // Re-reads a visible-polygon-per-cell counterexample from its files and
 // checks it with the side signs and exact 3-D ray shooting alone (no tree,
-// no trim): both lines pass strictly through the window, have the same
+// no trim): both lines cross the window's interior towards +z, have the same
 // nonzero side against every edge line, and see different polygons.
 bool verify_cell_counterexample(const std::string& scene_file, const std::string& lines_file) {
   const Scene s = read_scene(scene_file);
@@ -728,30 +734,25 @@ bool verify_cell_counterexample(const std::string& scene_file, const std::string
   std::vector<std::pair<Point3, Point3>> lines;
   std::string text;
   while (std::getline(in, text)) {
-    std::vector<Rat> c;
+    std::vector<std::string> values;
     try {
       const JsonValue v = parse_json(text);  // kept alive for the loop below
-      for (const JsonValue& x : v["line"].items) {
-        const ParsedRational r = parse_rational(x.text);
-        if (!r.ok) return false;
-        c.push_back(r.value);
-      }
+      for (const JsonValue& x : v["line"].items) values.push_back(x.text);
     } catch (const std::exception&) {
       return false;  // not a JSON object with a "line" array
     }
-    if (c.size() != 6) return false;
-    lines.push_back({Point3{c[0], c[1], c[2]}, Point3{c[3], c[4], c[5]}});
+    const auto l = line_of(values);
+    if (!l) return false;
+    lines.push_back(*l);
   }
   if (lines.size() != 2) return false;
   std::vector<int> signs[2];
   int sees[2];
   for (int i = 0; i < 2; ++i) {
     const auto& [p, q] = lines[static_cast<size_t>(i)];
-    if (p.z == q.z) return false;
-    const Rat t = (w.z - p.z) / (q.z - p.z);
-    const Rat x = p.x + t * (q.x - p.x), y = p.y + t * (q.y - p.y);
-    if (!(w.x0 < x && x < w.x1 && w.y0 < y && y < w.y1)) return false;  // strictly through the window
     const Vec6<Int> l = plucker_integer(p, q);
+    for (const auto& h : header_normals(w))
+      if (sgn(dot(h, l)) <= 0) return false;  // strictly through the window, towards +z
     for (const auto& e : edge_lines(s)) {
       signs[i].push_back(sgn(side(l, e.plucker)));
       if (signs[i].back() == 0) return false;
