@@ -2,7 +2,9 @@
 
 #include "checker/lines.hpp"
 #include "checker/linalg.hpp"
+#include "checker/rules.hpp"
 #include "checker/separation.hpp"
+#include "checker/structure.hpp"
 #include "exact/window.hpp"
 
 #include <algorithm>
@@ -99,11 +101,16 @@ TreeFile read_tree(Lines& in) {
   in.expect(tok, "records", 2);
   const long r = in.small(tok[1], 0, 1000000000);
   t.has_records = r > 0;
+  // Recorded sides describe the cells of the untrimmed tree; a trimmed
+  // tree's leaves are unions of them, so records there would be claims
+  // nobody checks.
+  if (r > 0 && t.trim != "none") in.fail("records are given for untrimmed trees only (trim none)");
   for (long k = 0; k < r; ++k) {
     in.expect(tok, "r", 4);
     const long node = in.small(tok[1], 0, n - 1), line = in.small(tok[2], 0, t.lines - 1);
     if (tok[3] != "+" && tok[3] != "-") in.fail("a recorded side is + or -");
-    t.records[node][line] = tok[3] == "+" ? 1 : -1;
+    if (!t.records[node].emplace(line, tok[3] == "+" ? 1 : -1).second)
+      in.fail("line " + tok[2] + " is recorded twice at node " + tok[1]);
   }
   in.expect(tok, "end", 1);
   return t;
@@ -111,26 +118,8 @@ TreeFile read_tree(Lines& in) {
 
 // ------------------------------------------------------------ the model ---
 
-// sign(a . b) without temporaries (the checker's inner loop).
-int dot_sign(const Vec6<Int>& a, const Vec6<Int>& b) {
-  thread_local Int s;
-  mpz_mul(s.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
-  for (int k = 1; k < 6; ++k) mpz_addmul(s.get_mpz_t(), a[k].get_mpz_t(), b[k].get_mpz_t());
-  return sgn(s);
-}
-Rat dot_rat(const Vec6<Int>& a, const Vec6<Rat>& x) {
-  Rat s = 0;
-  for (int k = 0; k < 6; ++k) s += Rat(a[k]) * x[k];
-  return s;
-}
-Vec6<Int> neg(Vec6<Int> v) {
-  for (auto& c : v) c = -c;
-  return v;
-}
-// side(x, y) as a form; with y = swap(a), side(x, swap(a)) = a . x.
-Int side_int(const Vec6<Int>& a, const Vec6<Int>& b) {
-  return a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2];
-}
+using rules::negated;
+Vec6<Int> neg(Vec6<Int> v) { return negated(std::move(v)); }
 
 // The tree the checker derives itself.
 struct Derived {
@@ -146,8 +135,11 @@ struct Derived {
   std::vector<N> nodes;
 };
 
+struct TimeLimit {};
+
 class Checker {
  public:
+  void set_deadline(std::chrono::steady_clock::time_point d) { deadline_ = d; }
   Checker(const Scene& scene, const TreeFile& tree, Lines* cert)
       : scene_(scene), tree_(tree), cert_(cert) {
     for (const auto& e : edge_lines(scene)) {
@@ -204,11 +196,13 @@ class Checker {
     }
     if (tree_.visibility() && !visibility)
       cert_->fail("the tree is " + tree_.trim + " but the certificate has no visibility section");
-    // Emptiness facts refer to nodes by id; check them on the finished tree.
-    for (const auto& [line, fact] : emptiness_) {
-      cert_->replaying(line);
-      emptiness_fact(fact);
-    }
+    // Emptiness facts about nodes that never completed (or never existed).
+    for (auto& [node, facts] : emptiness_)
+      for (const auto& [line, fact] : facts) {
+        cert_->replaying(line);
+        emptiness_fact(fact);
+      }
+    emptiness_.clear();
     cert_->replaying(0);
     if (visibility) {
       derive_visibility();
@@ -217,6 +211,8 @@ class Checker {
     }
     compare(v);
     v.facts = facts_;
+    v.certificate_bytes = cert_->bytes();
+    v.work = granted_ - budget_.left;
   }
 
  private:
@@ -270,22 +266,32 @@ class Checker {
 
   // The separator a fact names, checked to separate polygons p and q.
   long separator_of(const std::vector<std::string>& tok, int p, int q, const std::string& at) {
-    const long id = cert_->small(tok.size() > 1 ? tok[1] : "", tree_.lines,
+    if (tok.size() < 2 || (tok[0] != "cut" && tok[0] != "side"))
+      cert_->fail(at + ": expected a separator fact 'cut' or 'side' (the polygons are not in one plane), found '" +
+                  tok[0] + "'");
+    const long id = cert_->small(tok[1], tree_.lines,
                                  tree_.lines + static_cast<long>(tree_.separators.size()) - 1);
     const auto& sep = tree_.separators[static_cast<size_t>(id - tree_.lines)];
     if (std::min(sep.first, sep.second) != std::min(p, q) || std::max(sep.first, sep.second) != std::max(p, q))
       cert_->fail(at + ": separator " + tok[1] + " is not between polygons " + std::to_string(p) + " and " +
                   std::to_string(q));
-    if (sep_checked_.insert(id).second) {
-      const int n = static_cast<int>(scene_.polygons.size());
-      if (sep.first >= n || sep.second >= n) throw Reject{"separator " + tok[1] + ": no such polygon"};
-      if (auto why = separation_defect(scene_.polygons[static_cast<size_t>(sep.first)],
-                                       scene_.polygons[static_cast<size_t>(sep.second)], sep.n))
-        throw Reject{"separator " + tok[1] + " does not separate polygons " + std::to_string(sep.first) +
-                     " and " + std::to_string(sep.second) + ": " + *why};
-      ++facts_["separator"];
-    }
+    check_separator(id);
     return id;
+  }
+
+  // Rule 9: the separator's plane has `first` below and `second` above
+  // with their relative interiors strictly apart (once per separator).
+  void check_separator(long id) {
+    if (!sep_checked_.insert(id).second) return;
+    const auto& sep = tree_.separators[static_cast<size_t>(id - tree_.lines)];
+    const int n = static_cast<int>(scene_.polygons.size());
+    const std::string name = std::to_string(id);
+    if (sep.first >= n || sep.second >= n) throw Reject{"separator " + name + ": no such polygon"};
+    if (auto why = separation_defect(scene_.polygons[static_cast<size_t>(sep.first)],
+                                     scene_.polygons[static_cast<size_t>(sep.second)], sep.n))
+      throw Reject{"separator " + name + " does not separate polygons " + std::to_string(sep.first) + " and " +
+                   std::to_string(sep.second) + ": " + *why};
+    ++facts_["separator"];
   }
 
   // A piece with constraints a whose lines all stab `label`'s polygons.
@@ -308,12 +314,7 @@ class Checker {
           const Vec6<Int> h = separator_normal(id);
           if (tok[0] == "cut") {
             if (tok.size() != 14) cert_->fail("'cut' needs a separator and two 6-vectors");
-            const Vec6<Int> xp = six_ints(tok, 2), xn = six_ints(tok, 8);
-            for (const auto& c : a)
-              if (dot_sign(c, xp) <= 0 || dot_sign(c, xn) <= 0)
-                cert_->fail(at + ": a cut witness is not strictly inside the piece");
-            if (dot_sign(h, xp) <= 0 || dot_sign(h, xn) >= 0)
-              cert_->fail(at + ": the cut witnesses are not on opposite strict sides");
+            rules::cut(*cert_, tok, 2, a, h, at);  // Rule 1, over the piece
             ++facts_["separator_cut"];
             f = 0;
             if (cut < 0) cut = id;
@@ -365,12 +366,7 @@ class Checker {
         if (!cert_->next(tok)) cert_->fail("certificate ends inside the visibility section");
         if (tok[0] == "piece-nonempty") {
           if (tok.size() != 7) cert_->fail("'piece-nonempty' needs two 3-D points");
-          const Point3 p{cert_->rational(tok[1]), cert_->rational(tok[2]), cert_->rational(tok[3])};
-          const Point3 q{cert_->rational(tok[4]), cert_->rational(tok[5]), cert_->rational(tok[6])};
-          if (p == q) cert_->fail("piece-nonempty: the two points coincide");
-          const Vec6<Rat> line = plucker_rational(p, q);
-          for (const auto& c : a)
-            if (dot_rat(c, line) <= 0) cert_->fail("piece-nonempty: the line is not strictly inside " + at);
+          rules::real_line_inside(*cert_, tok, 1, a, "piece-nonempty at " + at);  // Rule 5
           s = Status::NonEmpty;
           ++facts_["piece_nonempty"];
         } else if (tok[0] == "piece-empty") {
@@ -410,17 +406,11 @@ class Checker {
     const int tau = tok[at_tok] == "+" ? 1 : -1;
     ++at_tok;
     if (at_tok < tok.size() && tok[at_tok] == "zero") {
-      if (tok.size() < at_tok + 8) cert_->fail("piece-empty: 'zero' needs a 6-vector");
-      const Vec6<Int> x = six_ints(tok, at_tok + 1);
-      bool nonzero = false;
-      for (const auto& c : x) nonzero = nonzero || c != 0;
-      if (!nonzero || side_int(x, x) != 0) cert_->fail("piece-empty: the zero point is not a nonzero point of Q = 0");
-      for (const auto& c : a)
-        if (dot_sign(c, x) < 0) cert_->fail("piece-empty: the zero point is outside the piece");
+      rules::quadric_point_in_cell(*cert_, tok, at_tok + 1, a, "piece-empty at " + at);  // Rule 7
       ++degenerate_;
       at_tok += 7;
     }
-    split_tree(tok, at_tok, region, tau, "piece-empty at " + at);
+    one_signed(tok, at_tok, region, tau, "piece-empty at " + at);  // Rule 6
     if (at_tok != tok.size()) cert_->fail("piece-empty: text after the split tree");
     ++facts_["piece_empty"];
   }
@@ -446,39 +436,19 @@ class Checker {
     return out;
   }
 
-  // target = (1/den) sum num_i a_{tag_i}, num_i >= 0, den > 0, tags allowed.
   void combination(const std::vector<std::string>& tok, size_t at, const Vec6<Int>& target,
-                   const std::vector<Vec6<Int>>& a, const std::set<int>* allowed,
-                   const std::string& what) {
-    if (tok.size() < at + 2) cert_->fail(what + ": missing 'den k'");
-    const Int den = cert_->integer(tok[at]);
-    if (den <= 0) cert_->fail(what + ": the denominator must be positive");
-    const long k = cert_->small(tok[at + 1], 0, 1000);
-    if (tok.size() != at + 2 + 2 * static_cast<size_t>(k)) cert_->fail(what + ": wrong number of terms");
-    Vec6<Int> sum{0, 0, 0, 0, 0, 0};
-    for (long i = 0; i < k; ++i) {
-      const long tag = cert_->small(tok[at + 2 + 2 * static_cast<size_t>(i)], 0,
-                                    static_cast<long>(a.size()) - 1);
-      if (allowed && !allowed->count(static_cast<int>(tag)))
-        cert_->fail(what + ": constraint " + std::to_string(tag) + " is not a facet here");
-      const Int num = cert_->integer(tok[at + 3 + 2 * static_cast<size_t>(i)]);
-      if (num < 0) cert_->fail(what + ": a Farkas multiplier is negative");
-      for (int c = 0; c < 6; ++c) sum[c] += num * a[static_cast<size_t>(tag)][c];
-    }
-    for (int c = 0; c < 6; ++c)
-      if (sum[c] != den * target[c])
-        cert_->fail(what + ": the multipliers do not sum to the claimed vector (coordinate " +
-                    std::to_string(c) + ": " + sum[c].get_str() + " vs " + Int(den * target[c]).get_str() + ")");
+                   const std::vector<Vec6<Int>>& a, const std::set<int>* allowed, const std::string& what) {
+    rules::combination(*cert_, tok, at, target, a, allowed, what);  // Rules 2 and 3
   }
 
-  Vec6<Int> six_ints(const std::vector<std::string>& tok, size_t at) const {
-    Vec6<Int> v;
-    for (int k = 0; k < 6; ++k) v[k] = cert_->integer(tok[at + static_cast<size_t>(k)]);
-    return v;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  void check_deadline() const {
+    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) throw TimeLimit{};
   }
 
   // Reads the next structural fact, handling emptiness facts on the way.
   void next_fact(std::vector<std::string>& tok) {
+    check_deadline();
     if (unread_) {
       tok = std::move(*unread_);
       unread_.reset();
@@ -489,12 +459,37 @@ class Checker {
       if (!queue_emptiness(tok)) return;
     }
   }
+  // Emptiness facts wait until their node's subtree is derived (the cells
+  // below must exist), then are checked at once: memory holds only facts
+  // whose node is still open, at most kMaxPending of them.
+  static constexpr long kMaxPending = 1000000;
   bool queue_emptiness(const std::vector<std::string>& tok) {
     if (tok[0] != "nonempty" && tok[0] != "empty") return false;
-    emptiness_.emplace_back(cert_->number(), tok);
+    if (tok.size() < 2) cert_->fail("'" + tok[0] + "' needs a node");
+    const long v = cert_->small(tok[1], 0, 1000000000);
+    if (v < static_cast<long>(d_.nodes.size()) && d_.nodes[static_cast<size_t>(v)].complete) {
+      emptiness_fact(tok);
+      return true;
+    }
+    if (++pending_ > kMaxPending)
+      cert_->fail("more than " + std::to_string(kMaxPending) + " emptiness facts wait for their node");
+    emptiness_[v].emplace_back(cert_->number(), tok);
     return true;
   }
-  std::vector<std::pair<int, std::vector<std::string>>> emptiness_;
+  void node_completed(long v) {
+    auto it = emptiness_.find(v);
+    if (it == emptiness_.end()) return;
+    auto facts = std::move(it->second);
+    emptiness_.erase(it);
+    pending_ -= static_cast<long>(facts.size());
+    for (const auto& [line, fact] : facts) {
+      cert_->replaying(line);
+      emptiness_fact(fact);
+    }
+    cert_->replaying(0);
+  }
+  std::map<long, std::vector<std::pair<long, std::vector<std::string>>>> emptiness_;
+  long pending_ = 0;
   void unread(std::vector<std::string> tok) { unread_ = std::move(tok); }
   std::optional<std::vector<std::string>> unread_;
 
@@ -543,12 +538,7 @@ class Checker {
       const Vec6<Int>& h = normals_[static_cast<size_t>(e)];
       if (tok[0] == "cut") {
         if (tok.size() != 14) cert_->fail("'cut' needs a line and two 6-vectors");
-        const Vec6<Int> xp = six_ints(tok, 2), xn = six_ints(tok, 8);
-        for (const auto& c : a)
-          if (dot_sign(c, xp) <= 0 || dot_sign(c, xn) <= 0)
-            cert_->fail(at + ": a cut witness is not strictly inside the cell");
-        if (dot_sign(h, xp) <= 0 || dot_sign(h, xn) >= 0)
-          cert_->fail(at + ": the cut witnesses are not on opposite strict sides");
+        rules::cut(*cert_, tok, 2, a, h, at);  // Rule 1
         ++facts_["cut"];
         if (split < 0) split = e;
         else passed.push_back(e);
@@ -594,6 +584,7 @@ class Checker {
     }
     for (long e : recorded) sign_[static_cast<size_t>(e)] = 0;
     d_.nodes[static_cast<size_t>(v)].complete = true;
+    node_completed(v);
   }
 
   // --- emptiness ---
@@ -603,12 +594,7 @@ class Checker {
       const long v = node_id(tok[1]);
       const auto& n = d_.nodes[static_cast<size_t>(v)];
       if (n.split >= 0 || !n.complete) cert_->fail("nonempty: node " + tok[1] + " is not a derived leaf");
-      const Point3 p{cert_->rational(tok[2]), cert_->rational(tok[3]), cert_->rational(tok[4])};
-      const Point3 q{cert_->rational(tok[5]), cert_->rational(tok[6]), cert_->rational(tok[7])};
-      if (p == q) cert_->fail("nonempty: the two points coincide");
-      const Vec6<Rat> line = plucker_rational(p, q);  // on the quadric by construction
-      for (const auto& c : constraints(v))
-        if (dot_rat(c, line) <= 0) cert_->fail("nonempty: the line is not strictly inside node " + tok[1]);
+      rules::real_line_inside(*cert_, tok, 2, constraints(v), "nonempty: node " + tok[1]);  // Rule 5
       mark(v, Status::NonEmpty);
       ++facts_["nonempty"];
       return true;
@@ -621,21 +607,14 @@ class Checker {
       const int tau = tok[2] == "+" ? 1 : -1;
       size_t at = 3;
       if (tok[at] == "zero") {
-        if (tok.size() < at + 8) cert_->fail("empty: 'zero' needs a 6-vector");
-        const Vec6<Int> x = six_ints(tok, at + 1);
-        bool nonzero = false;
-        for (const auto& c : x) nonzero = nonzero || c != 0;
-        if (!nonzero) cert_->fail("empty: the zero point is the origin");
-        if (side_int(x, x) != 0) cert_->fail("empty: the zero point is not on the quadric");
-        for (const auto& c : constraints(v))
-          if (dot_sign(c, x) < 0) cert_->fail("empty: the zero point is outside the cell");
+        rules::quadric_point_in_cell(*cert_, tok, at + 1, constraints(v), "empty at node " + tok[1]);  // Rule 7
         ++degenerate_;
         at += 7;
       }
       std::vector<Vec6<Int>> region;
       const std::vector<Vec6<Int>> all = constraints(v);
       for (int f : d_.nodes[static_cast<size_t>(v)].facets) region.push_back(all[static_cast<size_t>(f)]);
-      split_tree(tok, at, region, tau, "empty at node " + tok[1]);
+      one_signed(tok, at, region, tau, "empty at node " + tok[1]);  // Rule 6
       if (at != tok.size()) cert_->fail("empty: text after the split tree");
       mark(v, Status::Empty);
       ++facts_["empty"];
@@ -662,53 +641,27 @@ class Checker {
     n.status = s;
   }
 
-  // "leaf" | "split g0..g5 tree tree" over the region's constraints.
-  void split_tree(const std::vector<std::string>& tok, size_t& at, std::vector<Vec6<Int>>& region,
-                  int tau, const std::string& what) {
-    if (at >= tok.size()) cert_->fail(what + ": the split tree is cut short");
-    if (tok[at] == "leaf") {
-      ++at;
-      rays_have_one_sign(region, tau, what);
-      return;
-    }
-    if (tok[at] != "split" || tok.size() < at + 7) cert_->fail(what + ": expected 'leaf' or 'split g'");
-    const Vec6<Int> g = six_ints(tok, at + 1);
-    at += 7;
-    ++facts_["empty_split"];
-    region.push_back(g);
-    split_tree(tok, at, region, tau, what);
-    region.back() = neg(g);
-    split_tree(tok, at, region, tau, what);
-    region.pop_back();
+  // Rule 6 over a region, charged to the work budget.
+  void one_signed(const std::vector<std::string>& tok, size_t& at, const std::vector<Vec6<Int>>& region, int tau,
+                  const std::string& what) {
+    check_deadline();
+    refill_budget();
+    long splits = 0, regions = 0;
+    rules::quadric_one_signed(*cert_, tok, at, region, tau, what, budget_, splits, regions);
+    facts_["empty_split"] += splits;
+    facts_["empty_region"] += regions;
   }
 
-  // tau*Q >= 0 on {a . x >= 0}: enumerate its extreme rays from every five
-  // independent constraints (complete for a pointed cone), and check that
-  // every pair has tau * side >= 0. The five rows are chosen depth first and
-  // the minors of each prefix are kept (minors.hpp), so a kernel costs a
-  // few products.
-  void rays_have_one_sign(const std::vector<Vec6<Int>>& a, int tau, const std::string& what) {
-    if (rank(a) < 6) cert_->fail(what + ": the cell is not pointed (unsupported)");
-    std::set<Vec6<Int>> rays;
-    for_each_kernel_of_five(a, [&](const Vec6<Int>& r) {
-      int s = 0;
-      for (const auto& c : a) {
-        const int t = dot_sign(c, r);
-        if (t == 0) continue;
-        if (s == 0) s = t;
-        else if (t != s) return;  // not a ray of the cone
-      }
-      Vec6<Int> ray = s < 0 ? neg(r) : r;
-      make_primitive(ray);
-      rays.insert(ray);
-    });
-    const std::vector<Vec6<Int>> r(rays.begin(), rays.end());
-    for (size_t i = 0; i < r.size(); ++i)
-      for (size_t j = i; j < r.size(); ++j)
-        if (tau * sgn(side_int(r[i], r[j])) < 0)
-          cert_->fail(what + ": two rays of a region have side of the wrong sign");
-    facts_["empty_region"] += 1;
+  // The budget: kBaseWork + kWorkPerByte per certificate byte read so far,
+  // less what was spent (docs/trust-base.md gives the constants' origin).
+  static constexpr std::int64_t kBaseWork = 1000000, kWorkPerByte = 20;
+  void refill_budget() {
+    const std::int64_t allowed = kBaseWork + kWorkPerByte * cert_->bytes();
+    budget_.left += allowed - granted_;
+    granted_ = allowed;
   }
+  WorkBudget budget_{0};
+  std::int64_t granted_ = 0;
 
   // --- the derived tree against the file ---
   void compare(Verdict& v) {
@@ -730,9 +683,15 @@ class Checker {
     Shape expected = visibility_ ? *visibility_ : shape_of(0);
     if (needs_g) expected = trim_g(expected);
     if (tree_.trim == "C" || tree_.trim == "CG" || visibility_) expected = trim_c(expected);
+    // Every separator of the table is a claim about the scene, used by a
+    // split or not: each must separate its pair.
+    for (size_t k = 0; k < tree_.separators.size(); ++k) check_separator(tree_.lines + static_cast<long>(k));
     std::string where;
+    visited_.assign(tree_.nodes.size(), 0);
     if (!same(expected, 0, where))
       throw Reject{"the tree file differs from the certified tree at " + where};
+    for (size_t k = 0; k < visited_.size(); ++k)
+      if (!visited_[k]) throw Reject{"node " + std::to_string(k) + " of the file is not part of the certified tree"};
   }
 
   // A tree shape with labels, for trimming and comparing.
@@ -810,6 +769,10 @@ class Checker {
     }
     const auto& f = tree_.nodes[static_cast<size_t>(id)];
     const std::string at = "node " + std::to_string(id);
+    if (visited_[static_cast<size_t>(id)]++) {
+      where = at + " (reached twice: the file is not a tree)";
+      return false;
+    }
     if (s.kids.empty() != (f.split < 0)) {
       where = at + (s.kids.empty() ? ": the file splits a certified leaf (a split that does not cut)"
                                    : ": the file has a leaf where the certified tree splits (a missing split)");
@@ -825,8 +788,11 @@ class Checker {
         where = at + ": wrong label";
         return false;
       }
+      // Exactly the certified status: 'u' (no claim) only where the
+      // certificate proves nothing, so what VERIFIED covers is what the
+      // file says.
       const char want = s.status == Status::Empty ? 'e' : s.status == Status::NonEmpty ? 'n' : 'u';
-      if (f.emptiness != 'u' && f.emptiness != want) {
+      if (f.emptiness != want) {
         where = at + ": emptiness '" + std::string(1, f.emptiness) + "', certified '" + std::string(1, want) + "'";
         return false;
       }
@@ -852,6 +818,7 @@ class Checker {
   std::optional<Shape> visibility_;  // V and CGV: the split tree before merging
   bool cgv_ = false;
   std::set<long> sep_checked_;
+  mutable std::vector<char> visited_;  // file nodes met by same()
   std::vector<Vec6<Int>> lines_, normals_, header_;
   std::vector<int> polygon_of_;
   int polygons_ = 0;
@@ -868,35 +835,62 @@ TreeFile read_tree_file(std::istream& in, const std::string& name) {
     Lines l(in, name);
     return read_tree(l);
   } catch (const Reject& r) {
-    throw std::runtime_error(r.what);
+    throw MalformedFile(r.what);
   }
 }
 
 Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_name,
-              std::istream* certificate, const std::string& certificate_name) {
+              std::istream* certificate, const std::string& certificate_name, double time_limit) {
   const auto start = std::chrono::steady_clock::now();
   Verdict v;
   try {
     Lines tl(tree, tree_name);
-    const TreeFile t = read_tree(tl);
+    TreeFile t;
+    try {
+      t = read_tree(tl);
+    } catch (Reject& r) {
+      r.malformed = true;  // every error of the tree reader is one of format
+      throw;
+    }
+    if (auto why = structure_defect(t)) throw Reject{tree_name + ": " + *why};
     if (!certificate) {
       // Without a certificate: only the file's own consistency.
-      for (size_t i = 0; i < t.nodes.size(); ++i)
-        if (!t.nodes[i].seen) throw Reject{tree_name + ": node " + std::to_string(i) + " is not given"};
       v.verified = false;
       v.message = "tree read (" + std::to_string(t.nodes.size()) +
                   " nodes); nothing verified without a certificate (use psp audit)";
       return v;
     }
+    // The scene in canonical form: a caller of this function (not the file
+    // parser, which reduces) may hand in unreduced fractions, on which GMP's
+    // comparisons are wrong (2/4 != 1/2).
+    Scene reduced = scene;
+    for (auto& p : reduced.polygons)
+      for (auto& x : p.vertices)
+        for (Rat* c : {&x.x, &x.y, &x.z}) c->canonicalize();
     Lines cl(*certificate, certificate_name);
-    Checker c(scene, t, &cl);
+    Checker c(reduced, t, &cl);
+    if (time_limit > 0)
+      c.set_deadline(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(time_limit)));
     c.run(v);
     v.verified = true;
     v.message = "VERIFIED: the tree is the certified PSP tree of the scene (" +
                 std::to_string(v.nodes) + " nodes derived, trim " + t.trim + ")";
   } catch (const Reject& r) {
     v.verified = false;
+    v.malformed = r.malformed;
     v.message = "REJECTED: " + r.what;
+  } catch (const TimeLimit&) {
+    v.verified = false;
+    v.limit_exceeded = true;
+    v.message = "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached; nothing verified";
+  } catch (const WorkBudget::Spent&) {
+    v.verified = false;
+    v.message = "REJECTED: " + certificate_name +
+                ": the certificate asks for more work than its size allows (docs/trust-base.md)";
+  } catch (const std::bad_alloc&) {
+    v.verified = false;
+    v.message = "REJECTED: out of memory while checking";
   } catch (const std::exception& e) {
     v.verified = false;
     v.message = std::string("REJECTED: ") + e.what();

@@ -14,8 +14,10 @@
 #include "exact/scene.hpp"
 #include "exact/window.hpp"
 
+#include <cstdint>
 #include <istream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,10 +25,14 @@ namespace psp::check {
 
 struct Verdict {
   bool verified = false;
+  bool malformed = false;              // an input is not in its format (exit 2)
   std::string message;                 // the verdict line
   std::map<std::string, long> facts;   // facts checked, per kind
   long nodes = 0, leaves = 0, certified_empty_leaves = 0, certified_nonempty_leaves = 0;
   long degenerate_incidences = 0;      // certified empty cells touching the quadric
+  bool limit_exceeded = false;         // stopped at --time-limit (exit 3)
+  std::int64_t work = 0;               // enumeration steps spent (docs/trust-base.md)
+  std::int64_t certificate_bytes = 0;
   double seconds = 0;
 };
 
@@ -53,13 +59,17 @@ struct TreeFile {
   bool visibility() const { return trim == "V" || trim == "CGV"; }
 };
 
-// Reads a tree file; throws std::runtime_error("NAME:LINE: what") when malformed.
+// Reads a tree file; throws MalformedFile("NAME:LINE: what") when malformed.
+struct MalformedFile : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 TreeFile read_tree_file(std::istream& in, const std::string& name);
 
 // Checks the tree (and, when given, the certificate) against the scene.
 // Without a certificate only the tree file's own consistency is checked.
 // Never throws on bad input: a malformed file is a rejection with a message.
+// With time_limit > 0 (seconds) the check stops there, not verified.
 Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_name,
-              std::istream* certificate, const std::string& certificate_name);
+              std::istream* certificate, const std::string& certificate_name, double time_limit = 0);
 
 }  // namespace psp::check

@@ -73,20 +73,9 @@ Verdict check_cone(std::istream& in, const std::string& name) {
     l.expect(tok, "end", 1);
     // The rays: kernels of five independent facets that satisfy all facets.
     if (rank(a) < 6) throw Reject{name + ": the cone is not pointed"};
-    std::set<Vec6<Int>> rays;
-    for_each_kernel_of_five(a, [&](const Vec6<Int>& r) {
-      int s = 0;
-      for (const auto& c : a) {
-        const int t = sign_of_dot(c, r);
-        if (t == 0) continue;
-        if (s == 0) s = t;
-        else if (t != s) return;
-      }
-      Vec6<Int> ray = s < 0 ? negated(r) : r;
-      make_primitive(ray);
-      rays.insert(ray);
-    });
-    const std::vector<Vec6<Int>> r(rays.begin(), rays.end());
+    WorkBudget budget;  // a cone file is one cell: its size bounds the work
+    budget.left = 1000000 + 100000 * static_cast<std::int64_t>(a.size());
+    const std::vector<Vec6<Int>> r = extreme_rays(a, budget);
     long edges = 0;
     for (size_t i = 0; i < r.size(); ++i) {
       if (side6(r[i], r[i]) == 0) throw Reject{name + ": a ray lies on the quadric"};
@@ -109,6 +98,8 @@ Verdict check_cone(std::istream& in, const std::string& name) {
                 "lies strictly inside it: the 1-skeleton lemma fails for this cone";
   } catch (const Reject& f) {
     v.message = "REJECTED: " + f.what;
+  } catch (const WorkBudget::Spent&) {
+    v.message = "REJECTED: " + name + ": the cone needs more work than its size allows";
   } catch (const std::exception& e) {
     v.message = std::string("REJECTED: ") + name + ":" + std::to_string(l.number()) + ": " + e.what();
   }

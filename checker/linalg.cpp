@@ -1,5 +1,7 @@
 #include "checker/linalg.hpp"
 
+#include <set>
+
 namespace psp::check {
 
 Int determinant(std::vector<Int> m, int n) {
@@ -60,7 +62,7 @@ const Masks& masks() {
 }  // namespace
 
 void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
-                             const std::function<void(const Vec6<Int>&)>& visit) {
+                             const std::function<void(const Vec6<Int>&)>& visit, WorkBudget& budget) {
   // minor[L][mask]: the L x L minor of the first L chosen rows on the columns
   // of mask (|mask| = L). Expanding along the newest row: for the columns
   // c_0 < ... < c_{L-1} of mask, det = sum_j (-1)^(L-1+j) r[c_j] minor[L-1][mask - c_j].
@@ -70,6 +72,7 @@ void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
     for (int i = from; i < k; ++i) {
       const Vec6<Int>& r = rows[static_cast<size_t>(i)];
       const int L = level + 1;
+      budget.charge(1);
       bool nonzero = false;
       for (int mask : masks().of_size[L]) {
         Int& out = minor[L][mask];
@@ -104,6 +107,37 @@ void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
     }
   };
   choose(0, 0);
+}
+
+int sign_of_product(const Vec6<Int>& a, const Vec6<Int>& b) {
+  thread_local Int s;
+  mpz_mul(s.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
+  for (int k = 1; k < 6; ++k) mpz_addmul(s.get_mpz_t(), a[k].get_mpz_t(), b[k].get_mpz_t());
+  return sgn(s);
+}
+
+std::vector<Vec6<Int>> extreme_rays(const std::vector<Vec6<Int>>& a, WorkBudget& budget) {
+  std::set<Vec6<Int>> rays;
+  const std::int64_t per_candidate = 1 + static_cast<std::int64_t>(a.size()) / 8;
+  for_each_kernel_of_five(
+      a,
+      [&](const Vec6<Int>& r) {
+        budget.charge(per_candidate);
+        int s = 0;
+        for (const auto& c : a) {
+          const int t = sign_of_product(c, r);
+          if (t == 0) continue;
+          if (s == 0) s = t;
+          else if (t != s) return;  // not a ray of the cone
+        }
+        Vec6<Int> ray = r;
+        if (s < 0)
+          for (auto& x : ray) x = -x;
+        make_primitive(ray);
+        rays.insert(ray);
+      },
+      budget);
+  return {rays.begin(), rays.end()};
 }
 
 }  // namespace psp::check

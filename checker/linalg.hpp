@@ -3,10 +3,25 @@
 
 #include "exact/plucker.hpp"
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
 namespace psp::check {
+
+// The work the checker may still spend on enumerations, in steps (one step:
+// the minors of one more chosen row, at most 6 * 20 products). Every
+// enumeration charges it, so no input can make the checker run longer than
+// its budget (docs/trust-base.md: the budget grows with the certificate's
+// size). Spent: throws WorkBudget::Spent.
+struct WorkBudget {
+  struct Spent {};
+  std::int64_t left = INT64_MAX;
+  void charge(std::int64_t steps) {
+    left -= steps;
+    if (left < 0) throw Spent{};
+  }
+};
 
 // Determinant by fraction-free (Bareiss) elimination; m is n x n, row-major.
 Int determinant(std::vector<Int> m, int n);
@@ -18,6 +33,15 @@ int rank(const std::vector<Vec6<Int>>& rows);
 // five (their generalised cross product, v_j = (-1)^j det of the 5x5 minor
 // without column j), when it is not zero. Prefix minors are shared.
 void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
-                             const std::function<void(const Vec6<Int>&)>& visit);
+                             const std::function<void(const Vec6<Int>&)>& visit, WorkBudget& budget);
+
+// The extreme rays of the pointed cone {x : a . x >= 0} (rank(a) = 6), as
+// primitive integer vectors, sorted: the kernels of five independent rows
+// that satisfy every row after a sign change (proofs-notes/certificates.md,
+// Rule 6). Each candidate costs |a| dot products, charged to the budget.
+std::vector<Vec6<Int>> extreme_rays(const std::vector<Vec6<Int>>& a, WorkBudget& budget);
+
+// sign(a . b), exactly.
+int sign_of_product(const Vec6<Int>& a, const Vec6<Int>& b);
 
 }  // namespace psp::check

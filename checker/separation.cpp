@@ -1,6 +1,8 @@
 #include "checker/separation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <vector>
 
 namespace psp::check {
 
@@ -26,17 +28,33 @@ std::optional<std::string> separation_defect(const Polygon& first, const Polygon
   return std::nullopt;
 }
 
+// The checker's own test, deliberately not the solver's (which uses Newell's
+// normal): find a corner that spans a plane -- the first vertex, the first
+// vertex different from it, the first vertex off their line, scanning both
+// polygons -- so no choice of vertex order can make the normal vanish; then
+// every vertex must lie on that plane. With no such corner at all the
+// vertices are collinear, which no accepted polygon is; it counts as not
+// in one plane, so the checker then demands a separator fact.
 bool in_one_plane(const Polygon& a, const Polygon& b) {
-  const auto& v = a.vertices;
-  const Rat e1[3] = {v[1].x - v[0].x, v[1].y - v[0].y, v[1].z - v[0].z};
-  const Rat e2[3] = {v[2].x - v[0].x, v[2].y - v[0].y, v[2].z - v[0].z};
-  const Rat n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-  const Rat c = along(n, v[0]);
-  for (const auto& x : a.vertices)
-    if (along(n, x) != c) return false;
-  for (const auto& x : b.vertices)
-    if (along(n, x) != c) return false;
-  return true;
+  std::vector<const Point3*> all;
+  for (const auto& x : a.vertices) all.push_back(&x);
+  for (const auto& x : b.vertices) all.push_back(&x);
+  const Point3& o = *all[0];
+  auto diff = [&](const Point3& p) { return std::array<Rat, 3>{p.x - o.x, p.y - o.y, p.z - o.z}; };
+  size_t i = 1;
+  while (i < all.size() && *all[i] == o) ++i;
+  if (i == all.size()) return false;
+  const auto u = diff(*all[i]);
+  for (size_t j = i + 1; j < all.size(); ++j) {
+    const auto w = diff(*all[j]);
+    const Rat n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) continue;  // on the line through o and all[i]
+    const Rat c = along(n, o);
+    for (const Point3* x : all)
+      if (along(n, *x) != c) return false;
+    return true;
+  }
+  return false;
 }
 
 std::optional<std::string> visibility_precondition(const Scene& scene, const Window& w) {

@@ -26,7 +26,13 @@ int cmd_audit(int argc, char** argv) {
   const Scene scene = read_scene(args.positional()[0]);
   std::ifstream in(args.positional()[1]);
   if (!in) throw InputError(args.positional()[1], 0, "cannot open the tree file");
-  const check::TreeFile file = check::read_tree_file(in, args.positional()[1]);
+  check::TreeFile file;
+  try {
+    file = check::read_tree_file(in, args.positional()[1]);
+  } catch (const check::MalformedFile& e) {
+    std::cerr << "psp audit: " << e.what() << '\n';
+    return 2;  // a malformed input, FILE:LINE: reason
+  }
   const AuditReport r = audit_tree(scene, file);
   for (const auto& i : r.issues) {
     if (args.has("json")) {

@@ -2,6 +2,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
+#include "cli/limits.hpp"
 #include "cli/progress.hpp"
 #include "cli/scene_source.hpp"
 #include "exact/atomic_file.hpp"
@@ -9,11 +10,11 @@
 #include "exact/ray_engine.hpp"
 #include "exact/tree_io.hpp"
 
-#include <fstream>
-
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace psp::cli {
 
@@ -29,6 +30,25 @@ JsonObject counts(const TreeStats& s) {
 }
 
 void make_directory(const std::string& dir) { make_directories(dir); }
+
+// The --certify directory, when this run made it: removed again (if still
+// empty) unless the certificate was written, so a failed run leaves nothing.
+class NewDirectory {
+ public:
+  explicit NewDirectory(const std::string& dir) : dir_(dir) {
+    struct stat st;
+    created_ = ::stat(dir.c_str(), &st) != 0;
+    make_directory(dir);
+  }
+  ~NewDirectory() {
+    if (created_ && !keep_) ::rmdir(dir_.c_str());
+  }
+  void keep() { keep_ = true; }
+
+ private:
+  std::string dir_;
+  bool created_ = false, keep_ = false;
+};
 
 // Writes DIR/scene.off and DIR/disagreements.jsonl (one leaf per line).
 void write_disagreements(const std::string& dir, const Scene& scene, const Window& window,
@@ -65,12 +85,17 @@ int cmd_build(int argc, char** argv) {
       {"quiet", false, "no progress on stderr"},
       {"help", false, "this help"},
   });
+  const auto limit_specs = limit_options();
+  specs.insert(specs.end() - 2, limit_specs.begin(), limit_specs.end());
   Args args("build", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp build SCENE.off|--random N [--seed K] [options]\n"
-              << Args::usage(specs);
+              << Args::usage(specs) << kExitCodesHelp
+              << "--certify exits 1 and writes nothing when some fact could not be certified.\n";
     return 0;
   }
+  // First, so that the memory cap covers everything the command does.
+  const Limits limits = apply_limits(args);
   if (args.positional().size() > 1)
     throw UsageError("psp build: unexpected argument '" + args.positional()[1] + "'");
   PipelineOptions o;
@@ -88,6 +113,12 @@ int cmd_build(int argc, char** argv) {
   o.lazy_leaves = !args.has("no-lazy-dd");
   o.leaves.skeleton = !args.has("no-skeleton");
   o.leaves.emptiness = true;
+  o.budget = limits.budget;
+  Watchdog watchdog;  // the time limit of the phases after the build (trims)
+  if (limits.seconds > 0)
+    watchdog.arm(limits.budget.deadline + std::chrono::seconds(1),
+                 "psp build: stopped: the time limit (--time-limit " + args.get("time-limit") +
+                     ") ran out; nothing written\n");
   const Scene scene = load_scene(args);
   const Window window = choose_window(args, scene);
 
@@ -95,32 +126,49 @@ int cmd_build(int argc, char** argv) {
   o.progress = [&](long nodes, double fraction) {
     progress.update(fraction, std::to_string(nodes) + " nodes");
   };
-  // Certificates stream into a temporary file, renamed when complete.
+  // The certificate streams into a temporary file beside its target; it and
+  // the scene and tree files are renamed into place together only when every
+  // fact was certified. Otherwise (or on any error, a limit, a signal) the
+  // temporaries are removed: the directory never holds a certificate that
+  // claims more than was proven.
   const std::string cert_dir = args.get("certify");
-  std::ofstream cert_out;
-  std::string cert_tmp;
+  std::unique_ptr<NewDirectory> cert_dir_guard;
+  std::unique_ptr<TemporaryFile> cert;
   if (!cert_dir.empty()) {
-    make_directory(cert_dir);
-    cert_tmp = cert_dir + "/certificate.pspcert.tmp";
-    cert_out.open(cert_tmp, std::ios::binary | std::ios::trunc);
-    if (!cert_out) throw std::runtime_error(cert_tmp + ": cannot create the file");
-    o.certificate = &cert_out;
+    cert_dir_guard = std::make_unique<NewDirectory>(cert_dir);
+    cert = std::make_unique<TemporaryFile>(cert_dir + "/certificate.pspcert");
+    o.certificate = &cert->stream();
     o.certificate_open = mode == Trim::V || mode == Trim::CGV;
   }
-  const PipelineResult r = build_tree(scene, window, o);
+  PipelineResult r;
+  try {
+    r = build_tree(scene, window, o);
+  } catch (const BuildLimitExceeded& e) {
+    progress.finish();
+    throw LimitError("psp build: stopped: " + std::string(e.what()) +
+                     (args.has("max-nodes") ? " (--max-nodes " + args.get("max-nodes") + ")" : "") +
+                     (args.has("time-limit") ? " (--time-limit " + args.get("time-limit") + ")" : "") +
+                     "; nothing written");
+  }
   progress.finish();
   CertificateStats vcert;
-  const TrimResult t = timed_trim(r.tree, mode, o.certificate_open ? &cert_out : nullptr, &vcert);
-  if (!cert_dir.empty()) {
-    cert_out.close();
-    if (!cert_out) throw std::runtime_error(cert_tmp + ": write failed");
-    write_file_atomically(cert_dir + "/scene.off", to_off(scene, &window));
-    write_file_atomically(cert_dir + "/tree.psptree", tree_text(t.tree, mode, mode == Trim::None));
-    if (std::rename(cert_tmp.c_str(), (cert_dir + "/certificate.pspcert").c_str()) != 0)
-      throw std::runtime_error(cert_dir + ": cannot move the certificate into place");
+  const TrimResult t = timed_trim(r.tree, mode, o.certificate_open ? &cert->stream() : nullptr, &vcert);
+  watchdog.disarm();  // from here on only files are written
+  const long uncertified = r.certificate.uncertified + vcert.uncertified;
+  const bool certified = cert_dir.empty() || uncertified == 0;
+  if (!cert_dir.empty() && certified) {
+    TemporaryFile scene_file(cert_dir + "/scene.off"), tree_file(cert_dir + "/tree.psptree");
+    scene_file.stream() << to_off(scene, &window);
+    tree_file.stream() << tree_text(t.tree, mode, mode == Trim::None);
+    TemporaryFile* const files[] = {&scene_file, &tree_file, cert.get()};
+    commit_together(cert_dir, files, 3);
+    cert_dir_guard->keep();
+  } else if (cert) {
+    cert->discard();
   }
   const TreeStats before = r.tree.stats(), after = t.tree.stats();
-  if (args.has("disagreements")) write_disagreements(args.get("disagreements"), scene, window, r);
+  if (certified && args.has("disagreements"))
+    write_disagreements(args.get("disagreements"), scene, window, r);
 
   if (args.has("json")) {
     JsonObject j;
@@ -152,6 +200,7 @@ int cmd_build(int argc, char** argv) {
     if (!cert_dir.empty()) {
       JsonObject c;
       c.add("dir", cert_dir)
+          .add("written", certified)
           .add("cut", r.certificate.cut)
           .add("side", r.certificate.side)
           .add("drop", r.certificate.drop)
@@ -159,7 +208,7 @@ int cmd_build(int argc, char** argv) {
           .add("empty", r.certificate.empty)
           .add("empty_splits", r.certificate.empty_splits)
           .add("zero", r.certificate.zero)
-          .add("uncertified", r.certificate.uncertified + vcert.uncertified)
+          .add("uncertified", uncertified)
           .add("uncertified_lines", r.certificate.uncertified_lines)
           .add("uncertified_farkas", r.certificate.uncertified_farkas)
           .add("uncertified_empty", r.certificate.uncertified_empty)
@@ -205,11 +254,23 @@ int cmd_build(int argc, char** argv) {
                   "(%ld uncertified), %.3f s\n",
                   cert_dir.c_str(), r.certificate.cut, r.certificate.side, r.certificate.drop,
                   r.certificate.nonempty, r.certificate.empty,
-                  r.certificate.uncertified + vcert.uncertified, r.certificate.seconds);
+                  uncertified, r.certificate.seconds);
     if (mode == Trim::V || mode == Trim::CGV)
       std::printf("visible %ld leaves split by %ld separator splits (%ld empty pieces), %ld merges\n",
                   t.visibility.leaves_split, t.visibility.separator_splits, t.visibility.empty_pieces,
                   t.visibility.merges);
+  }
+  if (!certified) {
+    std::cout.flush();
+    std::fflush(stdout);
+    const long lines = r.certificate.uncertified_lines + vcert.uncertified_lines,
+               farkas = r.certificate.uncertified_farkas + vcert.uncertified_farkas,
+               empty = r.certificate.uncertified_empty + vcert.uncertified_empty;
+    std::cerr << "psp build: " << uncertified << (uncertified == 1 ? " fact" : " facts")
+              << " could not be certified (real lines " << lines << ", Farkas combinations " << farkas
+              << ", emptiness proofs " << empty << ", other " << uncertified - lines - farkas - empty
+              << "); no certificate written to " << cert_dir << "/\n";
+    return 1;
   }
   return 0;
 }

@@ -15,13 +15,16 @@
 #include <cmath>
 #include <cstdio>
 #include <dirent.h>
+#include <fcntl.h>
 #include <fstream>
 #include <iostream>
 #include <mutex>
 #include <sstream>
 #include <set>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 
 #ifndef PSP_SOURCE_DIR
 #define PSP_SOURCE_DIR "."
@@ -47,6 +50,69 @@ std::vector<std::string> csv_files_in(const std::string& dir) {
   return out;
 }
 
+// --out belongs to one experiment at a time: two runs appending to the same
+// scenes.csv would interleave rows. A non-blocking flock on DIR/experiment.lock
+// (released when the process ends, however it ends), which holds the pid for
+// the second run's message.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::string& dir) {
+    const std::string path = dir + "/experiment.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw std::runtime_error(path + ": cannot create the lock file");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = {0};
+      const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+      ::close(fd_);
+      std::string who = n > 0 ? std::string(pid, static_cast<size_t>(n)) : "unknown";
+      while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
+      throw UsageError("psp experiment: " + dir + " is in use by another psp experiment (pid " + who + ")");
+    }
+    const std::string me = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
+      // the lock holds anyway; only the message of a second run loses the pid
+    }
+  }
+  ~DirectoryLock() { ::close(fd_); }
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+std::string read_text(const std::string& path, bool& exists) {
+  std::ifstream in(path, std::ios::binary);
+  exists = static_cast<bool>(in);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+bool has_rows(const std::string& dir) {
+  for (const auto& file : csv_files_in(dir))
+    if (!read_rows(file).empty()) return true;
+  return false;
+}
+
+// The rows in `dir` were built with the parameters `want`, or there are none
+// yet (then params.txt is written). Refuses (exit 2) otherwise: resuming with
+// another --size would silently mix two experiments in one table.
+void check_params(const std::string& dir, const std::string& want) {
+  bool exists = false;
+  const std::string have = read_text(dir + "/params.txt", exists);
+  if (exists) {
+    const ParamsDifference d = params_difference(have, want);
+    if (!d.key.empty())
+      throw UsageError("psp experiment: the rows in " + dir + " were built with other parameters (" + d.key +
+                       " " + d.first + ", this run: " + d.second + "); use another --out, or the same options");
+    return;
+  }
+  if (has_rows(dir))
+    throw UsageError("psp experiment: " + dir + " has scene rows but no params.txt (written by an older psp), "
+                     "so which --size built them is unknown; use another --out, or add the params.txt of a "
+                     "run with the same options");
+  write_file_atomically(dir + "/params.txt", want);
+}
+
 // All rows of all scenes*.csv files in the directories, one per (n, seed).
 std::vector<SceneRow> gather(const std::vector<std::string>& dirs) {
   std::vector<SceneRow> rows;
@@ -56,6 +122,32 @@ std::vector<SceneRow> gather(const std::vector<std::string>& dirs) {
       for (auto& r : read_rows(file))
         if (seen.insert({r.n, r.seed}).second) rows.push_back(std::move(r));
   return rows;
+}
+
+// --merge: every directory's rows must come from the same parameters; they
+// become out's params.txt.
+void check_merge_params(const std::vector<std::string>& dirs, const std::string& out) {
+  std::string reference, from;
+  for (const auto& dir : dirs) {
+    bool exists = false;
+    const std::string text = read_text(dir + "/params.txt", exists);
+    if (!exists) {
+      if (has_rows(dir))
+        throw UsageError("psp experiment: " + dir + " has scene rows but no params.txt (written by an older "
+                         "psp); cannot tell whether they match the others");
+      continue;
+    }
+    if (from.empty()) {
+      reference = text;
+      from = dir;
+      continue;
+    }
+    const ParamsDifference d = params_difference(reference, text);
+    if (!d.key.empty())
+      throw UsageError("psp experiment: cannot merge rows built with other parameters (" + d.key + " " +
+                       d.first + " in " + from + ", " + d.second + " in " + dir + ")");
+  }
+  if (!from.empty() && from != out) write_file_atomically(out + "/params.txt", reference);
 }
 
 void finish(const std::string& out, const std::vector<SceneRow>& rows, bool plots) {
@@ -100,15 +192,19 @@ int cmd_experiment(int argc, char** argv) {
   if (args.has("help")) {
     std::cout << "usage: psp experiment [options]\n       psp experiment --merge "
                  "[SHARD_DIR ...] --out DIR\n"
-              << Args::usage(specs);
+              << Args::usage(specs)
+              << "DIR/params.txt records what changes a row (--size, ...): a resume or a merge with\n"
+                 "other parameters exits 2. DIR is locked: a second experiment into it exits 2.\n";
     return 0;
   }
   const std::string out = args.get("out", "experiment-results");
   make_dir(out);
+  const DirectoryLock lock_out(out);  // until the process ends
   const bool plots = !args.has("no-plots");
   if (args.has("merge")) {
     std::vector<std::string> dirs{out};
     for (const auto& d : args.positional()) dirs.push_back(d);
+    check_merge_params(dirs, out);
     const auto rows = gather(dirs);
     std::string merged = csv_header() + "\n";
     for (const auto& r : rows) merged += csv_line(r) + "\n";
@@ -126,6 +222,9 @@ int cmd_experiment(int argc, char** argv) {
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = static_cast<int>(args.get_int("jobs", hw, 1, 256));
   const auto [shard, shards] = args.has("shard") ? parse_shard(args.get("shard")) : std::pair{1, 1};
+  ExperimentParams params;
+  params.size = size;
+  check_params(out, params_text(params));
   const std::string file = shards == 1 ? out + "/scenes.csv"
                                        : out + "/scenes.shard-" + std::to_string(shard) + "-of-" +
                                              std::to_string(shards) + ".csv";

@@ -30,8 +30,13 @@ std::string answer(const PspTree& tree, const Scene& scene, const Point3& p, con
   JsonObject j;
   std::ostringstream line;
   line << p << "->" << q;
-  j.add("line", line.str()).add("through_window", r.through_window).add("on_boundary", r.on_boundary);
+  j.add("line", line.str())
+      .add("through_window", r.through_window)
+      .add("in_tree", r.in_tree)
+      .add("on_boundary", r.on_boundary);
+  // No leaf outside the tree's domain or on a split hyperplane.
   if (r.leaf >= 0) j.add("leaf", static_cast<long>(r.leaf)).add("path", r.path);
+  else j.raw("leaf", "null").raw("path", "null");
   std::string hits = "[";
   for (size_t i = 0; i < r.stabbed.size(); ++i) {
     JsonObject h;
@@ -42,8 +47,30 @@ std::string answer(const PspTree& tree, const Scene& scene, const Point3& p, con
   if (r.visible) j.add("visible", *r.visible);
   else j.raw("visible", "null");
   if (r.visible_tie) j.add("visible_tie", true);
+  if (r.leaf_visible) {
+    if (*r.leaf_visible >= 0) j.add("leaf_visible", *r.leaf_visible);
+    else j.raw("leaf_visible", "null");
+  }
   return j.str();
 }
+
+// One line of stdin, at most `limit` bytes (without the newline), so that
+// endless input without newlines (`< /dev/zero`) cannot grow memory.
+enum class LineRead { Line, End, TooLong };
+LineRead read_line(std::streambuf& in, std::string& line, size_t limit, bool& has_nul) {
+  line.clear();
+  has_nul = false;
+  for (;;) {
+    const int c = in.sbumpc();
+    if (c == std::char_traits<char>::eof()) return line.empty() && !has_nul ? LineRead::End : LineRead::Line;
+    if (c == '\n') return LineRead::Line;
+    if (line.size() >= limit) return LineRead::TooLong;
+    has_nul = has_nul || c == 0;
+    line.push_back(static_cast<char>(c));
+  }
+}
+
+constexpr size_t kMaxLine = size_t{1} << 20;  // 1 MiB: far beyond any line of six rationals
 
 }  // namespace
 
@@ -58,7 +85,11 @@ int cmd_query(int argc, char** argv) {
   Args args("query", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp query SCENE --line px,py,pz,qx,qy,qz\n       psp query SCENE --batch < lines.jsonl\n"
-              << Args::usage(specs);
+              << Args::usage(specs)
+              << "A line through the window (in_tree) gets its leaf; any other line gets \"leaf\": null,\n"
+                 "its stabbed polygons from its own edge-line signs, and \"visible\": null.\n"
+                 "--batch: lines of at most 1 MiB, no NUL bytes; a bad line gets {\"error\": ...};\n"
+                 "exit 1 if any line failed (a too long line also stops the reading).\n";
     return 0;
   }
   if (!args.has("line") && !args.has("batch")) throw UsageError("psp query: give --line or --batch");
@@ -88,8 +119,28 @@ int cmd_query(int argc, char** argv) {
   }
   std::string text;
   int number = 0, errors = 0;
-  while (std::getline(std::cin, text)) {
+  auto error_line = [&](const std::string& what) {
+    JsonObject j;
+    j.add("error", "stdin:" + std::to_string(number) + ": " + what);
+    std::cout << j.str() << '\n';
+    ++errors;
+  };
+  std::streambuf& in = *std::cin.rdbuf();
+  for (;;) {
+    bool has_nul = false;
+    const LineRead got = read_line(in, text, kMaxLine, has_nul);
+    if (got == LineRead::End) break;
     ++number;
+    if (got == LineRead::TooLong) {  // no way to resynchronise: stop here
+      const std::string what = "line longer than " + std::to_string(kMaxLine) + " bytes";
+      error_line(what);
+      std::cerr << "psp query: stdin:" << number << ": " << what << "; stopped reading\n";
+      break;
+    }
+    if (has_nul) {
+      error_line("a NUL byte in the line");
+      continue;
+    }
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
       const JsonValue v = parse_json(text);
@@ -100,10 +151,7 @@ int cmd_query(int argc, char** argv) {
       const auto [p, q] = parse_line_text(parts, "\"line\"");
       std::cout << answer(tree, scene, p, q) << '\n';
     } catch (const std::exception& e) {
-      JsonObject j;
-      j.add("error", std::string("stdin:") + std::to_string(number) + ": " + e.what());
-      std::cout << j.str() << '\n';
-      ++errors;
+      error_line(e.what());
     }
   }
   std::cout.flush();

@@ -2,8 +2,12 @@
 #include "cli/args.hpp"
 #include "checker/report.hpp"
 #include "cli/commands.hpp"
+#include "cli/limits.hpp"
+#include "exact/atomic_file.hpp"
 #include "exact/scene.hpp"
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -22,15 +26,8 @@ const char* kUsage =
     "  fuzz     the differential fuzzer: exact against float builds\n"
     "  theorem  the paper's claims checked exactly (psp theorem --list)\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(const std::string& command, int argc, char** argv) {
   using namespace psp::cli;
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
-    std::cout << kUsage;
-    return argc < 2 ? 2 : 0;
-  }
-  const std::string command = argv[1];
   try {
     if (command == "gen") return cmd_gen(argc, argv);
     if (command == "build") return cmd_build(argc, argv);
@@ -45,6 +42,9 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << e.what() << '\n';
     return 2;
+  } catch (const LimitError& e) {
+    std::cerr << e.what() << '\n';
+    return kLimitExit;
   } catch (const psp::InputError& e) {
     std::cerr << "psp: " << e.what() << '\n';
     return 2;
@@ -52,4 +52,30 @@ int main(int argc, char** argv) {
     std::cerr << "psp " << command << ": error: " << e.what() << '\n';
     return 1;
   }
+}
+
+// A result nobody received is a failure: stdout is flushed and checked (a
+// full disk, `> /dev/full`, a closed pipe), for both iostream and printf
+// output, and a failed write turns a success into exit 1.
+int check_stdout(const std::string& command, int rc) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return rc;
+  const int err = errno;
+  std::cerr << "psp " << command << ": error writing to standard output"
+            << (err ? std::string(": ") + std::strerror(err) : std::string()) << '\n';
+  return rc != 0 ? rc : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+    std::cout << kUsage;
+    return check_stdout("help", argc < 2 ? 2 : 0);
+  }
+  psp::install_temporary_cleanup();  // SIGINT/SIGTERM remove half-written outputs
+  const std::string command = argv[1];
+  return check_stdout(command, run(command, argc, argv));
 }

@@ -1,5 +1,8 @@
 #include "exact/audit.hpp"
 
+#include "checker/separation.hpp"
+#include "checker/structure.hpp"
+
 #include "exact/builder.hpp"
 #include "exact/lp_cut.hpp"
 #include "exact/ray_engine.hpp"
@@ -62,6 +65,18 @@ std::string label_text(const std::vector<std::pair<int, int>>& stabs) {
   return s + "}";
 }
 
+// A split's meaning: an edge line by index, a separator by its pair and its
+// oriented plane (primitive normal, lower polygon below), so that two trees
+// numbering the same separators differently still agree.
+std::string split_meaning(long split, long lines, const std::vector<Separator>& table) {
+  if (split < lines) return "line " + std::to_string(split);
+  const Separator& s = table[static_cast<size_t>(split - lines)];
+  Vec6<Rat> n;
+  for (int k = 0; k < 6; ++k) n[k] = Rat(s.first < s.second ? s.normal[k] : Int(-s.normal[k]));
+  return "separator of polygons " + std::to_string(std::min(s.first, s.second)) + " and " +
+         std::to_string(std::max(s.first, s.second)) + " with normal " + vec(primitive_integer_multiple(n));
+}
+
 }  // namespace
 
 AuditReport audit_tree(const Scene& scene, const check::TreeFile& file) {
@@ -74,6 +89,35 @@ AuditReport audit_tree(const Scene& scene, const check::TreeFile& file) {
   RayEngine e(LeafAnalysisOptions{true, false});
   build_depth_first(untrimmed, e);
   const PspTree exact = trim(untrimmed, parse_trim(file.trim == "none" ? "none" : file.trim));
+  // A file that is not a tree (a node reached twice, orphans) is wrong as a
+  // whole: its meaning is not one tree (checker/structure.hpp).
+  if (auto why = check::structure_defect(file)) {
+    report.issues.push_back({0, "", "not-a-tree", *why, ""});
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+  // The separator table: every plane must separate its pair (a claim about
+  // the scene, used by a split or not).
+  std::vector<Separator> table;
+  for (size_t k = 0; k < file.separators.size(); ++k) {
+    const auto& fs = file.separators[k];
+    const long id = file.lines + static_cast<long>(k);
+    const long polygons = static_cast<long>(scene.polygons.size());
+    Separator s{static_cast<std::int32_t>(fs.first), static_cast<std::int32_t>(fs.second),
+                primitive_integer_multiple(Vec6<Rat>{fs.n[0], fs.n[1], fs.n[2], 0, 0, 0})};
+    table.push_back(s);
+    if (fs.first >= polygons || fs.second >= polygons) {
+      report.issues.push_back({-1, "", "wrong-separator", "separator " + std::to_string(id) + " names no such polygon", ""});
+      continue;
+    }
+    if (auto why = check::separation_defect(scene.polygons[static_cast<size_t>(fs.first)],
+                                            scene.polygons[static_cast<size_t>(fs.second)], fs.n))
+      report.issues.push_back({-1, "", "wrong-separator",
+                               "separator " + std::to_string(id) + " does not separate polygons " +
+                                   std::to_string(fs.first) + " and " + std::to_string(fs.second),
+                               *why});
+  }
+  const long lines = static_cast<long>(exact.lines.size());
   std::function<void(long, int, const std::string&)> walk = [&](long f, int x, const std::string& path) {
     if (f < 0 || f >= static_cast<long>(file.nodes.size()) || !file.nodes[static_cast<size_t>(f)].seen) {
       report.issues.push_back({f, path, "missing-node", "the file has no node " + std::to_string(f), ""});
@@ -83,16 +127,18 @@ AuditReport audit_tree(const Scene& scene, const check::TreeFile& file) {
     const auto& fn = file.nodes[static_cast<size_t>(f)];
     const Node& xn = exact.nodes[static_cast<size_t>(x)];
     if (!xn.is_leaf() && fn.split >= 0) {
-      if (fn.split == xn.split) {
+      if (split_meaning(fn.split, lines, table) == split_meaning(xn.split, lines, exact.separators)) {
         walk(fn.pos, xn.child[0], path + "+");
         walk(fn.neg, xn.child[1], path + "-");
         return;
       }
       const auto a = node_constraints(exact, x);
-      std::string proof = farkas_proof(a, exact.normals[static_cast<size_t>(fn.split)], static_cast<int>(fn.split));
+      std::string proof = fn.split < lines ? farkas_proof(a, exact.normals[static_cast<size_t>(fn.split)],
+                                                          static_cast<int>(fn.split))
+                                           : "";
       report.issues.push_back({f, path, "split-differs",
-                               "the file splits by line " + std::to_string(fn.split) +
-                                   ", the exact tree by line " + std::to_string(xn.split),
+                               "the file splits by " + split_meaning(fn.split, lines, table) +
+                                   ", the exact tree by " + split_meaning(xn.split, lines, exact.separators),
                                proof.empty() ? "line " + std::to_string(fn.split) +
                                                    " does cut here; it is inserted out of SPEC's order"
                                              : proof});
@@ -101,7 +147,8 @@ AuditReport audit_tree(const Scene& scene, const check::TreeFile& file) {
     if (xn.is_leaf() && fn.split >= 0) {
       const auto a = node_constraints(exact, x);
       const std::string proof =
-          farkas_proof(a, exact.normals[static_cast<size_t>(fn.split)], static_cast<int>(fn.split));
+          fn.split < lines ? farkas_proof(a, exact.normals[static_cast<size_t>(fn.split)], static_cast<int>(fn.split))
+                           : "";
       report.issues.push_back({f, path, proof.empty() ? "extra-split" : "split-does-not-cut",
                                "the file splits by line " + std::to_string(fn.split) +
                                    " where the exact tree has a leaf",
@@ -114,7 +161,7 @@ AuditReport audit_tree(const Scene& scene, const check::TreeFile& file) {
       report.issues.push_back({f, path, "missing-split",
                                "the file has a leaf where the exact tree splits by line " +
                                    std::to_string(xn.split),
-                               witness_proof(node_cone(exact, x), exact.normals[static_cast<size_t>(xn.split)])});
+                               witness_proof(node_cone(exact, x), exact.split_normal(xn.split))});
       return;
     }
     std::vector<std::pair<int, int>> want;

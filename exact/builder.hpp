@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace psp {
@@ -41,6 +42,20 @@ using BuildProgress = std::function<void(long nodes, double fraction)>;
 
 struct BuildTiming {
   double seconds = 0;
+};
+
+// Limits of one build (psp build --max-nodes, --time-limit): checked at every
+// node the builder visits, so a build that exceeds one stops with
+// BuildLimitExceeded soon after (a node's tests are the unit of work).
+struct BuildBudget {
+  long max_nodes = 0;  // 0: no limit
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  bool limited() const { return max_nodes > 0 || deadline != std::chrono::steady_clock::time_point::max(); }
+};
+
+class BuildLimitExceeded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // Fills every leaf's label from the recorded sides and splits on its path.
@@ -74,8 +89,9 @@ class DepthFirstBuilder {
   // does not look at leaf cells, the split's cells are not computed
   // (proofs-notes/skips.md); the tree is the same.
   DepthFirstBuilder(PspTree& tree, Engine& engine, BuildProgress progress = {},
-                    bool lazy_leaves = true)
-      : t_(tree), engine_(engine), progress_(std::move(progress)), lazy_(lazy_leaves) {}
+                    bool lazy_leaves = true, BuildBudget budget = {})
+      : t_(tree), engine_(engine), progress_(std::move(progress)), lazy_(lazy_leaves),
+        budget_(budget) {}
   long skipped_splits = 0;
 
   // Another insertion order than SPEC's (a permutation of the lines), for the
@@ -100,6 +116,7 @@ class DepthFirstBuilder {
 
  private:
   void grow(std::int32_t v, Cell& cell, const std::vector<int>& candidates) {
+    if (budget_.limited()) check_budget();
     engine_.begin_node(v);
     std::vector<int> passed;
     std::int32_t split = -1;
@@ -141,6 +158,15 @@ class DepthFirstBuilder {
       sign_[static_cast<size_t>(r.line)] = 0;
   }
 
+  void check_budget() const {
+    const long nodes = static_cast<long>(t_.nodes.size());
+    if (budget_.max_nodes > 0 && nodes > budget_.max_nodes)
+      throw BuildLimitExceeded("the tree has " + std::to_string(nodes) + " nodes, more than the limit of " +
+                               std::to_string(budget_.max_nodes));
+    if (std::chrono::steady_clock::now() > budget_.deadline)
+      throw BuildLimitExceeded("the time limit ran out with " + std::to_string(nodes) + " nodes built");
+  }
+
   void report() {
     if (!progress_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -156,13 +182,15 @@ class DepthFirstBuilder {
   double done_ = 0;
   std::chrono::steady_clock::time_point last_report_;
   bool lazy_;
+  BuildBudget budget_;
   std::vector<int> order_;
 };
 
 template <class Engine>
 BuildTiming build_depth_first(PspTree& tree, Engine& engine, BuildProgress progress = {},
-                              bool lazy_leaves = true, long* skipped_splits = nullptr) {
-  DepthFirstBuilder<Engine> b(tree, engine, std::move(progress), lazy_leaves);
+                              bool lazy_leaves = true, long* skipped_splits = nullptr,
+                              BuildBudget budget = {}) {
+  DepthFirstBuilder<Engine> b(tree, engine, std::move(progress), lazy_leaves, budget);
   const BuildTiming t = b.run();
   if (skipped_splits) *skipped_splits = b.skipped_splits;
   return t;

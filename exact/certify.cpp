@@ -171,8 +171,8 @@ bool CellCertifier::nonnegative_gram(const Cell& cell, int tau) {
     auto swapped = cell.store->approx(cell.ray_ids[i]);
     std::rotate(swapped.v.begin(), swapped.v.begin() + 3, swapped.v.end());
     for (size_t j = i; j < n; ++j) {
-      int s = Filter<Int>::certain_dot_sign(swapped, cell.store->approx(cell.ray_ids[j]));
-      if (s == 0) s = sgn(side(cell.ray(i), cell.ray(j)));
+      const FilterSign f = Filter<Int>::certain_dot_sign(swapped, cell.store->approx(cell.ray_ids[j]));
+      const int s = decided(f) ? sign_of(f) : sgn(side(cell.ray(i), cell.ray(j)));
       if (tau * s < 0) return false;
     }
   }

@@ -166,15 +166,14 @@ void lineality_half(const Cone<T>& c, const LinealityPlan<T>& p, int facet_id, i
   out.lineality = p.lineality;
   out.ray_ids = p.projected;
   out.tight.clear();
+  out.tight.reserve(c.ray_ids.size() + 1);
   for (size_t i = 0; i < c.ray_ids.size(); ++i) {
     FacetSet z = c.tight[i];
     z.set(fresh);
-    out.tight.push_back(z);
+    out.tight.push_back(std::move(z));
   }
-  FacetSet all;  // l0 is tight at every old facet, not at the new one
-  for (int f = 0; f < fresh; ++f) all.set(f);
   out.ray_ids.push_back(along_id);
-  out.tight.push_back(all);
+  out.tight.push_back(FacetSet::first(fresh));  // l0: tight at every old facet, not at the new one
 }
 
 // Case 2: the hyperplane contains L. The data both halves share.
@@ -206,7 +205,7 @@ SplitPlan<T> plan_split(const Cone<T>& c, const Hyperplane<T>& a) {
     if (p.sign[i] <= 0) continue;
     for (size_t j = 0; j < n; ++j) {
       if (p.sign[j] >= 0) continue;
-      const FacetSet z = c.tight[i] & c.tight[j];
+      FacetSet z = c.tight[i] & c.tight[j];
       if (z.count() < need) continue;
       // Combinatorial adjacency: no third ray lies on every facet both lie on.
       bool adjacent = true;
@@ -219,7 +218,7 @@ SplitPlan<T> plan_split(const Cone<T>& c, const Hyperplane<T>& a) {
       p.fresh.push_back(store.emplace([&](Vec6<T>& out) {
         Arith<T>::combine(out, vi, store.vec(c.ray_ids[j]), vj, store.vec(c.ray_ids[i]));
       }));
-      p.fresh_z.push_back(z);
+      p.fresh_z.push_back(std::move(z));
     }
   }
   return p;
@@ -252,18 +251,20 @@ void pointed_half(const Cone<T>& c, const SplitPlan<T>& p, int facet_id, int ori
   out.lineality = c.lineality;
   out.ray_ids.clear();
   out.tight.clear();
+  out.ray_ids.reserve(c.ray_ids.size() + p.fresh.size());
+  out.tight.reserve(c.ray_ids.size() + p.fresh.size());
   for (size_t i = 0; i < c.ray_ids.size(); ++i) {
     if (p.sign[i] * orient < 0) continue;
     out.ray_ids.push_back(c.ray_ids[i]);
     FacetSet z = translate(c.tight[i]);
     if (p.sign[i] == 0) z.set(fresh_facet);
-    out.tight.push_back(z);
+    out.tight.push_back(std::move(z));
   }
   for (size_t k = 0; k < p.fresh.size(); ++k) {
     out.ray_ids.push_back(p.fresh[k]);
     FacetSet z = translate(p.fresh_z[k]);
     z.set(fresh_facet);
-    out.tight.push_back(z);
+    out.tight.push_back(std::move(z));
   }
 }
 

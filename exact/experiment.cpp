@@ -81,6 +81,46 @@ SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size, std::string* sc
   return row;
 }
 
+std::string params_text(const ExperimentParams& p) {
+  // Keep in step with run_scene: every choice it makes is a line here.
+  return "# psp experiment: how every row of the scenes*.csv files here was built.\n"
+         "# A resume or a merge with other values is refused (use another --out).\n"
+         "columns " + csv_header() + "\n"
+         "size " + std::to_string(p.size) + "\n"
+         "scenes SPEC-7 random_scene(n, seed, size)\n"
+         "window default: [0,S]x[0,S] at z = -S/4\n"
+         "arith filtered\n"
+         "cut rays\n"
+         "lazy_leaves on\n"
+         "emptiness complete\n"
+         "skeleton on\n"
+         "trims none c g cg v cgv\n";
+}
+
+ParamsDifference params_difference(const std::string& a, const std::string& b) {
+  auto parse = [](const std::string& text) {
+    std::map<std::string, std::string> kv;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const size_t sp = line.find(' ');
+      kv[line.substr(0, sp)] = sp == std::string::npos ? "" : line.substr(sp + 1);
+    }
+    return kv;
+  };
+  const auto x = parse(a), y = parse(b);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : x) keys.insert(k);
+  for (const auto& [k, v] : y) keys.insert(k);
+  for (const auto& k : keys) {
+    const auto i = x.find(k), j = y.find(k);
+    const std::string u = i == x.end() ? "(none)" : i->second, w = j == y.end() ? "(none)" : j->second;
+    if (u != w) return {k, u, w};
+  }
+  return {};
+}
+
 std::string csv_header() {
   std::string h = "n,seed";
   for (const auto& c : scene_columns()) h += "," + c;

@@ -27,6 +27,23 @@ const std::vector<std::string>& scene_columns();
 SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size,
                    std::string* scene_off = nullptr, std::string* disagreements = nullptr);
 
+// Everything that changes a row of scenes.csv (issue 10). The rows of an
+// output directory are only valid for the parameters they were built with, so
+// they are written to DIR/params.txt ("key value" lines) and a resume or a
+// merge with other values is refused. run_scene's fixed choices (window,
+// arithmetic, cut test, leaf analysis, trims) are listed too, so that a
+// future option changing one of them changes the text.
+struct ExperimentParams {
+  std::int64_t size = 65536;
+};
+std::string params_text(const ExperimentParams& p);
+// The first key whose value differs between two params texts (comments
+// ignored; a missing key has the value "(none)"); key is "" when they agree.
+struct ParamsDifference {
+  std::string key, first, second;
+};
+ParamsDifference params_difference(const std::string& first, const std::string& second);
+
 // scenes.csv: a header, then one line per scene. read_rows drops a torn last
 // line (an interrupted run) and throws std::runtime_error on a header from
 // another version, naming the file.

@@ -1,11 +1,14 @@
 #include "exact/gram.hpp"
 
+#include <cassert>
+
 namespace psp {
 
 FilteredGram::FilteredGram(const Generators<Int>& g,
                            const std::vector<std::array<Interval, 6>>& approx,
                            const std::vector<long>& bits)
     : g_(g), n_(static_cast<int>(g.size())), bits_(bits) {
+  const RoundToNearestScope nearest;  // the intervals' proof is for this mode
   top_ = 0;
   for (long b : bits) top_ = std::max(top_, b);
   const size_t n = g.size();
@@ -20,6 +23,7 @@ FilteredGram::FilteredGram(const Generators<Int>& g,
       s += a[3] * b[0];
       s += a[4] * b[1];
       s += a[5] * b[2];
+      assert(s.valid() && s.finite());  // entries of size <= 1: |G_ij| <= 6
       approx_[i * n + j] = approx_[j * n + i] = s;
     }
 }
@@ -54,8 +58,9 @@ const Int& FilteredGram::exact(int i, int j) {
 }
 
 int FilteredGram::sign(int i, int j, int sigma) {
-  const int s = approx_[static_cast<size_t>(i * n_ + j)].certain_sign();
-  if (s != 0) return sigma * s;
+  // Comparisons only: no rounding, no guard needed.
+  const FilterSign s = approx_[static_cast<size_t>(i * n_ + j)].certain_sign();
+  if (decided(s)) return sigma * sign_of(s);
   ++fallbacks;
   return sigma * sgn(exact(i, j));
 }
@@ -63,6 +68,7 @@ int FilteredGram::sign(int i, int j, int sigma) {
 bool FilteredGram::negative_point(const std::vector<int>& j, int sigma, std::vector<Rat>& x) {
   // Filter: Cramer's rule in intervals; the common scale multiplies every
   // x_i by one positive factor, so it keeps their signs.
+  const RoundToNearestScope nearest;
   const Interval minus_one = Interval::exact(-1);
   Interval det;
   std::vector<Interval> num;
@@ -73,11 +79,11 @@ bool FilteredGram::negative_point(const std::vector<int>& j, int sigma, std::vec
         return sigma < 0 ? -v : v;
       },
       minus_one, det, num);
-  const int ds = det.certain_sign();
-  if (ds != 0)
+  const FilterSign ds = det.certain_sign();
+  if (decided(ds))
     for (const auto& v : num) {
-      const int s = v.certain_sign();
-      if (s != 0 && s != ds) return false;  // some x_i < 0 for sure
+      const FilterSign s = v.certain_sign();
+      if (decided(s) && s != ds) return false;  // some x_i < 0 for sure
     }
   // Undecided, or a candidate witness: compute it exactly.
   ++fallbacks;
@@ -98,12 +104,13 @@ bool FilteredGram::negative_point(const std::vector<int>& j, int sigma, std::vec
 }
 
 bool FilteredGram::zero_point(const std::vector<int>& j, int sigma, std::vector<Rat>& v) {
+  const RoundToNearestScope nearest;
   Interval det;
   std::vector<Interval> num;
   gram_detail::cramer<Interval>(
       j, [&](int r, int c) { return approx_[static_cast<size_t>(r * n_ + c)]; },
       Interval::exact(-1), det, num);
-  if (det.certain_sign() != 0) return false;  // nonsingular for sure
+  if (decided(det.certain_sign())) return false;  // nonsingular for sure
   ++fallbacks;
   Matrix<Rat> mj(j.size(), std::vector<Rat>(j.size()));
   for (size_t r = 0; r < j.size(); ++r)

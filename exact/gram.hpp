@@ -8,7 +8,10 @@
 // PlainGram computes in T's own arithmetic (exact for Int, toleranced for
 // double). FilteredGram (Int only) first decides each sign with intervals
 // (exact/interval.hpp) and falls back to exact integers only when an
-// interval contains zero; it gives the same answers as PlainGram<Int>.
+// interval contains zero; it gives the same answers as PlainGram<Int>. Its
+// constructor, negative_point and zero_point compute in round-to-nearest
+// whatever mode the caller is in (RoundToNearestScope), which the intervals'
+// error bound assumes.
 #pragma once
 
 #include "exact/arith.hpp"
@@ -159,6 +162,9 @@ class FilteredGram {
   bool negative_point(const std::vector<int>& j, int sigma, std::vector<Rat>& x);
   bool zero_point(const std::vector<int>& j, int sigma, std::vector<Rat>& v);
   long fallbacks = 0;  // decisions that needed exact integers
+  // The enclosure of G_ij of the scaled generators, times 2^-2S (computed in
+  // round-to-nearest whatever the caller's mode: a RoundToNearestScope).
+  const Interval& enclosure(int i, int j) const { return approx_[static_cast<size_t>(i * n_ + j)]; }
 
  private:
   const Int& exact(int i, int j);  // the scaled G_ij

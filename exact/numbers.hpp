@@ -6,6 +6,7 @@
 
 #include <gmpxx.h>
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -32,6 +33,23 @@ ParsedRational parse_rational(std::string_view text);
 
 std::string to_string(const Int& x);
 std::string to_string(const Rat& x);  // "p/q" or "p" when integral
+
+// GMP cannot report a failed allocation to its caller: its memory functions
+// must neither return on failure nor throw (GMP manual, "Custom
+// Allocation"). This installs GMP memory functions (malloc, realloc, free,
+// so blocks GMP allocated before are freed alike: safe at any time) that
+// call on_failure(bytes) when the allocation of `bytes` fails. The handler
+// must not return; it may _exit. With on_failure == nullptr -- and if a
+// handler returns after all -- the default runs: it writes "psp: out of
+// memory (GMP needed N bytes)" to stderr with write(2) (no allocation) and
+// ends the process with _exit(kOutOfMemoryExit). Nothing is flushed or
+// unwound: output written through atomic_file is never half-visible, and the
+// caller sees exit status 3. (A number too large for GMP's own size fields
+// still makes GMP abort: "gmp: overflow in mpz type".)
+constexpr int kOutOfMemoryExit = 3;
+void install_gmp_allocation_guard(void (*on_failure)(std::size_t bytes) = nullptr);
+// The default handler above (for tests, and for handlers that add to it).
+[[noreturn]] void gmp_out_of_memory(std::size_t bytes);
 
 // Nearest double (for display and the float build only, never for a sign).
 inline double to_double(const Rat& x) { return x.get_d(); }

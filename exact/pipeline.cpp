@@ -51,7 +51,7 @@ class RoundToNearest {
 // The ray engines, exact or float: one build, the same counters.
 template <class Engine>
 void build_with_rays(Engine& e, const PipelineOptions& o, PipelineResult& r) {
-  r.build_seconds = build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
+  r.build_seconds = build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits, o.budget).seconds;
   r.cut_tests = e.cut_tests;
   r.dd_steps = e.dd_steps;
   r.leaves = e.leaves;
@@ -68,7 +68,7 @@ PipelineResult build_tree(const Scene& scene, const Window& window, const Pipeli
     if (o.cut != CutMethod::Rays) throw std::invalid_argument("certificates need the ray cut test");
     if (o.arith == ArithMode::Double) throw std::invalid_argument("certificates need exact arithmetic");
     CertifyingEngine e(*o.certificate, o.leaves);
-    r.build_seconds = build_depth_first(r.tree, e, o.progress).seconds;
+    r.build_seconds = build_depth_first(r.tree, e, o.progress, true, nullptr, o.budget).seconds;
     e.finish(!o.certificate_open);
     r.cut_tests = e.inner.cut_tests;
     r.dd_steps = e.inner.dd_steps;
@@ -84,7 +84,7 @@ PipelineResult build_tree(const Scene& scene, const Window& window, const Pipeli
     if (o.arith == ArithMode::Double) throw std::invalid_argument("--cut lp has no float build");
     LpEngine e(o.lp, o.witness_reuse, o.leaves);
     r.build_seconds =
-        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits).seconds;
+        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits, o.budget).seconds;
     r.cut_tests = e.cut_tests;
     r.lp_calls = e.lp_solves;
     r.dd_steps = e.dd_from_scratch;

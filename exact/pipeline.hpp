@@ -32,6 +32,7 @@ struct PipelineOptions {
   bool witness_reuse = true;          // when cut == Lp
   LeafAnalysisOptions leaves;         // emptiness (needed by G) and skeleton test
   BuildProgress progress;
+  BuildBudget budget;  // --max-nodes, --time-limit: BuildLimitExceeded when exceeded
   std::ostream* certificate = nullptr;  // when set (cut == Rays): write the certificate
   bool certificate_open = false;  // leave out its "end": a visibility section follows (timed_trim)
 };

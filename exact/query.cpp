@@ -1,5 +1,7 @@
 #include "exact/query.hpp"
 
+#include "exact/polygon_normal.hpp"
+
 #include <stdexcept>
 
 namespace psp {
@@ -9,15 +11,8 @@ namespace {
 // The parameter t where p + t d meets the plane of the polygon.
 Rat hit_parameter(const Polygon& poly, const Point3& p, const Vec6<Rat>& line) {
   const auto& v = poly.vertices;
-  // Newell normal (nonzero for a valid polygon).
-  Rat nx = 0, ny = 0, nz = 0;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const Point3& a = v[i];
-    const Point3& b = v[(i + 1) % v.size()];
-    nx += (a.y - b.y) * (a.z + b.z);
-    ny += (a.z - b.z) * (a.x + b.x);
-    nz += (a.x - b.x) * (a.y + b.y);
-  }
+  const Normal3 n = newell_normal(poly);
+  const Rat &nx = n.x, &ny = n.y, &nz = n.z;
   const Rat nd = nx * line[0] + ny * line[1] + nz * line[2];
   if (nd == 0) throw std::logic_error("a stabbing line is parallel to the polygon");
   return (nx * (v[0].x - p.x) + ny * (v[0].y - p.y) + nz * (v[0].z - p.z)) / nd;
@@ -30,38 +25,41 @@ QueryResult query_line(const PspTree& tree, const Scene& scene, const Point3& p,
   QueryResult r;
   const Vec6<Rat> line = plucker_rational(p, q);
   const Vec6<Int> li = primitive_integer_multiple(line);
-  r.through_window = true;
-  for (const auto& h : header_normals(tree.window)) r.through_window = r.through_window && sgn(dot(h, li)) > 0;
-  int v = 0;
-  while (!tree.nodes[static_cast<size_t>(v)].is_leaf()) {
-    const Node& n = tree.nodes[static_cast<size_t>(v)];
-    const int s = sgn(dot(tree.split_normal(n.split), li));
-    if (s == 0) {
-      r.on_boundary = true;
-      break;
+  r.in_tree = true;
+  for (const auto& h : header_normals(tree.window)) r.in_tree = r.in_tree && sgn(dot(h, li)) > 0;
+  r.through_window = r.in_tree;
+  // The line's own side with every edge line: its stabbed set wherever the
+  // tree's label does not apply.
+  std::vector<std::int8_t> sign(tree.lines.size());
+  bool meets_edge_line = false;
+  for (size_t e = 0; e < tree.lines.size(); ++e) {
+    sign[e] = static_cast<std::int8_t>(sgn(side(li, tree.lines[e].plucker)));
+    meets_edge_line = meets_edge_line || sign[e] == 0;
+  }
+  r.on_boundary = meets_edge_line;
+  int v = -1;
+  if (r.in_tree) {
+    v = 0;
+    while (!tree.nodes[static_cast<size_t>(v)].is_leaf()) {
+      const Node& n = tree.nodes[static_cast<size_t>(v)];
+      const int s = sgn(dot(tree.split_normal(n.split), li));
+      if (s == 0) {  // on a split hyperplane (an edge line's or a separator's)
+        r.on_boundary = true;
+        v = -1;
+        r.path.clear();
+        break;
+      }
+      r.path += s > 0 ? '+' : '-';
+      v = s > 0 ? n.child[0] : n.child[1];
     }
-    r.path += s > 0 ? '+' : '-';
-    v = s > 0 ? n.child[0] : n.child[1];
   }
-  std::vector<Stab> stabs;
-  if (!r.on_boundary && tree.visibility) {
-    // A V tree's leaf names the visible polygon; the stabbed set comes from
-    // the line's own signs.
-    r.leaf = v;
-    r.leaf_visible = tree.nodes[static_cast<size_t>(v)].visible;
-    std::vector<std::int8_t> sign(tree.lines.size());
-    for (size_t e = 0; e < tree.lines.size(); ++e)
-      sign[e] = static_cast<std::int8_t>(sgn(side(li, tree.lines[e].plucker)));
-    stabs = label_from_signs(tree, sign);
-  } else if (!r.on_boundary) {
-    r.leaf = v;
-    stabs = tree.nodes[static_cast<size_t>(v)].stabs;
-  } else {
-    std::vector<std::int8_t> sign(tree.lines.size());
-    for (size_t e = 0; e < tree.lines.size(); ++e)
-      sign[e] = static_cast<std::int8_t>(sgn(side(li, tree.lines[e].plucker)));
-    stabs = label_from_signs(tree, sign);
-  }
+  r.leaf = v;
+  if (v >= 0 && tree.visibility) r.leaf_visible = tree.nodes[static_cast<size_t>(v)].visible;
+  // A leaf's label holds for the lines of its open cell; a V leaf keeps only
+  // its visible polygon, so its stabbed set comes from the signs too.
+  const std::vector<Stab> stabs = v >= 0 && !r.on_boundary && !tree.visibility
+                                      ? tree.nodes[static_cast<size_t>(v)].stabs
+                                      : label_from_signs(tree, sign);
   // Hits count after the window, along the line's direction (d_z > 0 there).
   const Rat t_window = r.through_window ? Rat((tree.window.z - p.z) / line[2]) : Rat(0);
   int first = -1;  // index into r.stabbed

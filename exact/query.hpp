@@ -17,8 +17,12 @@ struct QueryHit {
 
 struct QueryResult {
   bool through_window = false;  // crosses the window's interior towards +z
-  bool on_boundary = false;     // lies on a split hyperplane (meets an edge line)
-  int leaf = -1;                // the leaf (when not on a boundary)
+  // Strictly inside the header cone (all four window sides > 0), the tree's
+  // domain; for a line (a real point of Plücker space) the same as
+  // through_window. Only then is a leaf located.
+  bool in_tree = false;
+  bool on_boundary = false;     // meets an edge line (a zero side), or lies on a split hyperplane
+  int leaf = -1;                // the leaf (in_tree and not on a split hyperplane), else -1
   std::string path;             // '+'/'-' from the root
   std::vector<QueryHit> stabbed;   // polygons the line crosses (strictly)
   std::optional<int> visible;      // the first stabbed polygon after the window
@@ -26,10 +30,16 @@ struct QueryResult {
   std::optional<int> leaf_visible;  // V trees: the visible polygon the leaf claims (-1: none)
 };
 
-// Locates the line p -> q in the tree by the signs of its sides with the
-// splits and reports the leaf's stabbed polygons (from the tree's label),
-// their exact hit parameters, and the visible one. On a boundary (a zero
-// side) the stabbed set is computed from the line's own signs instead.
+// For a line p -> q inside the tree's domain (in_tree), locates its leaf by
+// the signs of its sides with the splits and reports the leaf's stabbed
+// polygons (from the tree's label; V trees: from the line's signs, and the
+// leaf's visible polygon). A line outside the domain is in no leaf (leaf -1):
+// the tree's label there would belong to other lines. Its stabbed set, like
+// that of a line on a boundary (a zero side), comes from its own edge-line
+// signs (label_from_signs): the polygons whose edge sides all have one strict
+// sign, i.e. whose interior it crosses (SPEC §5, proofs-notes/stabbing.md).
+// Hit parameters are exact; `visible` is the first stabbed polygon beyond
+// the window, only for lines through the window.
 QueryResult query_line(const PspTree& tree, const Scene& scene, const Point3& p, const Point3& q);
 
 }  // namespace psp

@@ -8,6 +8,7 @@
 #include "exact/interval.hpp"
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <deque>
 #include <vector>
@@ -38,25 +39,50 @@ struct Filter<Int> {
     }
     return a;
   }
-  // A static error bound (proofs-notes/interval-filter.md): the computed dot
-  // product is within 2^-47 of the sum of |products| (plus an absolute term
-  // for underflow) of the exact one. +-1 when that decides, 0 otherwise.
-  static int certain_dot_sign(const Approx& a, const Approx& b) {
+  // The sign of a . b from the approximations, or Uncertain. A static error
+  // bound (proofs-notes/interval-filter.md, "The static dot-product filter"),
+  // valid in each of the four IEEE rounding modes, so that this hot path
+  // needs no rounding-mode guard:
+  //  * the doubles: A_k = a_k (1 + alpha_k) + sigma_k for the exact scaled
+  //    coordinate A_k, |alpha_k| < 2^-52 (mpz_get_d_2exp truncates to 53
+  //    bits, with a mantissa >= 1/2), |sigma_k| <= 2^-1073 (ldexp rounding
+  //    into the subnormals, or the clamp at 2^-1100); |a_k| <= 1;
+  //  * so with P_k = a_k b_k, |sum A_k B_k - sum P_k| <= (2^-51 + 2^-103)
+  //    sum |P_k| + 2^-1070;
+  //  * one rounding in any mode errs by less than 2^-52 relative, plus
+  //    2^-1074 for an underflowing product; s = fl(sum fl(P_k)) takes six
+  //    product and five sum roundings, each on a value of at most
+  //    sum |P_k| (1 + 2^-49): |s - sum P_k| <= 6 2^-52 sum |P_k| (1 + 2^-48)
+  //    + 2^-1071;
+  //  * together |s - a.b| < 2^-49 (1 + 2^-40) sum |P_k| + 2^-1067, while
+  //    m = fl(sum fl|P_k|) >= (1 - 2^-49) sum |P_k| - 2^-1071 and the
+  //    computed bound fl(m 2^-47 + 2^-1000) >= 2^-48 sum |P_k| + 2^-1001.
+  // Hence s > bound implies a.b > 0 and s < -bound implies a.b < 0, with a
+  // factor 2 to spare (4 in round-to-nearest, where each rounding errs by
+  // half as much). tests/test_filter_rounding.cpp checks it in every mode.
+  static FilterSign certain_dot_sign(const Approx& a, const Approx& b) {
     double s = 0, m = 0;
     for (int k = 0; k < 6; ++k) {
       const double p = a.v[k] * b.v[k];
       s += p;
       m += std::fabs(p);
     }
+    assert(std::isfinite(s) && std::isfinite(m));  // |a_k|, |b_k| <= 1
     const double bound = m * 0x1p-47 + 0x1p-1000;
-    return s > bound ? 1 : s < -bound ? -1 : 0;
+    return s > bound ? FilterSign::Positive : s < -bound ? FilterSign::Negative : FilterSign::Uncertain;
   }
-  // Intervals enclosing the scaled exact coordinates.
+  // Intervals enclosing the scaled exact coordinates: each within 2^-52 of
+  // its double, relative, plus the subnormal error, so two ulps (|v| 2^-51)
+  // and 2^-1074 cover it. Computed in round-to-nearest whatever the
+  // caller's mode (the widening's own rounding is proven for that mode).
   static std::array<Interval, 6> enclosure(const Approx& a) {
+    const RoundToNearestScope nearest;
     std::array<Interval, 6> out;
     for (int k = 0; k < 6; ++k) {
+      assert(std::isfinite(a.v[k]) && std::fabs(a.v[k]) <= 1);
       const double r = std::fabs(a.v[k]) * 0x1p-51 + 0x1p-1074;
       out[k] = {a.v[k] - r, a.v[k] + r};
+      assert(out[k].valid() && out[k].finite());
     }
     return out;
   }
@@ -66,7 +92,7 @@ template <>
 struct Filter<double> {
   struct Approx {};
   static Approx approx(const Vec6<double>&) { return {}; }
-  static int certain_dot_sign(const Approx&, const Approx&) { return 0; }
+  static FilterSign certain_dot_sign(const Approx&, const Approx&) { return FilterSign::Uncertain; }
 };
 
 // Sign statistics of one build: how often the filter decided.
@@ -108,10 +134,10 @@ class VectorStore {
   // sign(a . b) for a stored vector and a given one with its enclosure.
   int dot_sign(int id, const Vec6<T>& b, const Approx& ba) {
     if (filter_) {
-      const int s = Filter<T>::certain_dot_sign(approx_[static_cast<size_t>(id)], ba);
-      if (s != 0) {
+      const FilterSign s = Filter<T>::certain_dot_sign(approx_[static_cast<size_t>(id)], ba);
+      if (decided(s)) {
         ++counters.filtered;
-        return s;
+        return sign_of(s);
       }
     }
     ++counters.exact;

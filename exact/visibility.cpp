@@ -3,6 +3,7 @@
 #include "exact/builder.hpp"
 #include "exact/certify.hpp"
 #include "exact/grassmann.hpp"
+#include "exact/polygon_normal.hpp"
 #include "exact/ray_engine.hpp"
 
 #include <functional>
@@ -20,9 +21,11 @@ V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - 
 Rat dot3(const V3& a, const Point3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 bool zero(const V3& a) { return a.x == 0 && a.y == 0 && a.z == 0; }
 
+// Newell's normal: never zero for an accepted polygon, even when its first
+// three vertices are collinear (exact/polygon_normal.hpp).
 V3 normal_of(const Polygon& p) {
-  const auto& v = p.vertices;
-  return cross(sub(v[1], v[0]), sub(v[2], v[0]));  // a convex polygon's first corner is non-degenerate
+  const Normal3 n = newell_normal(p);
+  return {n.x, n.y, n.z};
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "fuzz/families.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace psp::fuzz {
@@ -11,6 +12,15 @@ const Int S = 64;  // the box of the hand-made families: [0,64]^3, window at z =
 Window box_window() { return Window{0, 0, Rat(S), Rat(S), -16}; }
 
 Rat coord(SplitMix64& g, long lo = 0, long hi = 64) { return Rat(g.uniform(lo, hi)); }
+
+// a / b in canonical form: gmpxx's two-argument constructor does not reduce,
+// and GMP's rational arithmetic and comparisons assume reduced inputs (an
+// unreduced 2/4 compares unequal to 1/2).
+Rat frac(long a, long b) {
+  Rat r(a, b);
+  r.canonicalize();
+  return r;
+}
 Point3 point(SplitMix64& g, long zlo = 1, long zhi = 64) {
   return Point3{coord(g), coord(g), coord(g, zlo, zhi)};
 }
@@ -78,7 +88,7 @@ Scene coplanar(SplitMix64& g, int size) {
   const long c = g.uniform(4, 60);
   const bool tilted = g.uniform(0, 1);
   auto on_plane = [&](long x, long y) {
-    return Point3{Rat(x), Rat(y), tilted ? Rat(c) + Rat(x, 8) : Rat(c)};
+    return Point3{Rat(x), Rat(y), tilted ? Rat(c) + frac(x, 8) : Rat(c)};
   };
   std::vector<Point3> shared;
   while (static_cast<int>(s.polygons.size()) < size) {
@@ -129,7 +139,7 @@ Scene thin(SplitMix64& g, int size) {
   Scene s;
   while (static_cast<int>(s.polygons.size()) < size) {
     const Point3 a = point(g), b = point(g);
-    const Rat t(g.uniform(1, 999), 1000);
+    const Rat t = frac(g.uniform(1, 999), 1000);
     Point3 c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
     c.z += Rat(1, 1 << 20);  // off the segment by 2^-20
     Polygon p = triangle(a, b, c);
@@ -138,11 +148,75 @@ Scene thin(SplitMix64& g, int size) {
   return s;
 }
 
+// A convex polygon of about `k` vertices in the plane z = z0 + tx x + ty y
+// (|tx|, |ty| <= 1/16): the parabola chain (i, i^2), i = -m..m, closed by
+// its top edge, scaled into the box; with `collinear`, midpoints are put
+// on some edges and the vertex list may start at one, so the first three
+// vertices are collinear (the corner whose cross product vanishes: issue 10).
+Polygon convex_polygon(SplitMix64& g, int k, long z0, bool collinear) {
+  const long m = std::max(1, (k - 1) / 2);
+  const Rat tx = frac(g.uniform(-4, 4), 64), ty = frac(g.uniform(-4, 4), 64);
+  const long x0 = g.uniform(0, 16), y0 = g.uniform(0, 16), w = g.uniform(16, 48 - x0 + 16);
+  auto at = [&](const Rat& u, const Rat& v) {  // u in [-1, 1], v in [0, 1]
+    const Rat x = Rat(x0) + frac(w, 2) * (u + 1), y = Rat(y0) + Rat(w) * v;
+    return Point3{x, y, Rat(z0) + tx * x + ty * y};
+  };
+  std::vector<Point3> v;
+  for (long i = -m; i <= m; ++i) {
+    const Rat u = frac(i, m);
+    v.push_back(at(u, u * u));
+    if (collinear && i < m && g.uniform(0, 3) == 0) {
+      // The midpoint of this edge of the chain: collinear with its ends.
+      const Rat u2 = frac(i + 1, m);
+      v.push_back(at((u + u2) / 2, (u * u + u2 * u2) / 2));
+    }
+  }
+  if (collinear) v.push_back(at(0, 1));  // the top edge's midpoint
+  Polygon p;
+  p.vertices = v;
+  if (g.uniform(0, 1)) std::reverse(p.vertices.begin(), p.vertices.end());
+  if (collinear) {
+    // Start at a vertex between two collinear edges when there is one.
+    for (size_t i = 0; i < p.vertices.size(); ++i) {
+      const size_t n = p.vertices.size();
+      const Point3 &a = p.vertices[i], &b = p.vertices[(i + 1) % n], &c = p.vertices[(i + 2) % n];
+      const Rat ux = b.x - a.x, uy = b.y - a.y, wx = c.x - a.x, wy = c.y - a.y;
+      if (ux * wy - uy * wx == 0) {
+        std::rotate(p.vertices.begin(), p.vertices.begin() + static_cast<long>(i), p.vertices.end());
+        break;
+      }
+    }
+  }
+  return p;
+}
+
+// Convex polygons beyond triangles (issue 10), some with collinear
+// vertices, sometimes a repeated copy of one: either up to three of 4..12
+// vertices in separate height bands (so every pair has a separating plane),
+// or, one scene in six, a single large one of 13..200 vertices -- alone,
+// since the tree of one 200-gon already has some 40,000 nodes and a second
+// polygon's lines would cut most of them.
+Scene polygons(SplitMix64& g, int size, bool collinear) {
+  Scene s;
+  if (g.uniform(0, 5) == 0) {
+    const Polygon p = convex_polygon(g, static_cast<int>(g.uniform(13, 200)), 12, collinear);
+    if (valid(p)) s.polygons.push_back(p);
+  } else {
+    const int n = static_cast<int>(g.uniform(1, std::min(3, std::max(1, size))));
+    for (int i = 0; i < n; ++i) {
+      const Polygon p = convex_polygon(g, static_cast<int>(g.uniform(4, 12)), 12 + 20 * i, collinear);
+      if (valid(p)) s.polygons.push_back(p);
+    }
+  }
+  if (g.uniform(0, 3) == 0 && !s.polygons.empty()) s.polygons.push_back(s.polygons[0]);  // a duplicate
+  return s;
+}
+
 }  // namespace
 
 const std::vector<std::string>& family_names() {
-  static const std::vector<std::string> names = {"spec",    "mesh", "duplicate", "coplanar", "corners",
-                                                 "near",    "huge", "tiny",      "thin"};
+  static const std::vector<std::string> names = {"spec", "mesh",  "duplicate", "coplanar", "corners",   "near",
+                                                 "huge", "tiny",  "thin",      "polygons", "collinear"};
   return names;
 }
 
@@ -200,6 +274,8 @@ FuzzScene make_scene(const std::string& family, std::uint64_t seed, int size) {
     f.note = family == "huge" ? "coordinates times 2^40" : "coordinates times 2^-40";
   } else if (family == "thin") {
     f.scene = thin(g, size);
+  } else if (family == "polygons" || family == "collinear") {
+    f.scene = polygons(g, size, family == "collinear");
   } else {
     throw std::invalid_argument("unknown scene family '" + family + "'");
   }

@@ -20,7 +20,8 @@ struct FuzzScene {
   std::string note;  // what the generator did (e.g. the perturbation size)
 };
 
-// spec, mesh, duplicate, coplanar, corners, near, huge, tiny, thin
+// spec, mesh, duplicate, coplanar, corners, near, huge, tiny, thin, polygons
+// (convex 4..200-gons), collinear (the same with collinear vertices)
 const std::vector<std::string>& family_names();
 
 // Throws std::invalid_argument for an unknown family. `size` bounds the

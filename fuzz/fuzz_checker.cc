@@ -1,27 +1,37 @@
-// libFuzzer target: the checker treats a certificate as hostile input. The
-// scene and tree are fixed (the shared vector one_above, its tree); the
-// certificate is fuzzed. Any verdict is fine; a crash, hang or leak is not.
-// The input is split at the first NUL: before it the tree, after it the
-// certificate (so both readers see mutations).
+// libFuzzer target: the checker treats the tree and the certificate as
+// hostile input. The first byte chooses a scene and trim
+// (fuzz/oracle_cases.hpp); then the tree, a NUL, the certificate. Any
+// REJECTED is fine; a crash, hang or leak is not, and neither is a VERIFIED
+// tree whose meaning is not the solver's tree (the oracle: abort).
 #include "checker/checker.hpp"
+#include "fuzz/canonical.hpp"
+#include "fuzz/oracle_cases.hpp"
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
-namespace {
-const psp::Scene& scene() {
-  static const psp::Scene s = psp::parse_off("OFF\n3 1 0\n1 1 3\n3 1 2\n2 3 4\n3 0 1 2\n", "one_above.off");
-  return s;
-}
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string input(reinterpret_cast<const char*>(data), size);
+  if (size == 0) return 0;
+  const auto& cases = psp::fuzz::oracle_cases();
+  const auto& c = cases[data[0] % cases.size()];
+  if (!c.solver.ok) return 0;
+  const std::string input(reinterpret_cast<const char*>(data) + 1, size - 1);
   const auto cut = input.find('\0');
-  std::istringstream tree(cut == std::string::npos ? std::string() : input.substr(0, cut));
+  const std::string tree_text = cut == std::string::npos ? std::string() : input.substr(0, cut);
+  std::istringstream tree(tree_text);
   std::istringstream cert(cut == std::string::npos ? input : input.substr(cut + 1));
-  (void)psp::check::check(scene(), tree, "fuzz.psptree", &cert, "fuzz.pspcert");
+  const auto v = psp::check::check(c.scene, tree, "fuzz.psptree", &cert, "fuzz.pspcert");
+  if (v.verified) {
+    const auto m = psp::fuzz::tree_meaning(tree_text);
+    const std::string& want = psp::fuzz::has_records(tree_text) ? c.meaning : c.meaning_bare;
+    if (!m || *m != want) {
+      std::fprintf(stderr, "VERIFIED a tree that is not the solver's: %s\n", v.message.c_str());
+      std::abort();
+    }
+  }
   return 0;
 }

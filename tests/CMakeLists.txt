@@ -19,7 +19,9 @@ add_executable(psp_tests
   test_certify.cpp
   test_arith.cpp
   test_visibility.cpp
+  test_checker_hostile.cpp
   test_theorems.cpp
+  test_query.cpp
 )
 target_link_libraries(psp_tests PRIVATE psp_exact psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
@@ -40,6 +42,10 @@ catch_discover_tests(psp_tests EXTRA_ARGS --rng-seed 20261214)
 # The command line, end to end (exit codes, messages, nothing half-written).
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Failure paths of issue 10: uncertified facts, concurrent writers, signals,
+# write errors, experiment parameters and lock, query input limits, limits.
+add_test(NAME cli_faults
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # Every claim of `psp theorem` on a small budget, as the README runs it.
 add_test(NAME theorem_all_small
@@ -50,3 +56,25 @@ add_test(NAME theorem_all_small
 # float disagreements are findings written to the output directory.
 add_test(NAME fuzz_campaign_bounded
   COMMAND psp fuzz --max-scenes 72 --seconds 600 --seed 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz-findings)
+
+# The adversarial campaign against the checker (issue 10), bounded: mutations
+# of certified trees of every trim and scene family; exit 1 if a mutation
+# that changes the tree's meaning is VERIFIED (docs/trust-base.md).
+add_test(NAME checker_attack_bounded
+  COMMAND psp-attack --mutations 60000 --seconds 150 --size 3 --per-tree 200 --seed 7
+          --out ${CMAKE_CURRENT_BINARY_DIR}/attack-failures)
+
+# Issue 10, scene parser / facet sets / filters / GMP allocation guard: the
+# Catch2 tests, the parser probe (measures the parser alone) and two
+# command-line tests.
+target_sources(psp_tests PRIVATE test_scene_parser.cpp test_facet_set.cpp test_filter_rounding.cpp)
+if(PSP_WITH_CDD)
+  set_property(SOURCE test_facet_set.cpp APPEND PROPERTY COMPILE_DEFINITIONS PSP_HAVE_CDD_REFERENCE)
+endif()
+add_executable(scene_parse_probe scene_parse_probe.cpp)
+target_link_libraries(scene_parse_probe PRIVATE psp_core)
+add_executable(gmp_guard_probe gmp_guard_probe.cpp)
+target_link_libraries(gmp_guard_probe PRIVATE psp_core)
+add_test(NAME gmp_allocation_guard COMMAND gmp_guard_probe)
+add_test(NAME facet_big_polygon_certified
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/big_polygon_test.sh $<TARGET_FILE:psp> $<TARGET_FILE:scene_parse_probe>)

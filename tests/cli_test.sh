@@ -60,6 +60,7 @@ before=$(cat "$TMP/exp/scenes.csv")
 check "resume builds nothing new" grep -q "0 scenes to build (6 already" "$TMP/resume"
 check "resume keeps rows" test "$before" = "$(cat "$TMP/exp/scenes.csv")"
 head -c -20 "$TMP/exp/scenes.csv" > "$TMP/torn.csv" && mkdir -p "$TMP/exp2" && cp "$TMP/torn.csv" "$TMP/exp2/scenes.csv"
+cp "$TMP/exp/params.txt" "$TMP/exp2/"  # the rows' parameters (a resume checks them)
 "$PSP" experiment --max-n 3 --scenes 2 --out "$TMP/exp2" --no-plots --quiet 2>"$TMP/resume2" >/dev/null
 check "a torn last row is rebuilt" grep -q "1 scenes to build (5 already" "$TMP/resume2"
 for i in 1 2; do "$PSP" experiment --max-n 3 --scenes 2 --out "$TMP/sh" --shard $i/2 --no-plots --quiet >/dev/null 2>&1; done

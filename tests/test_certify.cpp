@@ -129,7 +129,7 @@ TEST_CASE("the checker rejects each corrupted fact and names the node", "[exact]
                edit_first(none, std::regex("^i [1-9]"), [](const std::string& l) {
                  return "l " + words(l)[1] + " u 0";
                }),
-               c.cert, "missing split"});
+               c.cert, "is not reached from the root"});  // its subtree is orphaned: not a tree
   // A label swapped.
   m.push_back({"swapped label",
                edit_first(none, std::regex("^l [0-9]+ [enu] 1 "), [](const std::string& l) {

@@ -33,8 +33,8 @@ TEST_CASE("interval operations enclose the exact results of big integers", "[exa
     REQUIRE(encloses(ia - ib, Rat(a - b), shift));
     REQUIRE(encloses(ia * ib, Rat(a * b), 2 * shift));
     if (a * b != 0) {
-      const int s = (ia * ib).certain_sign();
-      REQUIRE((s == 0 || s == sgn(a * b)));
+      const FilterSign s = (ia * ib).certain_sign();
+      REQUIRE((!decided(s) || sign_of(s) == sgn(a * b)));
     }
   }
 }

@@ -79,7 +79,7 @@ TEST_CASE("malformed scene files name the file, the line and the problem", "[exa
       {"OFF\n4 1 0\n0 0 0\n2 0 0\n1 1/2 0\n1 2 0\n4 0 1 2 3\n", 7, "not convex"},
       {"OFF\n4 1 0\n0 0 0\n1 1 0\n1 0 0\n0 1 0\n4 0 1 2 3\n", 7, "not convex"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", 7, "unexpected content"},
-      {"OFF\n# psp-window: 1,0,0,1,0\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 0, "psp-window"},
+      {"OFF\n# psp-window: 1,0,0,1,0\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 2, "psp-window"},
   }));
   CAPTURE(c.text);
   try {
