@@ -1,8 +1,23 @@
 #include "exact/gram.hpp"
 
+#include "exact/vector_store.hpp"
+
 #include <cassert>
+#include <cmath>
 
 namespace psp {
+
+std::array<Interval, 6> Filter<Int>::enclosure(const Approx& a) {
+  const RoundToNearestScope nearest;
+  std::array<Interval, 6> out;
+  for (int k = 0; k < 6; ++k) {
+    assert(std::isfinite(a.v[k]) && std::fabs(a.v[k]) <= 1);
+    const double r = std::fabs(a.v[k]) * 0x1p-51 + 0x1p-1074;
+    out[k] = {a.v[k] - r, a.v[k] + r};
+    assert(out[k].valid() && out[k].finite());
+  }
+  return out;
+}
 
 FilteredGram::FilteredGram(const Generators<Int>& g,
                            const std::vector<std::array<Interval, 6>>& approx,

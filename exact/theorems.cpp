@@ -1,5 +1,7 @@
 #include "exact/theorems.hpp"
 
+#include "exact/polygon_normal.hpp"
+
 #include "checker/cone_check.hpp"
 #include "exact/atomic_file.hpp"
 #include "checker/checker.hpp"
@@ -77,16 +79,8 @@ V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - 
 Rat dot3(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 V3 newell(const Polygon& p) {
-  V3 n{0, 0, 0};
-  const auto& v = p.vertices;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const Point3& a = v[i];
-    const Point3& b = v[(i + 1) % v.size()];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
-  return n;
+  const Normal3 n = newell_normal(p);  // exact/polygon_normal.hpp
+  return {n.x, n.y, n.z};
 }
 
 // Where the line p + t d meets the polygon: -1 no, 0 its boundary (or the

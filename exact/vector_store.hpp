@@ -75,17 +75,9 @@ struct Filter<Int> {
   // its double, relative, plus the subnormal error, so two ulps (|v| 2^-51)
   // and 2^-1074 cover it. Computed in round-to-nearest whatever the
   // caller's mode (the widening's own rounding is proven for that mode).
-  static std::array<Interval, 6> enclosure(const Approx& a) {
-    const RoundToNearestScope nearest;
-    std::array<Interval, 6> out;
-    for (int k = 0; k < 6; ++k) {
-      assert(std::isfinite(a.v[k]) && std::fabs(a.v[k]) <= 1);
-      const double r = std::fabs(a.v[k]) * 0x1p-51 + 0x1p-1074;
-      out[k] = {a.v[k] - r, a.v[k] + r};
-      assert(out[k].valid() && out[k].finite());
-    }
-    return out;
-  }
+  // Defined out of line (exact/gram.cpp), so that the compiler cannot move
+  // its arithmetic across the mode switches.
+  static std::array<Interval, 6> enclosure(const Approx& a);
 };
 
 template <>

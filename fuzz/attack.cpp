@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 namespace psp::fuzz {
@@ -238,14 +239,25 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
     const FuzzScene fs = make_scene(family, seed, o.size);
     if (fs.scene.polygons.empty()) continue;
     ++r.scenes;
+    // The solver's tree of every trim first: the oracle compares a VERIFIED
+    // mutation with the solver's tree of the trim the mutated file names.
+    std::map<std::string, CertifiedTree> solver;
+    std::map<std::string, std::pair<std::optional<std::string>, std::optional<std::string>>> meanings;
+    for (const Trim t : all_trims()) {
+      CertifiedTree c = certified_tree(fs.scene, fs.window, t);
+      if (!c.ok) continue;
+      meanings[to_string(t)] = {tree_meaning(c.tree), tree_meaning(c.tree, false)};
+      solver.emplace(to_string(t), std::move(c));
+    }
     for (const Trim trim : trims) {
       if (r.mutations >= o.max_mutations || elapsed() >= o.seconds || stopped()) break;
       const std::string tname = to_string(trim);
-      const CertifiedTree c = certified_tree(fs.scene, fs.window, trim);
-      if (!c.ok) {
+      const auto found = solver.find(tname);
+      if (found == solver.end()) {
         ++r.unsupported;
         continue;
       }
+      const CertifiedTree& c = found->second;
       ++r.trees;
       const std::string tag = family + "-" + std::to_string(seed) + "-" + tname;
       auto check = [&](const std::string& tree, const std::string& cert) {
@@ -256,7 +268,6 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
         save(tag + "-original", fs.scene, fs.window, c.tree, c.cert, "the solver's own tree is not VERIFIED");
         continue;
       }
-      const auto meaning = tree_meaning(c.tree), meaning_bare = tree_meaning(c.tree, false);
       const Mutant original{split_text(c.tree), split_text(c.cert)};
       const double tree_start = elapsed();
       for (long j = 0; j < o.per_tree && r.mutations < o.max_mutations && !stopped() &&
@@ -281,8 +292,10 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
           ++r.rejected;
           continue;
         }
-        const auto mine = has_records(tree) ? meaning : meaning_bare;
-        if (tree_meaning(tree, true) == mine) {
+        const auto want = meanings.find(trim_named(tree));
+        const bool right = want != meanings.end() &&
+                           tree_meaning(tree, true) == (has_records(tree) ? want->second.first : want->second.second);
+        if (right) {
           ++r.verified_same;
           continue;
         }

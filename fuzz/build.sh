@@ -5,7 +5,10 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd); root=$(dirname "$here")
 OUT=${OUT:-$root/build-fuzz/out}; mkdir -p "$OUT"
-CC=${CC:-clang} CXX=${CXX:-clang++} cmake -S "$root" -B "$root/build-fuzz" -DPSP_BUILD_FUZZERS=ON -DPSP_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# -O1 with line tables only, as OSS-Fuzz builds: the checker target links the
+# solver (its oracle), and full debug info at -O2 triples the build time.
+CC=${CC:-clang} CXX=${CXX:-clang++} cmake -S "$root" -B "$root/build-fuzz" -DPSP_BUILD_FUZZERS=ON -DPSP_BUILD_TESTS=OFF \
+  -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" >/dev/null
 cmake --build "$root/build-fuzz" -j "$(nproc)" --target fuzz_scene_parser fuzz_tree_reader fuzz_checker
 for t in fuzz_scene_parser fuzz_tree_reader fuzz_checker; do
   cp "$root/build-fuzz/fuzz/$t" "$OUT/"

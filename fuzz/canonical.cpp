@@ -73,3 +73,16 @@ bool has_records(const std::string& text) {
 }
 
 }  // namespace psp::fuzz
+
+namespace psp::fuzz {
+
+std::string trim_named(const std::string& text) {
+  std::istringstream in(text);
+  try {
+    return check::read_tree_file(in, "tree").trim;
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
+}  // namespace psp::fuzz

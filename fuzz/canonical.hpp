@@ -25,4 +25,10 @@ std::optional<std::string> tree_meaning(const std::string& text, bool with_recor
 // Does the file give recorded sides? (false also when it does not parse)
 bool has_records(const std::string& text);
 
+// The trim the file names ("none", "C", ...; empty when it does not parse).
+// A mutation may rename the trim and still be a right tree (a CG tree with
+// no empty leaf is also the C tree), so the oracle compares with the
+// solver's tree of the trim the file names.
+std::string trim_named(const std::string& text);
+
 }  // namespace psp::fuzz

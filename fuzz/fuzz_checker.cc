@@ -26,9 +26,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::istringstream cert(cut == std::string::npos ? input : input.substr(cut + 1));
   const auto v = psp::check::check(c.scene, tree, "fuzz.psptree", &cert, "fuzz.pspcert");
   if (v.verified) {
+    // The solver's tree of the same scene in the trim the file names (a
+    // renamed trim can still be a right tree: a CG tree with no empty leaf).
+    const size_t scene = (data[0] % cases.size()) / 6 * 6;
+    const psp::fuzz::OracleCase* want_case = nullptr;
+    for (size_t k = scene; k < scene + 6 && k < cases.size(); ++k)
+      if (psp::to_string(cases[k].trim) == psp::fuzz::trim_named(tree_text)) want_case = &cases[k];
     const auto m = psp::fuzz::tree_meaning(tree_text);
-    const std::string& want = psp::fuzz::has_records(tree_text) ? c.meaning : c.meaning_bare;
-    if (!m || *m != want) {
+    if (!want_case || !m ||
+        *m != (psp::fuzz::has_records(tree_text) ? want_case->meaning : want_case->meaning_bare)) {
       std::fprintf(stderr, "VERIFIED a tree that is not the solver's: %s\n", v.message.c_str());
       std::abort();
     }

@@ -301,3 +301,17 @@ TEST_CASE("single-byte flips of a CG tree: whatever is VERIFIED means the origin
   }
   CHECK(rejected > 800);
 }
+
+TEST_CASE("a renamed trim can be a right tree: the oracle compares with the solver's tree of that trim",
+          "[checker][campaign]") {
+  // Found by psp-attack: a byte flip turned "trim CG" into "trim C". With no
+  // empty leaf, the CG tree is also the C tree, so VERIFIED is right.
+  const std::string dir = "hostile/renamed_trim/";
+  const Scene s = read_scene(data_path(dir + "scene.off"));
+  const std::string tree = slurp(data_path(dir + "tree.psptree"));
+  REQUIRE(fuzz::trim_named(tree) == "C");
+  CHECK(run(s, tree, slurp(data_path(dir + "certificate.pspcert"))).verified);
+  const auto c = fuzz::certified_tree(s, default_window(s), Trim::C);
+  REQUIRE(c.ok);
+  CHECK(fuzz::tree_meaning(tree) == fuzz::tree_meaning(c.tree));
+}
