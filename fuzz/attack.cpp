@@ -210,6 +210,28 @@ const std::vector<std::pair<std::string, Operator>>& operators() {
 
 std::vector<Trim> all_trims() { return {Trim::None, Trim::C, Trim::G, Trim::CG, Trim::V, Trim::CGV}; }
 
+// The oracle in general: a VERIFIED file must mean the solver's tree of the
+// scene for the window and trim the file states. A mutation may change both
+// files' window alike, or rename the trim, and still be a right tree (a tiny
+// scene's tree can be the same for a slightly different window).
+bool solver_agrees(const Scene& scene, const std::string& tree) {
+  std::istringstream in(tree);
+  check::TreeFile f;
+  try {
+    f = check::read_tree_file(in, "tree");
+  } catch (const std::exception&) {
+    return false;
+  }
+  Trim trim;
+  try {
+    trim = parse_trim(f.trim);
+  } catch (const std::exception&) {
+    return false;
+  }
+  const CertifiedTree c = certified_tree(scene, f.window, trim);
+  return c.ok && tree_meaning(tree, true) == tree_meaning(c.tree, f.has_records);
+}
+
 }  // namespace
 
 AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const volatile int* stop) {
@@ -293,8 +315,9 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
           continue;
         }
         const auto want = meanings.find(trim_named(tree));
-        const bool right = want != meanings.end() &&
-                           tree_meaning(tree, true) == (has_records(tree) ? want->second.first : want->second.second);
+        bool right = want != meanings.end() &&
+                     tree_meaning(tree, true) == (has_records(tree) ? want->second.first : want->second.second);
+        if (!right) right = solver_agrees(fs.scene, tree);  // another window or trim, stated in both files
         if (right) {
           ++r.verified_same;
           continue;

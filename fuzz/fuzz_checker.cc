@@ -17,14 +17,14 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const auto& cases = psp::fuzz::oracle_cases();
-  const auto& c = cases[data[0] % cases.size()];
-  if (!c.solver.ok) return 0;
+  const auto& c0 = cases[data[0] % cases.size()];
+  if (!c0.solver.ok) return 0;
   const std::string input(reinterpret_cast<const char*>(data) + 1, size - 1);
   const auto cut = input.find('\0');
   const std::string tree_text = cut == std::string::npos ? std::string() : input.substr(0, cut);
   std::istringstream tree(tree_text);
   std::istringstream cert(cut == std::string::npos ? input : input.substr(cut + 1));
-  const auto v = psp::check::check(c.scene, tree, "fuzz.psptree", &cert, "fuzz.pspcert");
+  const auto v = psp::check::check(c0.scene, tree, "fuzz.psptree", &cert, "fuzz.pspcert");
   if (v.verified) {
     // The solver's tree of the same scene in the trim the file names (a
     // renamed trim can still be a right tree: a CG tree with no empty leaf).
@@ -33,8 +33,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (size_t k = scene; k < scene + 6 && k < cases.size(); ++k)
       if (psp::to_string(cases[k].trim) == psp::fuzz::trim_named(tree_text)) want_case = &cases[k];
     const auto m = psp::fuzz::tree_meaning(tree_text);
-    if (!want_case || !m ||
-        *m != (psp::fuzz::has_records(tree_text) ? want_case->meaning : want_case->meaning_bare)) {
+    bool right = want_case && m &&
+                 *m == (psp::fuzz::has_records(tree_text) ? want_case->meaning : want_case->meaning_bare);
+    if (!right && m) {  // another window, stated in both files: the solver's tree for it
+      std::istringstream in(tree_text);
+      const auto f = psp::check::read_tree_file(in, "tree");
+      const auto c = psp::fuzz::certified_tree(c0.scene, f.window, psp::parse_trim(f.trim));
+      right = c.ok && *m == psp::fuzz::tree_meaning(c.tree, f.has_records);
+    }
+    if (!right) {
       std::fprintf(stderr, "VERIFIED a tree that is not the solver's: %s\n", v.message.c_str());
       std::abort();
     }

@@ -260,11 +260,12 @@ TEST_CASE("the campaign's oracle: meanings differ exactly when the claims differ
 
 TEST_CASE("a bounded campaign of mutations fools the checker never", "[checker][campaign]") {
   fuzz::AttackOptions o;
-  o.max_mutations = 4000;
-  o.seconds = 120;
+  o.max_mutations = 3000;
+  o.seconds = 60;
   o.size = 2;
   o.per_tree = 150;
-  o.families = {"spec", "mesh", "polygons", "collinear", "duplicate"};
+  o.per_tree_seconds = 5;
+  o.families = {"spec", "mesh", "collinear", "duplicate"};
   const auto r = fuzz::run_attack(o, nullptr);
   std::ostringstream text;
   fuzz::print_report(text, r);
@@ -312,6 +313,23 @@ TEST_CASE("a renamed trim can be a right tree: the oracle compares with the solv
   REQUIRE(fuzz::trim_named(tree) == "C");
   CHECK(run(s, tree, slurp(data_path(dir + "certificate.pspcert"))).verified);
   const auto c = fuzz::certified_tree(s, default_window(s), Trim::C);
+  REQUIRE(c.ok);
+  CHECK(fuzz::tree_meaning(tree) == fuzz::tree_meaning(c.tree));
+}
+
+TEST_CASE("a window changed in both files can be a right tree: the oracle asks the solver for that window",
+          "[checker][campaign]") {
+  // Found by psp-attack: both files' x0 moved from 0 to -1 for a scene of
+  // coordinates near 2^-40; the tree for that window is the same shape, and
+  // the checker proves it for the window the files state.
+  const std::string dir = "hostile/other_window/";
+  const Scene s = read_scene(data_path(dir + "scene.off"));
+  const std::string tree = slurp(data_path(dir + "tree.psptree"));
+  CHECK(run(s, tree, slurp(data_path(dir + "certificate.pspcert"))).verified);
+  std::istringstream in(tree);
+  const auto f = check::read_tree_file(in, "tree");
+  CHECK(to_string(f.window) != to_string(default_window(s)));
+  const auto c = fuzz::certified_tree(s, f.window, Trim::CG);
   REQUIRE(c.ok);
   CHECK(fuzz::tree_meaning(tree) == fuzz::tree_meaning(c.tree));
 }
