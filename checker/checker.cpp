@@ -863,12 +863,21 @@ Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_na
     // The scene in canonical form: a caller of this function (not the file
     // parser, which reduces) may hand in unreduced fractions, on which GMP's
     // comparisons are wrong (2/4 != 1/2).
-    Scene reduced = scene;
-    for (auto& p : reduced.polygons)
-      for (auto& x : p.vertices)
-        for (Rat* c : {&x.x, &x.y, &x.z}) c->canonicalize();
+    // Copied only when needed: the parser's scenes are reduced already and
+    // share their vertex table, which a copy would undo.
+    auto reduced_form = [](const Rat& r) { return r.get_den() > 0 && gcd(r.get_num(), r.get_den()) == 1; };
+    bool all_reduced = true;
+    for (const auto& p : scene.polygons)
+      for (const auto& x : p.vertices) all_reduced = all_reduced && reduced_form(x.x) && reduced_form(x.y) && reduced_form(x.z);
+    Scene reduced;
+    if (!all_reduced) {
+      reduced = scene;
+      for (auto& p : reduced.polygons)
+        for (auto& x : p.vertices)
+          for (Rat* c : {&x.x, &x.y, &x.z}) c->canonicalize();
+    }
     Lines cl(*certificate, certificate_name);
-    Checker c(reduced, t, &cl);
+    Checker c(all_reduced ? scene : reduced, t, &cl);
     if (time_limit > 0)
       c.set_deadline(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(time_limit)));
