@@ -119,7 +119,6 @@ TreeFile read_tree(Lines& in) {
 // ------------------------------------------------------------ the model ---
 
 using rules::negated;
-Vec6<Int> neg(Vec6<Int> v) { return negated(std::move(v)); }
 
 // The tree the checker derives itself.
 struct Derived {
@@ -250,7 +249,7 @@ class Checker {
     const Vec6<Int>& h = normals_[static_cast<size_t>(s.split)];
     a.push_back(h);
     out.kids[0] = expand(s.kids[0], a, leaf);
-    a.back() = neg(h);
+    a.back() = negated(h);
     out.kids[1] = expand(s.kids[1], a, leaf);
     a.pop_back();
     return out;
@@ -321,7 +320,7 @@ class Checker {
           } else if (tok[0] == "side") {
             if (tok.size() < 3 || (tok[2] != "+" && tok[2] != "-")) cert_->fail("'side' needs a separator and + or -");
             const int sign = tok[2] == "+" ? 1 : -1;
-            combination(tok, 3, sign > 0 ? h : neg(h), a, nullptr, at + ": side");
+            combination(tok, 3, sign > 0 ? h : negated(h), a, nullptr, at + ": side");
             ++facts_["separator_side"];
             const auto& sep = tree_.separators[static_cast<size_t>(id - tree_.lines)];
             const int p_first = sep.first == p ? 1 : -1;
@@ -357,7 +356,7 @@ class Checker {
     out.split = cut;
     const Vec6<Int> h = separator_normal(cut);
     for (int side = 0; side < 2; ++side) {
-      a.push_back(side == 0 ? h : neg(h));
+      a.push_back(side == 0 ? h : negated(h));
       Status s = status == Status::Empty ? Status::Empty : Status::Unknown;
       const std::string at = where + (side == 0 ? "+" : "-");
       bool empty = false;
@@ -428,7 +427,7 @@ class Checker {
       const long p = d_.nodes[static_cast<size_t>(u)].parent;
       const auto& pn = d_.nodes[static_cast<size_t>(p)];
       const Vec6<Int>& h = normals_[static_cast<size_t>(pn.split)];
-      path.push_back(pn.child[0] == u ? h : neg(h));
+      path.push_back(pn.child[0] == u ? h : negated(h));
       u = p;
     }
     std::vector<Vec6<Int>> out = header_;
@@ -545,7 +544,7 @@ class Checker {
       } else if (tok[0] == "side") {
         if (tok.size() < 3 || (tok[2] != "+" && tok[2] != "-")) cert_->fail("'side' needs a line and + or -");
         const int s = tok[2] == "+" ? 1 : -1;
-        combination(tok, 3, s > 0 ? h : neg(h), a, nullptr, at + ": side");
+        combination(tok, 3, s > 0 ? h : negated(h), a, nullptr, at + ": side");
         ++facts_["side"];
         node.records[e] = s;
         sign_[static_cast<size_t>(e)] = static_cast<signed char>(s);

@@ -2,6 +2,7 @@
 
 #include "exact/json_read.hpp"
 #include "exact/plucker.hpp"
+#include "exact/vector_store.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -69,6 +70,18 @@ std::optional<int> locate_leaf(const PspTree& tree, const Vec6<Int>& line) {
     v = s > 0 ? n.child[0] : n.child[1];
   }
   return v;
+}
+
+FilteredGram filtered_gram(const Generators<Int>& gens) {
+  std::vector<std::array<Interval, 6>> approx;
+  std::vector<long> bits;
+  for (size_t i = 0; i < gens.size(); ++i) {
+    approx.push_back(Filter<Int>::enclosure(Filter<Int>::approx(gens[i])));
+    long b = 0;
+    for (const auto& x : gens[i]) b = std::max(b, bit_length(x));
+    bits.push_back(b);
+  }
+  return FilteredGram(gens, approx, bits);
 }
 
 }  // namespace psp::test

@@ -1,6 +1,7 @@
 // Helpers shared by the tests: test data, exact 3-D oracles, random lines.
 #pragma once
 
+#include "exact/gram.hpp"
 #include "exact/random_scene.hpp"
 #include "exact/scene.hpp"
 #include "exact/tree.hpp"
@@ -48,5 +49,9 @@ std::vector<Hit> cgal_hits(const Point3& p, const Point3& q, const Scene& scene)
 // Locates the line in the tree by the signs of its sides with the splits.
 // Returns nullopt when the line lies on a split hyperplane (a boundary).
 std::optional<int> locate_leaf(const PspTree& tree, const Vec6<Int>& line);
+
+// The exact build's filtered Gram of the generators, with the enclosures and
+// bit lengths the vector store would give it.
+FilteredGram filtered_gram(const Generators<Int>& gens);
 
 }  // namespace psp::test

@@ -4,6 +4,8 @@
 // to cancel almost exactly; the interval filters compute bit for bit what
 // they compute in round-to-nearest (they switch to it), and the caller's
 // mode is restored after every call.
+#include "support.hpp"
+
 #include "exact/gram.hpp"
 #include "exact/grassmann.hpp"
 #include "exact/interval.hpp"
@@ -16,6 +18,7 @@
 #include <cstring>
 
 using namespace psp;
+using psp::test::filtered_gram;
 
 namespace {
 
@@ -165,18 +168,6 @@ Generators<Int> adversarial_generators(SplitMix64& g, int n) {
     if (!zero) gens.add_owned(v);
   }
   return gens;
-}
-
-FilteredGram filtered_gram(const Generators<Int>& gens) {
-  std::vector<std::array<Interval, 6>> approx;
-  std::vector<long> bits;
-  for (size_t i = 0; i < gens.size(); ++i) {
-    approx.push_back(Filter<Int>::enclosure(Filter<Int>::approx(gens[i])));
-    long b = 0;
-    for (const auto& x : gens[i]) b = std::max(b, bit_length(x));
-    bits.push_back(b);
-  }
-  return FilteredGram(gens, approx, bits);
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }

@@ -1,5 +1,7 @@
 // Emptiness of cells with respect to the Grassmann quadric: the complete
 // test against brute force, hand-made cells, and the 1-skeleton test.
+#include "support.hpp"
+
 #include "exact/grassmann.hpp"
 #include "exact/random_scene.hpp"
 
@@ -117,15 +119,7 @@ TEST_CASE("the copositivity search agrees with brute force over all index sets u
       gens.add_owned(v);
     }
     PlainGram<Int> plain(gens, 0);
-    std::vector<std::array<Interval, 6>> approx;
-    std::vector<long> bits;
-    for (size_t i = 0; i < gens.size(); ++i) {
-      approx.push_back(Filter<Int>::enclosure(Filter<Int>::approx(gens[i])));
-      long b = 0;
-      for (const auto& x : gens[i]) b = std::max(b, bit_length(x));
-      bits.push_back(b);
-    }
-    FilteredGram filtered(gens, approx, bits);
+    FilteredGram filtered = test::filtered_gram(gens);
     long subsets = 0;
     const bool ours = grassmann_detail::find_negative(plain, +1, subsets).has_value();
     const bool ours_filtered = grassmann_detail::find_negative(filtered, +1, subsets).has_value();
