@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
-project(psp_exact LANGUAGES CXX)
+project(psp VERSION 0.11.0 DESCRIPTION "Exact, certified Plücker-space partition trees" LANGUAGES CXX)
 
-# Release by default: the exact build is slow enough without -O0.
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release by default: the exact build is slow enough without -O0. Only when
+# this is the top project: as a sub-project we never touch the parent's cache.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -13,10 +14,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Warnings on; fused multiply-add off because it breaks the error bounds of
 # the floating-point filters (geogram's warning, see STYLE.md).
+# -ffp-contract=off is also a usage requirement of psp::core, for consumers.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O2)
 endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the Python module links the static layers
 # The facet sets count bits in the double description's inner loop.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mpopcnt PSP_HAVE_POPCNT)
@@ -41,8 +44,16 @@ find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 
+find_package(CGAL REQUIRED)
+
+# The version, for `psp --version`, the JSON outputs and the file headers.
+configure_file(exact/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/exact/core/version.hpp @ONLY)
+
+# The layers (exact/CMakeLists.txt), the checker on core alone, then the
+# tools layer, the only part of the library that may use the checker.
 add_subdirectory(exact)
 add_subdirectory(checker)
+add_subdirectory(exact/tools)
 add_subdirectory(fuzz)
 add_subdirectory(cli)
 add_subdirectory(bench)

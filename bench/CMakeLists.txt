@@ -1,5 +1,5 @@
 add_executable(psp_bench psp_bench.cpp)
-target_link_libraries(psp_bench PRIVATE psp_exact psp_checker psp_fuzz)
+target_link_libraries(psp_bench PRIVATE psp_tools psp_fuzz)
 target_compile_definitions(psp_bench PRIVATE PSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # cddlib and PPL timings beside ours (the "dd" section). The cdd adapter and
 # comparison of the tests are reused; GMPRATIONAL is set only on the files
@@ -16,7 +16,7 @@ if(PSP_WITH_CDD AND PSP_WITH_PPL)
   set_source_files_properties(reference_dd_bench.cpp ${PROJECT_SOURCE_DIR}/tests/reference_cdd.cpp
     PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
   target_include_directories(psp_reference_dd PRIVATE ${CDD_INCLUDE_DIR} ${PPL_INCLUDE_DIR})
-  target_link_libraries(psp_reference_dd PUBLIC psp_exact ${CDDGMP_LIBRARY} ${PPL_LIBRARY}
+  target_link_libraries(psp_reference_dd PUBLIC psp_tools ${CDDGMP_LIBRARY} ${PPL_LIBRARY}
     ${GMPXX_LIBRARY} ${GMP_LIBRARY})
   target_link_libraries(psp_bench PRIVATE psp_reference_dd)
   target_compile_definitions(psp_bench PRIVATE PSP_BENCH_REFERENCE_DD)

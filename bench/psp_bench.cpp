@@ -23,17 +23,17 @@
 //   plotted (scripts/plot_bench.py).
 #include <unistd.h>
 
-#include "exact/atomic_file.hpp"
+#include "exact/core/atomic_file.hpp"
 #include "bench/bench_util.hpp"
 #include "checker/checker.hpp"
-#include "exact/builder.hpp"
-#include "exact/audit.hpp"
-#include "exact/tree_io.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/tools/audit.hpp"
+#include "exact/tree/tree_io.hpp"
 #include "fuzz/differential.hpp"
-#include "exact/lp_cut.hpp"
-#include "exact/pipeline.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/ray_engine.hpp"
+#include "exact/tree/lp_engine.hpp"
+#include "exact/tools/pipeline.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/ray_engine.hpp"
 
 #include <cfenv>
 #include <cstdio>

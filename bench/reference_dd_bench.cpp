@@ -5,10 +5,10 @@
 #include "bench/reference_dd_bench.hpp"
 
 #include "bench/bench_util.hpp"
-#include "exact/builder.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/window.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/core/window.hpp"
 #include "tests/reference_dd.hpp"
 
 #ifndef GMPRATIONAL

@@ -6,9 +6,9 @@
 // defines PSP_BENCH_REFERENCE_DD then).
 #pragma once
 
-#include "exact/cone.hpp"
-#include "exact/numbers.hpp"
-#include "exact/plucker.hpp"
+#include "exact/polyhedra/cone.hpp"
+#include "exact/core/numbers.hpp"
+#include "exact/core/plucker.hpp"
 
 #include <string>
 #include <vector>

@@ -5,7 +5,7 @@
 #include "checker/rules.hpp"
 #include "checker/separation.hpp"
 #include "checker/structure.hpp"
-#include "exact/window.hpp"
+#include "exact/core/window.hpp"
 
 #include <algorithm>
 #include <chrono>

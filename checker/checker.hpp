@@ -1,8 +1,8 @@
 // The independent checker of PSP trees and their certificates (issue 4).
 //
 // It shares with the solver only what the rules allow: the number types,
-// the Plücker primitives (exact/plucker.hpp, exact/window.hpp) and the scene
-// parser (exact/scene.hpp). Everything else here -- the tree and
+// the Plücker primitives (exact/core/plucker.hpp, exact/core/window.hpp) and the scene
+// parser (exact/core/scene.hpp). Everything else here -- the tree and
 // certificate readers, the re-derivation of the tree from SPEC's insertion
 // order, the small exact linear algebra, the trims -- is its own code, so
 // that a bug of the solver's LP or double description cannot hide.
@@ -11,8 +11,8 @@
 // Rules and their proofs: proofs-notes/certificates.md.
 #pragma once
 
-#include "exact/scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/core/window.hpp"
 
 #include <cstdint>
 #include <istream>

@@ -1,7 +1,7 @@
 // The checker's own exact linear algebra on tiny integer matrices.
 #pragma once
 
-#include "exact/plucker.hpp"
+#include "exact/core/plucker.hpp"
 
 #include <cstdint>
 #include <functional>

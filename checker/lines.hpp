@@ -3,7 +3,7 @@
 // cone readers; independent of the solver.
 #pragma once
 
-#include "exact/numbers.hpp"
+#include "exact/core/numbers.hpp"
 
 #include <cstdint>
 #include <istream>

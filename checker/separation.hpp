@@ -4,8 +4,8 @@
 // and which polygons lie in one plane (proofs-notes/visibility-map.md).
 #pragma once
 
-#include "exact/scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/core/window.hpp"
 
 #include <optional>
 #include <string>

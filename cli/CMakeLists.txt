@@ -2,6 +2,6 @@ add_library(psp_cli STATIC args.cpp limits.cpp progress.cpp scene_source.cpp cmd
 target_compile_definitions(psp_cli PRIVATE PSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(psp_cli PUBLIC Threads::Threads)
-target_link_libraries(psp_cli PUBLIC psp_exact psp_fuzz)
+target_link_libraries(psp_cli PUBLIC psp_tools psp_fuzz)
 add_executable(psp main.cpp)
 target_link_libraries(psp PRIVATE psp_cli psp_checker)

@@ -2,7 +2,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
-#include "exact/audit.hpp"
+#include "exact/tools/audit.hpp"
 
 #include <fstream>
 #include <iostream>

@@ -5,10 +5,10 @@
 #include "cli/limits.hpp"
 #include "cli/progress.hpp"
 #include "cli/scene_source.hpp"
-#include "exact/atomic_file.hpp"
-#include "exact/pipeline.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/tree_io.hpp"
+#include "exact/core/atomic_file.hpp"
+#include "exact/tools/pipeline.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/tree/tree_io.hpp"
 
 #include <cstdio>
 #include <iostream>

@@ -7,8 +7,8 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
-#include "exact/atomic_file.hpp"
-#include "exact/experiment.hpp"
+#include "exact/core/atomic_file.hpp"
+#include "exact/tools/experiment.hpp"
 
 #include <atomic>
 #include <cerrno>

@@ -4,7 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
 #include "cli/progress.hpp"
-#include "exact/atomic_file.hpp"
+#include "exact/core/atomic_file.hpp"
 #include "fuzz/differential.hpp"
 
 #include <cerrno>

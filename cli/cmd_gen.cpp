@@ -1,9 +1,9 @@
 // psp gen --triangles N --seed K [--size S] [-o FILE.off]
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
-#include "exact/atomic_file.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/atomic_file.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/core/window.hpp"
 
 #include <iostream>
 

@@ -3,9 +3,9 @@
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
 #include "cli/scene_source.hpp"
-#include "exact/json_read.hpp"
-#include "exact/pipeline.hpp"
-#include "exact/query.hpp"
+#include "exact/core/json_read.hpp"
+#include "exact/tools/pipeline.hpp"
+#include "exact/tree/query.hpp"
 
 #include <iostream>
 #include <sstream>

@@ -3,7 +3,7 @@
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
 #include "cli/progress.hpp"
-#include "exact/theorems.hpp"
+#include "exact/tools/theorems.hpp"
 
 #include <chrono>
 #include <cstdio>

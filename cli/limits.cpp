@@ -1,6 +1,6 @@
 #include "cli/limits.hpp"
 
-#include "exact/atomic_file.hpp"
+#include "exact/core/atomic_file.hpp"
 
 #include <gmp.h>
 
@@ -48,7 +48,7 @@ void limit_memory(long megabytes) {
   const rlim_t want = static_cast<rlim_t>(megabytes) << 20;
   r.rlim_cur = r.rlim_max == RLIM_INFINITY ? want : std::min(want, r.rlim_max);
   if (::setrlimit(RLIMIT_AS, &r) != 0) throw std::runtime_error("cannot set the memory limit");
-  install_gmp_allocation_guard([](std::size_t) { out_of_memory(); });  // exact/numbers.hpp
+  install_gmp_allocation_guard([](std::size_t) { out_of_memory(); });  // exact/core/numbers.hpp
   std::set_new_handler([] { out_of_memory(); });
 }
 

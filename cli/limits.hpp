@@ -1,11 +1,11 @@
 // Resource limits of a command (psp build --max-nodes, --time-limit,
 // --max-memory), shared so that other commands (the checker's) can adopt
 // them. Exceeding any limit exits with kLimitExit, after removing the
-// registered temporaries (exact/atomic_file.hpp): no output is left behind.
+// registered temporaries (exact/core/atomic_file.hpp): no output is left behind.
 #pragma once
 
 #include "cli/args.hpp"
-#include "exact/builder.hpp"
+#include "exact/tree/builder.hpp"
 
 #include <condition_variable>
 #include <mutex>

@@ -3,8 +3,8 @@
 #include "checker/report.hpp"
 #include "cli/commands.hpp"
 #include "cli/limits.hpp"
-#include "exact/atomic_file.hpp"
-#include "exact/scene.hpp"
+#include "exact/core/atomic_file.hpp"
+#include "exact/core/scene.hpp"
 
 #include <cerrno>
 #include <cstdio>

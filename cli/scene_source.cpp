@@ -1,6 +1,6 @@
 #include "cli/scene_source.hpp"
 
-#include "exact/random_scene.hpp"
+#include "exact/core/random_scene.hpp"
 
 namespace psp::cli {
 

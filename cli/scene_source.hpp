@@ -2,8 +2,8 @@
 #pragma once
 
 #include "cli/args.hpp"
-#include "exact/scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/core/window.hpp"
 
 #include <vector>
 
@@ -16,7 +16,7 @@ std::vector<OptionSpec> scene_options();
 // the --random one. Throws UsageError when neither or both are given.
 Scene load_scene(const Args& args);
 
-// --window if given, else the scene's default (exact/window.hpp).
+// --window if given, else the scene's default (exact/core/window.hpp).
 Window choose_window(const Args& args, const Scene& scene);
 
 }  // namespace psp::cli

@@ -1,42 +1,16 @@
-# The exact library, in two parts:
-#  psp_core  numbers, Plücker primitives, scenes and windows: all that the
-#            independent checker (checker/) may share with the solver;
-#  psp_exact everything else (LP, double description, trees, trims, ...).
-# CGAL is confined to few translation units (it is heavy to compile):
-# lp_cgal.cpp and disjoint_cgal.cpp.
-add_library(psp_core
-  numbers.cpp
-  plucker.cpp
-  scene.cpp
-  window.cpp
-  atomic_file.cpp
-  json_read.cpp
-)
-target_include_directories(psp_core PUBLIC ${PROJECT_SOURCE_DIR} ${GMP_INCLUDE_DIR})
-target_link_libraries(psp_core PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})
-
-add_library(psp_exact
-  tree.cpp
-  builder.cpp
-  lp_cut.cpp
-  lp_cgal.cpp
-  random_scene.cpp
-  disjoint_cgal.cpp
-  ray_engine.cpp
-  leaf_analysis.cpp
-  gram.cpp
-  trim.cpp
-  pipeline.cpp
-  experiment.cpp
-  tree_io.cpp
-  certify.cpp
-  query.cpp
-  simplex.cpp
-  audit.cpp
-  skeleton_lemma.cpp
-  visibility.cpp
-  theorems.cpp
-)
-target_link_libraries(psp_exact PUBLIC psp_core psp_checker)
-find_package(CGAL REQUIRED)
-target_link_libraries(psp_exact PRIVATE CGAL::CGAL)
+# The exact library, one target per layer; each layer links only the layers
+# below it (scripts/check_layers.py checks the includes say the same):
+#
+#   psp::core       numbers, Plücker primitives, scenes, windows, random scenes
+#   psp::polyhedra  double description, LP, Gram matrices, emptiness
+#   psp::tree       builder, engines, trims, visibility, queries, tree files
+#   psp::certify    certificates of every decision of a build
+#   psp::tools      pipeline, experiment, audit, theorems (these may use the
+#                   independent checker, psp::checker, which sits on core alone)
+#
+# CGAL is confined to two translation units (it is heavy to compile):
+# polyhedra/lp_cgal.cpp (the LP second opinion) and core/disjoint_cgal.cpp.
+add_subdirectory(core)
+add_subdirectory(polyhedra)
+add_subdirectory(tree)
+add_subdirectory(certify)

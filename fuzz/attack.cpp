@@ -1,7 +1,7 @@
 #include "fuzz/attack.hpp"
 
 #include "checker/checker.hpp"
-#include "exact/atomic_file.hpp"
+#include "exact/core/atomic_file.hpp"
 #include "fuzz/canonical.hpp"
 #include "fuzz/certified.hpp"
 #include "fuzz/families.hpp"

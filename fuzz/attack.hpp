@@ -9,7 +9,7 @@
 // certificate. The checker's time per mutation is measured too.
 #pragma once
 
-#include "exact/trim.hpp"
+#include "exact/tree/trim.hpp"
 
 #include <cstdint>
 #include <map>

@@ -4,7 +4,7 @@
 // Exit 0 when no mutation fooled the checker, 1 when one did, 2 on bad usage.
 #include "fuzz/attack.hpp"
 
-#include "exact/atomic_file.hpp"
+#include "exact/core/atomic_file.hpp"
 #include "fuzz/oracle_cases.hpp"
 
 #include <csignal>

@@ -1,9 +1,9 @@
 #include "fuzz/certified.hpp"
 
-#include "exact/builder.hpp"
-#include "exact/certify.hpp"
-#include "exact/tree_io.hpp"
-#include "exact/visibility.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/certify/certify.hpp"
+#include "exact/tree/tree_io.hpp"
+#include "exact/tree/visibility.hpp"
 
 #include <sstream>
 #include <stdexcept>

@@ -2,9 +2,9 @@
 // `psp build --certify` writes: what the checker campaigns attack.
 #pragma once
 
-#include "exact/scene.hpp"
-#include "exact/trim.hpp"
-#include "exact/window.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/tree/trim.hpp"
+#include "exact/core/window.hpp"
 
 #include <string>
 

@@ -1,11 +1,11 @@
 #include "fuzz/differential.hpp"
 
 #include "checker/checker.hpp"
-#include "exact/builder.hpp"
-#include "exact/pipeline.hpp"
-#include "exact/visibility.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/tree_io.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/tools/pipeline.hpp"
+#include "exact/tree/visibility.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/tree/tree_io.hpp"
 
 #include <chrono>
 #include <functional>

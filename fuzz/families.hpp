@@ -3,9 +3,9 @@
 // implementations. Every scene is reproducible from (family, seed).
 #pragma once
 
-#include "exact/random_scene.hpp"
-#include "exact/scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/core/window.hpp"
 
 #include <string>
 #include <vector>

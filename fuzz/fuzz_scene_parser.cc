@@ -1,6 +1,6 @@
 // libFuzzer target: the OFF and OBJ scene parsers must reject any input with
 // an InputError, never crash, hang or exhaust memory.
-#include "exact/scene.hpp"
+#include "exact/core/scene.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,5 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
-find_package(CGAL REQUIRED)
 
 add_executable(psp_tests
   main.cpp
@@ -23,7 +22,7 @@ add_executable(psp_tests
   test_theorems.cpp
   test_query.cpp
 )
-target_link_libraries(psp_tests PRIVATE psp_exact psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
+target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
 # changes cdd's types, so it is defined for the one file that includes cdd.
 if(PSP_WITH_CDD)
@@ -78,3 +77,7 @@ target_link_libraries(gmp_guard_probe PRIVATE psp_core)
 add_test(NAME gmp_allocation_guard COMMAND gmp_guard_probe)
 add_test(NAME facet_big_polygon_certified
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/big_polygon_test.sh $<TARGET_FILE:psp> $<TARGET_FILE:scene_parse_probe>)
+
+# Issue 11: no file includes from a higher layer, the checker stands on core
+# alone, and the check itself catches each kind of violation.
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

@@ -12,7 +12,7 @@
 //   returns   a handler that returns: the default still ends the process
 //   realloc   growing an existing number (GMP's reallocate) fails: exit 3
 //   fine      under the guard, GMP works normally when memory suffices
-#include "exact/numbers.hpp"
+#include "exact/core/numbers.hpp"
 
 #include <sys/resource.h>
 #include <sys/wait.h>

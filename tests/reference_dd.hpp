@@ -1,4 +1,4 @@
-// Cross-checks of our double description (exact/cone.hpp) against
+// Cross-checks of our double description (exact/polyhedra/cone.hpp) against
 // established exact libraries: cddlib's GMP rational double description
 // (reference_cdd.cpp) and, in the benchmark, the Parma Polyhedra Library.
 //
@@ -9,9 +9,9 @@
 // vector (reference_dd_compare.cpp).
 #pragma once
 
-#include "exact/cone.hpp"
-#include "exact/numbers.hpp"
-#include "exact/plucker.hpp"
+#include "exact/polyhedra/cone.hpp"
+#include "exact/core/numbers.hpp"
+#include "exact/core/plucker.hpp"
 
 #include <set>
 #include <string>

@@ -2,7 +2,7 @@
 // many polygons and polygon vertices it has; exit 1 with the error message
 // when the file is malformed. For measuring the parser alone (time, peak
 // memory) and for the command-line tests of its limits.
-#include "exact/scene.hpp"
+#include "exact/core/scene.hpp"
 
 #include <cstdio>
 

@@ -1,8 +1,8 @@
 #include "support.hpp"
 
-#include "exact/json_read.hpp"
-#include "exact/plucker.hpp"
-#include "exact/vector_store.hpp"
+#include "exact/core/json_read.hpp"
+#include "exact/core/plucker.hpp"
+#include "exact/polyhedra/vector_store.hpp"
 
 #include <fstream>
 #include <sstream>

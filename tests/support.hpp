@@ -1,11 +1,11 @@
 // Helpers shared by the tests: test data, exact 3-D oracles, random lines.
 #pragma once
 
-#include "exact/gram.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/scene.hpp"
-#include "exact/tree.hpp"
-#include "exact/window.hpp"
+#include "exact/polyhedra/gram.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/tree/tree.hpp"
+#include "exact/core/window.hpp"
 
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 // The three arithmetic modes: filtered = exact on every input, including the
 // fuzzer's degenerate families; the float build is the same algorithm and
 // agrees on easy scenes; the differential fuzzer finds real disagreements.
-#include "exact/pipeline.hpp"
+#include "exact/tools/pipeline.hpp"
 #include "fuzz/differential.hpp"
 #include "support.hpp"
 

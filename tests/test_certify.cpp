@@ -2,13 +2,13 @@
 // mutations the checker must reject (naming the node), malformed files,
 // the audit of wrong trees, and the oracle against CGAL ray shooting.
 #include "checker/checker.hpp"
-#include "exact/audit.hpp"
-#include "exact/builder.hpp"
-#include "exact/certify.hpp"
-#include "exact/query.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/tree_io.hpp"
-#include "exact/trim.hpp"
+#include "exact/tools/audit.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/certify/certify.hpp"
+#include "exact/tree/query.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/tree_io.hpp"
+#include "exact/tree/trim.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

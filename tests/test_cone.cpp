@@ -1,10 +1,10 @@
 // The double description on its own: hand-made cones, and invariants of
 // every split of random trees (the cross-check against cddlib is in
 // test_dd_reference.cpp).
-#include "exact/builder.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/small_linear.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/polyhedra/small_linear.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,11 +1,11 @@
-// Our double description (exact/cone.hpp) against cddlib's exact one: the
+// Our double description (exact/polyhedra/cone.hpp) against cddlib's exact one: the
 // cells of real trees, from scratch (node_cone) and incrementally (the
 // split_cone steps the RayEngine takes), and a few hand-made cones with
 // known answers, among them degenerate ones.
-#include "exact/builder.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/window.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/core/window.hpp"
 #include "support.hpp"
 #include "tests/reference_dd.hpp"
 

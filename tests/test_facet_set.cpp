@@ -2,11 +2,11 @@
 // up to m + 4 facets, and a 125-gon used to stop the build ("a cell has more
 // than 128 facets"). The set against a plain reference, and the cells of a
 // 200-gon's tree with more than 128 facets against cddlib.
-#include "exact/builder.hpp"
-#include "exact/facet_set.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/window.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/polyhedra/facet_set.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/core/window.hpp"
 #include "support.hpp"
 #ifdef PSP_HAVE_CDD_REFERENCE  // cddlib is there (PSP_WITH_CDD)
 #include "tests/reference_dd.hpp"

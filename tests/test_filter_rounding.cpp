@@ -6,11 +6,11 @@
 // mode is restored after every call.
 #include "support.hpp"
 
-#include "exact/gram.hpp"
-#include "exact/grassmann.hpp"
-#include "exact/interval.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/vector_store.hpp"
+#include "exact/polyhedra/gram.hpp"
+#include "exact/polyhedra/grassmann.hpp"
+#include "exact/core/interval.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/polyhedra/vector_store.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // test against brute force, hand-made cells, and the 1-skeleton test.
 #include "support.hpp"
 
-#include "exact/grassmann.hpp"
-#include "exact/random_scene.hpp"
+#include "exact/polyhedra/grassmann.hpp"
+#include "exact/core/random_scene.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
-#include "exact/gram.hpp"
-#include "exact/interval.hpp"
-#include "exact/random_scene.hpp"
+#include "exact/polyhedra/gram.hpp"
+#include "exact/core/interval.hpp"
+#include "exact/core/random_scene.hpp"
 
 #include <catch2/catch.hpp>
 

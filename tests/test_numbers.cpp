@@ -1,4 +1,4 @@
-#include "exact/numbers.hpp"
+#include "exact/core/numbers.hpp"
 
 #include <catch2/catch.hpp>
 

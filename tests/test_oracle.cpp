@@ -2,11 +2,11 @@
 // located in the tree by their signs; the leaf's label must be what exact
 // 3-D line-polygon intersection (CGAL) says, and every recorded side on the
 // path must agree with the line's own sign.
-#include "exact/builder.hpp"
-#include "exact/lp_cut.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/trim.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/tree/lp_engine.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/tree/trim.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,6 +1,6 @@
-#include "exact/plucker.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/plucker.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/core/window.hpp"
 
 #include <catch2/catch.hpp>
 

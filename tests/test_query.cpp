@@ -4,11 +4,11 @@
 // answer is compared with what the line's own edge-line signs say
 // (label_from_signs) and, for generic lines, with CGAL's exact ray
 // shooting, in every trim.
-#include "exact/builder.hpp"
-#include "exact/query.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/trim.hpp"
-#include "exact/visibility.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/tree/query.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/tree/trim.hpp"
+#include "exact/tree/visibility.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
-#include "exact/random_scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/core/window.hpp"
 
 #include <catch2/catch.hpp>
 

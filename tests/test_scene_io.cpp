@@ -1,5 +1,5 @@
-#include "exact/scene.hpp"
-#include "exact/window.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/core/window.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

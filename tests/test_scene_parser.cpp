@@ -1,8 +1,8 @@
 // The scene parser of issue 10: the O(m) face test against a copy of the
 // old O(m^2) one on thousands of random small faces, the input limits, the
 // streamed reader against the in-memory one, and the shared vertex table.
-#include "exact/random_scene.hpp"
-#include "exact/scene.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/core/scene.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
-#include "exact/builder.hpp"
-#include "exact/lp_cut.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/simplex.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/tree/lp_engine.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/polyhedra/simplex.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,9 +2,9 @@
 // 1-skeleton lemma, and every claim run on a small budget with the verdict
 // its proof note proves.
 #include "checker/cone_check.hpp"
-#include "exact/cone.hpp"
-#include "exact/grassmann.hpp"
-#include "exact/theorems.hpp"
+#include "exact/polyhedra/cone.hpp"
+#include "exact/polyhedra/grassmann.hpp"
+#include "exact/tools/theorems.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,14 +2,14 @@
 // tree names the polygon its real lines see first, checked against exact
 // ray shooting (CGAL), and the trees are smaller than CG.
 #include "checker/checker.hpp"
-#include "exact/builder.hpp"
-#include "exact/certify.hpp"
-#include "exact/query.hpp"
-#include "exact/random_scene.hpp"
-#include "exact/ray_engine.hpp"
-#include "exact/tree_io.hpp"
-#include "exact/trim.hpp"
-#include "exact/visibility.hpp"
+#include "exact/tree/builder.hpp"
+#include "exact/certify/certify.hpp"
+#include "exact/tree/query.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tree/ray_engine.hpp"
+#include "exact/tree/tree_io.hpp"
+#include "exact/tree/trim.hpp"
+#include "exact/tree/visibility.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

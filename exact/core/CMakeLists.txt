@@ -1,0 +1,14 @@
+# psp::core: what the independent checker may share with the solver.
+add_library(psp_core
+  numbers.cpp plucker.cpp scene.cpp window.cpp random_scene.cpp disjoint_cgal.cpp
+  atomic_file.cpp json_read.cpp)
+add_library(psp::core ALIAS psp_core)
+target_include_directories(psp_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include/psp> ${GMP_INCLUDE_DIR})
+# A usage requirement, not a build detail: fused multiply-add breaks the
+# error bounds of the floating-point filters in the headers (STYLE.md).
+target_compile_options(psp_core PUBLIC -ffp-contract=off)
+target_compile_features(psp_core PUBLIC cxx_std_17)
+target_link_libraries(psp_core PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(psp_core PRIVATE CGAL::CGAL)

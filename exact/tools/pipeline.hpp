@@ -1,0 +1,62 @@
+// One call that builds a scene's tree with the chosen cut test and leaf
+// analysis, shared by the command line, the experiments and the benchmark.
+#pragma once
+
+#include "exact/tree/builder.hpp"
+#include "exact/certify/certify.hpp"
+#include "exact/tree/leaf_analysis.hpp"
+#include "exact/tree/lp_engine.hpp"
+#include "exact/tree/trim.hpp"
+#include "exact/tree/visibility.hpp"
+
+#include <string>
+
+namespace psp {
+
+enum class CutMethod { Rays, Lp };
+CutMethod parse_cut_method(const std::string& name);  // rays | lp
+std::string to_string(CutMethod m);
+
+// exact: GMP only; filtered: exact, each sign first decided in floating point
+// with a proven error bound (the default); double: the float build.
+enum class ArithMode { Exact, Filtered, Double };
+ArithMode parse_arith(const std::string& name);  // exact | filtered | double
+std::string to_string(ArithMode m);
+
+struct PipelineOptions {
+  CutMethod cut = CutMethod::Rays;
+  ArithMode arith = ArithMode::Filtered;
+  double tolerance = 1e-9;  // double only: sign tolerance on unit-scaled vectors
+  bool lazy_leaves = true;  // skip the cells of unanalysed leaves
+  LpBackend lp = LpBackend::Simplex;  // when cut == Lp
+  bool witness_reuse = true;          // when cut == Lp
+  LeafAnalysisOptions leaves;         // emptiness (needed by G) and skeleton test
+  BuildProgress progress;
+  BuildBudget budget;  // --max-nodes, --time-limit: BuildLimitExceeded when exceeded
+  std::ostream* certificate = nullptr;  // when set (cut == Rays): write the certificate
+  bool certificate_open = false;  // leave out its "end": a visibility section follows (timed_trim)
+};
+
+struct PipelineResult {
+  PspTree tree;  // untrimmed
+  double build_seconds = 0;
+  long cut_tests = 0, lp_calls = 0, dd_steps = 0, cuts_decided_by_witnesses = 0;
+  long skipped_splits = 0;
+  SignCounters signs;  // how the dot-product signs were decided
+  LeafAnalysis leaves;
+  CertificateStats certificate;
+};
+
+PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o);
+
+struct TrimResult {
+  PspTree tree;
+  double seconds = 0;
+  VisibilityStats visibility;  // V and CGV
+};
+// With `certificate` (V and CGV only, after a build with certificate_open):
+// writes the visibility section and the certificate's "end".
+TrimResult timed_trim(const PspTree& tree, Trim mode, std::ostream* certificate = nullptr,
+                      CertificateStats* stats = nullptr);
+
+}  // namespace psp

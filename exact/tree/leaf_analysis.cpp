@@ -1,0 +1,50 @@
+#include "exact/tree/leaf_analysis.hpp"
+
+#include <chrono>
+
+namespace psp {
+
+const char* to_string(SkeletonDisagreement::Kind k) {
+  return k == SkeletonDisagreement::Kind::MissedRealLine ? "real-line-missed-by-skeleton"
+                                                         : "boundary-only-incidence";
+}
+
+template <class T>
+EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node) {
+  const auto start = std::chrono::steady_clock::now();
+  Node& n = tree.nodes[static_cast<size_t>(node)];
+  EmptinessResult<T> r;
+  if (options.emptiness) {
+    for (size_t i = 0; i < cone.ray_count(); ++i)
+      if (Arith<T>::sign(grassmann(cone.ray(i)), cone.store->tolerance()) == 0) {
+        ++rays_on_quadric;
+        break;
+      }
+    r = decide_emptiness(cone);
+    ++emptiness_tests;
+    n.emptiness = r.verdict;
+    copositivity_subsets += r.subsets;
+    if (r.verdict == Emptiness::Empty) {
+      ++empty_leaves;
+      touching_leaves += r.touches;
+    }
+  }
+  if (options.skeleton) {
+    const SkeletonResult s = skeleton_meets_quadric(cone);
+    ++skeleton_tests;
+    if (!s.applicable) {
+      ++skeleton_not_applicable;
+    } else if (n.emptiness == Emptiness::NonEmpty && !s.meets) {
+      disagreements.push_back({node, SkeletonDisagreement::Kind::MissedRealLine});
+    } else if (n.emptiness == Emptiness::Empty && s.meets) {
+      disagreements.push_back({node, SkeletonDisagreement::Kind::BoundaryOnly});
+    }
+  }
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+template EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>&, PspTree&, std::int32_t);
+template EmptinessResult<double> LeafAnalysis::analyse(const Cone<double>&, PspTree&, std::int32_t);
+
+}  // namespace psp

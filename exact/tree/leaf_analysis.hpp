@@ -1,0 +1,45 @@
+// What the engines compute at each leaf: the complete emptiness test (for G
+// trimming) and the paper's 1-skeleton test, and where the two disagree.
+#pragma once
+
+#include "exact/polyhedra/cone.hpp"
+#include "exact/polyhedra/grassmann.hpp"
+#include "exact/tree/tree.hpp"
+
+#include <vector>
+
+namespace psp {
+
+// A leaf where the paper's 1-skeleton test and the complete test disagree.
+struct SkeletonDisagreement {
+  std::int32_t node;
+  enum class Kind {
+    MissedRealLine,  // a real line inside that no ray or edge touches
+    BoundaryOnly,    // the skeleton touches the quadric, the open cell has no real line
+  } kind;
+};
+
+const char* to_string(SkeletonDisagreement::Kind k);
+
+// What to compute at each leaf.
+struct LeafAnalysisOptions {
+  bool emptiness = true;  // the complete test (needed by G trimming)
+  bool skeleton = true;   // the paper's test, for comparison
+};
+
+// Counts and findings of the leaf analysis, shared by the engines.
+struct LeafAnalysis {
+  LeafAnalysisOptions options;
+  long emptiness_tests = 0, empty_leaves = 0, touching_leaves = 0, copositivity_subsets = 0;
+  long rays_on_quadric = 0;  // leaves with a ray on the quadric (a degenerate incidence)
+  long skeleton_tests = 0, skeleton_not_applicable = 0;
+  std::vector<SkeletonDisagreement> disagreements;
+  double seconds = 0;
+
+  // Returns the complete test's answer (verdict Unknown when not run).
+  // Instantiated for Int (exact) and double (the float build).
+  template <class T>
+  EmptinessResult<T> analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node);
+};
+
+}  // namespace psp

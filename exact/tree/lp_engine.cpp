@@ -1,0 +1,59 @@
+#include "exact/tree/lp_engine.hpp"
+
+#include "exact/polyhedra/cone.hpp"
+#include "exact/core/window.hpp"
+
+namespace psp {
+
+LpEngine::Cell LpEngine::root(const PspTree& t) {
+  tree_ = &t;
+  Cell c;
+  for (const auto& h : header_normals(t.window)) c.constraints.push_back(h);
+  return c;
+}
+
+Side LpEngine::decide(Cell& cell, int line) {
+  ++cut_tests;
+  const Vec6<Int>& h = tree_->normals[static_cast<size_t>(line)];
+  int known = 0;
+  if (reuse_) {
+    bool pos = false, neg = false;
+    for (const auto& p : cell.points) {
+      const int s = sign(dot(h, p));
+      pos = pos || s > 0;
+      neg = neg || s < 0;
+    }
+    if (pos && neg) {
+      ++decided_by_witnesses;
+      return Side::Cut;
+    }
+    known = pos ? 1 : neg ? -1 : 0;
+  }
+  CutQuery q = lp_cut_test(cell.constraints, h, backend_, known, reuse_ ? &cell.points : nullptr);
+  lp_solves += q.lp_solves;
+  return q.side;
+}
+
+void LpEngine::at_leaf(Cell& cell, PspTree& tree, int node) {
+  if (!leaves.options.emptiness && !leaves.options.skeleton) return;
+  Cone<Int> cone = whole_space<Int>();
+  for (const auto& a : cell.constraints) add_halfspace(cone, a);
+  ++dd_from_scratch;
+  leaves.analyse(cone, tree, node);
+}
+
+void LpEngine::split(const Cell& parent, int line, Cell& positive, Cell& negative) const {
+  const Vec6<Int>& h = tree_->normals[static_cast<size_t>(line)];
+  positive.constraints = parent.constraints;
+  positive.constraints.push_back(h);
+  negative.constraints = parent.constraints;
+  negative.constraints.push_back(negated(h));
+  positive.points.clear();
+  negative.points.clear();
+  for (const auto& p : parent.points) {
+    const int s = sign(dot(h, p));
+    if (s >= 0) positive.points.push_back(p);
+    if (s <= 0) negative.points.push_back(p);
+  }
+}
+}  // namespace psp
