@@ -54,9 +54,12 @@ configure_file(exact/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/exact/c
 add_subdirectory(exact)
 add_subdirectory(checker)
 add_subdirectory(exact/tools)
+add_subdirectory(api)
 add_subdirectory(fuzz)
 add_subdirectory(cli)
 add_subdirectory(bench)
+
+include(cmake/install.cmake)
 
 if(PSP_BUILD_TESTS)
   enable_testing()

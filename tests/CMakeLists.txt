@@ -81,3 +81,8 @@ add_test(NAME facet_big_polygon_certified
 # Issue 11: no file includes from a higher layer, the checker stands on core
 # alone, and the check itself catches each kind of violation.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+
+# Issue 11: the installed package, docs/api.md's program built against it
+# (CMake and pkg-config), usage requirements, add_subdirectory hygiene.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

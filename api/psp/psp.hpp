@@ -1,0 +1,126 @@
+/// \file psp.hpp
+/// \brief The public API of psp-exact: exact, certified Plücker-space
+/// partition trees (Mount & Pu) of polygon scenes, and the independent
+/// checker of such trees.
+///
+/// Everything here is exact: coordinates are rationals (GMP), every sign is
+/// decided exactly. One include gives it all:
+/// \code
+///   #include <psp/psp.hpp>
+///   psp::Scene scene = psp::load_scene("scene.off");
+///   psp::Tree tree = psp::build(scene, psp::default_window(scene), {psp::Trim::V});
+///   psp::QueryResult r = tree.query({0, 0, -1}, {1, 1, 5});
+/// \endcode
+/// docs/api.md has a complete program; docs/conventions.md the conventions
+/// (SPEC: the window, line directions, trims).
+#pragma once
+
+#include "exact/core/scene.hpp"
+#include "exact/core/version.hpp"
+#include "exact/core/window.hpp"
+#include "exact/tools/audit.hpp"
+#include "exact/tools/pipeline.hpp"
+#include "exact/tree/query.hpp"
+#include "exact/tree/tree.hpp"
+#include "exact/tree/trim.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace psp {
+
+/// The library's version, "MAJOR.MINOR.PATCH".
+inline std::string version() { return kVersion; }
+
+// ------------------------------------------------------------- scenes ---
+
+/// Reads an OFF or OBJ scene (by extension). Throws psp::InputError naming
+/// the file and line of any malformed, non-planar or non-convex face.
+Scene load_scene(const std::string& path);
+
+/// A scene from the text of an OFF file (`name` is used in error messages).
+Scene scene_from_off(const std::string& off_text, const std::string& name = "scene.off");
+
+/// A scene from polygons given by their vertices (each a convex planar
+/// polygon, vertices in order). Throws psp::InputError for a bad polygon.
+Scene scene_from_polygons(const std::vector<std::vector<Point3>>& polygons,
+                          const std::string& name = "polygons");
+
+/// Parses a window "x0,y0,x1,y1,z" (exact rationals such as "1/3" or "0.25").
+Window window_from_string(const std::string& text);
+
+// --------------------------------------------------------------- trees ---
+
+/// How to build a tree.
+struct BuildOptions {
+  Trim trim = Trim::CG;                   ///< none, C, G, CG, V or CGV (SPEC §6)
+  ArithMode arithmetic = ArithMode::Filtered;  ///< Exact, Filtered (exact; the default) or Double
+  bool certify = false;                   ///< also write the certificate of every decision
+  long max_nodes = 0;                     ///< stop (BuildLimitExceeded) beyond this many nodes; 0: none
+  double time_limit = 0;                  ///< seconds; 0: none
+};
+
+/// A built tree together with the scene it belongs to.
+class Tree {
+ public:
+  /// The tree, trimmed as asked.
+  const PspTree& tree() const { return tree_; }
+  const Scene& scene() const { return *scene_; }
+  const Window& window() const { return tree_.window; }
+  Trim trim() const { return trim_; }
+  TreeStats stats() const { return tree_.stats(); }
+  double seconds() const { return seconds_; }
+
+  /// What the tree answers for the directed line p -> q (exact): its leaf,
+  /// the polygons it stabs and, for lines through the window, the first one.
+  QueryResult query(const Point3& p, const Point3& q) const;
+
+  /// The tree in the PSPTREE text format (docs/tree-format.md).
+  std::string text() const;
+  /// The certificate (docs/certificate-format.md); empty unless built with
+  /// `certify`.
+  const std::string& certificate() const { return certificate_; }
+  /// Decisions no certificate could be given for (then check_tree() rejects).
+  long uncertified() const { return uncertified_; }
+
+ private:
+  friend Tree build(const Scene&, const Window&, const BuildOptions&);
+  std::shared_ptr<const Scene> scene_;
+  PspTree tree_;
+  Trim trim_ = Trim::None;
+  std::string certificate_;
+  long uncertified_ = 0;
+  double seconds_ = 0;
+};
+
+/// Builds the exact tree of the scene behind the window (SPEC §2-§6).
+/// Throws std::invalid_argument for a trim the scene does not support (V,
+/// CGV: polygons that reach the window's plane or overlap), and
+/// BuildLimitExceeded when a limit of the options is reached.
+Tree build(const Scene& scene, const Window& window, const BuildOptions& options = {});
+
+// -------------------------------------------------- the independent checker ---
+
+/// What the independent checker (checker/, which shares nothing of the
+/// solver but numbers, Plücker primitives and the scene reader) says.
+struct CheckResult {
+  bool verified = false;   ///< the tree is proved right
+  bool malformed = false;  ///< an input is not in its format
+  std::string message;     ///< the verdict line: VERIFIED ... or REJECTED: why
+  long nodes = 0, leaves = 0;
+  double seconds = 0;
+};
+
+/// Checks a tree and its certificate (texts in the documented formats)
+/// against the scene; without a certificate only the tree's consistency.
+CheckResult check_tree(const Scene& scene, const std::string& tree_text, const std::string& certificate_text = "");
+/// Checks a built tree with its own certificate (built with `certify`).
+CheckResult check_tree(const Tree& tree);
+
+/// Audits a tree that comes without a certificate (e.g. from a float
+/// implementation) against the exact tree: every wrong node, with the exact
+/// reason. Throws psp::check::MalformedFile for a malformed tree text.
+AuditReport audit(const Scene& scene, const std::string& tree_text);
+
+}  // namespace psp

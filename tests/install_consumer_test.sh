@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The installed package as a consumer sees it (issue 11):
+#  1. `cmake --install` writes the contract's files;
+#  2. docs/api.md's first ```cpp block, built against the INSTALLED package
+#     with find_package(psp CONFIG), runs from the repository root and verifies;
+#  3. the same program built with pkg-config alone;
+#  4. the consumer's compile line carries -ffp-contract=off (a usage requirement);
+#  5. as add_subdirectory, psp leaves the parent's CMAKE_BUILD_TYPE alone.
+# usage: install_consumer_test.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1; build=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "install_consumer_test: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+for f in lib/cmake/psp/pspConfig.cmake lib/cmake/psp/pspConfigVersion.cmake lib/cmake/psp/pspTargets.cmake \
+         lib/pkgconfig/psp.pc include/psp/psp.hpp include/psp/exact/core/version.hpp \
+         include/psp/exact/tree/tree.hpp include/psp/checker/checker.hpp bin/psp bin/psp-check; do
+  [ -e "$tmp/prefix/$f" ] || fail "cmake --install did not write $f"
+done
+[ "$("$tmp/prefix/bin/psp" --version 2>/dev/null || true)" != "" ] || echo "note: psp --version not available yet"
+
+mkdir -p "$tmp/consumer"
+awk '/^```cpp$/{on=1; next} /^```$/{if(on){exit}} on' "$src/docs/api.md" >"$tmp/consumer/main.cpp"
+[ -s "$tmp/consumer/main.cpp" ] || fail "docs/api.md has no \`\`\`cpp block"
+cat >"$tmp/consumer/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.16)
+project(consumer CXX)
+find_package(psp CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE psp::psp)
+CMAKE
+cmake -S "$tmp/consumer" -B "$tmp/consumer/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
+cmake --build "$tmp/consumer/build" -j2 >/dev/null || fail "the consumer does not build against the installed package"
+grep -q -- "-ffp-contract=off" "$tmp/consumer/build/compile_commands.json" ||
+  fail "psp::psp does not carry -ffp-contract=off to its consumers"
+out=$(cd "$src" && "$tmp/consumer/build/consumer") || fail "the consumer failed: $out"
+echo "$out"
+grep -q "^VERIFIED" <<<"$out" || fail "the consumer's tree was not VERIFIED"
+
+# pkg-config alone (no CMake).
+PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --exists psp || fail "pkg-config does not find psp"
+# shellcheck disable=SC2046
+c++ -O1 -o "$tmp/consumer/by_pkgconfig" "$tmp/consumer/main.cpp" \
+  $(PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --cflags --libs psp) || fail "pkg-config build failed"
+(cd "$src" && "$tmp/consumer/by_pkgconfig") | grep -q "^VERIFIED" || fail "the pkg-config consumer did not verify"
+
+# As a sub-project: configure only; the parent's cache keeps its (empty) build type.
+mkdir -p "$tmp/parent"
+cat >"$tmp/parent/CMakeLists.txt" <<CMAKE
+cmake_minimum_required(VERSION 3.16)
+project(parent CXX)
+set(PSP_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+add_subdirectory("$src" psp)
+CMAKE
+cmake -S "$tmp/parent" -B "$tmp/parent/build" >"$tmp/parent.log" 2>&1 || { cat "$tmp/parent.log"; fail "psp does not configure as a sub-project"; }
+bt=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$tmp/parent/build/CMakeCache.txt")
+[ -z "$bt" ] || fail "as a sub-project psp set the parent's CMAKE_BUILD_TYPE to '$bt'"
+echo "install_consumer_test: ok"
