@@ -27,7 +27,7 @@ if(PSP_HAVE_POPCNT AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-mpopcnt)
 endif()
 
-option(PSP_WITH_CGAL "Build the CGAL-backed pieces (LP second opinion, exact disjointness)" ON)
+option(PSP_WITH_CGAL "Build CGAL's exact LP as a second opinion on our simplex (--lp cgal)" ON)
 option(PSP_WITH_CDD "Build the cddlib cross-check of the double description" ON)
 option(PSP_WITH_PPL "Build the PPL cross-check of the double description" ON)
 option(PSP_BUILD_TESTS "Build the Catch2 tests" ON)
@@ -44,7 +44,13 @@ find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 
-find_package(CGAL REQUIRED)
+# CGAL: the library's optional LP second opinion; the tests' exact 3-D oracle.
+if(PSP_BUILD_TESTS AND NOT PSP_WITH_CGAL)
+  message(FATAL_ERROR "the tests compare with CGAL's LP: use PSP_WITH_CGAL=ON, or PSP_BUILD_TESTS=OFF")
+endif()
+if(PSP_WITH_CGAL)
+  find_package(CGAL REQUIRED)
+endif()
 
 # The version, for `psp --version`, the JSON outputs and the file headers.
 configure_file(exact/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/exact/core/version.hpp @ONLY)
@@ -55,6 +61,9 @@ add_subdirectory(exact)
 add_subdirectory(checker)
 add_subdirectory(exact/tools)
 add_subdirectory(api)
+if(PSP_WITH_CDD)
+  add_subdirectory(reference)  # cddlib cross-checks for tests and benchmark
+endif()
 add_subdirectory(fuzz)
 add_subdirectory(cli)
 add_subdirectory(bench)

@@ -1,22 +1,16 @@
 add_executable(psp_bench psp_bench.cpp)
 target_link_libraries(psp_bench PRIVATE psp_tools psp_fuzz)
 target_compile_definitions(psp_bench PRIVATE PSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# cddlib and PPL timings beside ours (the "dd" section). The cdd adapter and
-# comparison of the tests are reused; GMPRATIONAL is set only on the files
-# that include cdd's headers, since it changes cdd's types.
+# cddlib and PPL timings beside ours (the "dd" section), with the cdd
+# adapter and comparison of reference/ (which the tests use too).
 if(PSP_WITH_CDD AND PSP_WITH_PPL)
-  find_library(CDDGMP_LIBRARY cddgmp REQUIRED)
-  find_path(CDD_INCLUDE_DIR cdd.h PATH_SUFFIXES cdd cddlib REQUIRED)  # /usr/include/cdd
   find_library(PPL_LIBRARY ppl REQUIRED)
   find_path(PPL_INCLUDE_DIR ppl.hh REQUIRED)
-  add_library(psp_reference_dd STATIC
-    reference_dd_bench.cpp
-    ${PROJECT_SOURCE_DIR}/tests/reference_cdd.cpp
-    ${PROJECT_SOURCE_DIR}/tests/reference_dd_compare.cpp)
-  set_source_files_properties(reference_dd_bench.cpp ${PROJECT_SOURCE_DIR}/tests/reference_cdd.cpp
-    PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
+  find_path(CDD_INCLUDE_DIR cdd.h PATH_SUFFIXES cdd cddlib REQUIRED)  # /usr/include/cdd
+  add_library(psp_reference_dd STATIC reference_dd_bench.cpp)
+  set_source_files_properties(reference_dd_bench.cpp PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
   target_include_directories(psp_reference_dd PRIVATE ${CDD_INCLUDE_DIR} ${PPL_INCLUDE_DIR})
-  target_link_libraries(psp_reference_dd PUBLIC psp_tools ${CDDGMP_LIBRARY} ${PPL_LIBRARY}
+  target_link_libraries(psp_reference_dd PUBLIC psp_tools psp_reference_cdd ${PPL_LIBRARY}
     ${GMPXX_LIBRARY} ${GMP_LIBRARY})
   target_link_libraries(psp_bench PRIVATE psp_reference_dd)
   target_compile_definitions(psp_bench PRIVATE PSP_BENCH_REFERENCE_DD)

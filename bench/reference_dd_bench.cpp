@@ -9,7 +9,7 @@
 #include "exact/core/random_scene.hpp"
 #include "exact/tree/ray_engine.hpp"
 #include "exact/core/window.hpp"
-#include "tests/reference_dd.hpp"
+#include "reference/reference_dd.hpp"
 
 #ifndef GMPRATIONAL
 #error "reference_dd_bench.cpp needs -DGMPRATIONAL (cddlib's GMP rational build, libcddgmp)"

@@ -5,6 +5,7 @@
 #include "checker/rules.hpp"
 #include "checker/separation.hpp"
 #include "checker/structure.hpp"
+#include "exact/core/trims.hpp"
 #include "exact/core/window.hpp"
 
 #include <algorithm>
@@ -39,8 +40,13 @@ TreeFile read_tree(Lines& in) {
   t.lines = in.small(tok[1], 0, 100000000);
   in.expect(tok, "trim", 2);
   t.trim = tok[1];
-  if (t.trim != "none" && t.trim != "C" && t.trim != "G" && t.trim != "CG" && t.trim != "V" && t.trim != "CGV")
-    in.fail("unknown trim '" + t.trim + "' (none, C, G, CG, V, CGV)");
+  // Only the names of kTrims as files spell them (not the --trim spellings).
+  const auto known = find_trim(t.trim);
+  if (!known || t.trim != trim_info(*known).name) {
+    std::string names;
+    for (const auto& i : kTrims) names += (names.empty() ? "" : ", ") + std::string(i.name);
+    in.fail("unknown trim '" + t.trim + "' (" + names + ")");
+  }
   if (t.visibility()) {
     in.expect(tok, "separators", 2);
     const long k = in.small(tok[1], 0, 100000000);

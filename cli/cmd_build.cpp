@@ -72,7 +72,7 @@ int cmd_build(int argc, char** argv) {
   std::vector<OptionSpec> specs = scene_options();
   specs.insert(specs.end(), {
       {"json", false, "print one JSON object on stdout"},
-      {"trim", true, "none (default), c, g, cg (SPEC §6), v or cgv (the visibility map)"},
+      {"trim", true, trim_options_list() + " (default none; psp tables)"},
       {"cut", true, "cut test: rays (default: signs over the cell's rays) or lp"},
       {"arith", true, "filtered (default: exact, float filters first), exact (GMP only) or double"},
       {"eps", true, "--arith double: sign tolerance on unit-scaled vectors (default 1e-9)"},

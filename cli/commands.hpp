@@ -10,5 +10,6 @@ int cmd_audit(int argc, char** argv);
 int cmd_query(int argc, char** argv);
 int cmd_fuzz(int argc, char** argv);
 int cmd_theorem(int argc, char** argv);
+int cmd_tables(int argc, char** argv);
 
 }  // namespace psp::cli

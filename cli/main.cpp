@@ -24,7 +24,8 @@ const char* kUsage =
     "  audit    report every wrong node of a tree that has no certificate\n"
     "  query    the oracle: leaf, stabbed polygons and the visible one of a line\n"
     "  fuzz     the differential fuzzer: exact against float builds\n"
-    "  theorem  the paper's claims checked exactly (psp theorem --list)\n";
+    "  theorem  the paper's claims checked exactly (psp theorem --list)\n"
+    "  tables   the tables of trims, arithmetic modes, fuzz families, theorems\n";
 
 int run(const std::string& command, int argc, char** argv) {
   using namespace psp::cli;
@@ -36,6 +37,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "query") return cmd_query(argc, argv);
     if (command == "fuzz") return cmd_fuzz(argc, argv);
     if (command == "theorem") return cmd_theorem(argc, argv);
+    if (command == "tables") return cmd_tables(argc, argv);
     if (command == "check") return psp::check::main_with_args("psp check", argc, argv, 2);
     std::cerr << "psp: unknown command '" << command << "'\n" << kUsage;
     return 2;

@@ -214,12 +214,6 @@ Scene polygons(SplitMix64& g, int size, bool collinear) {
 
 }  // namespace
 
-const std::vector<std::string>& family_names() {
-  static const std::vector<std::string> names = {"spec", "mesh",  "duplicate", "coplanar", "corners",   "near",
-                                                 "huge", "tiny",  "thin",      "polygons", "collinear"};
-  return names;
-}
-
 FuzzScene near_degenerate(std::uint64_t seed, int k, int size) {
   SplitMix64 g(seed * 0x9E3779B97F4A7C15ull + 7);
   FuzzScene f;
@@ -248,37 +242,87 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
+namespace {
+
+using Maker = void (*)(FuzzScene& f, SplitMix64& g, int size);
+
+struct FamilyRow {
+  FamilyInfo info;
+  Maker make;
+};
+
+void huge_or_tiny(FuzzScene& f, SplitMix64& g, int size, bool huge) {
+  Window w = f.window;
+  const Rat factor = huge ? Rat(Int(1) << 40) : Rat(1) / Rat(Int(1) << 40);
+  f.scene = scaled(spec(f.seed, size, g), factor, w);
+  f.window = w;
+  f.note = huge ? "coordinates times 2^40" : "coordinates times 2^-40";
+}
+
+// THE table of scene families: `psp fuzz`, `psp-attack`, the tests and
+// docs/tables.md all read it. A new family is a row here.
+const std::vector<FamilyRow>& rows() {
+  static const std::vector<FamilyRow> table = {
+      {{"spec", "SPEC §7's random triangles"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = spec(f.seed, size, g); }},
+      {{"mesh", "triangles sharing edges and vertices"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = mesh(g, size); }},
+      {{"duplicate", "repeated triangles and repeated edges"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = duplicate(g, size); }},
+      {{"coplanar", "triangles in one plane"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = coplanar(g, size); }},
+      {{"corners", "vertices on the window's corner lines"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = corners(g, size, f.window); }},
+      {{"near", "a degenerate scene with vertices moved by 2^-k, k in 8..50"},
+       [](FuzzScene& f, SplitMix64& g, int size) {
+         f = near_degenerate(f.seed, static_cast<int>(g.uniform(8, 50)), size);
+       }},
+      {{"huge", "SPEC scenes times 2^40"},
+       [](FuzzScene& f, SplitMix64& g, int size) { huge_or_tiny(f, g, size, true); }},
+      {{"tiny", "SPEC scenes times 2^-40"},
+       [](FuzzScene& f, SplitMix64& g, int size) { huge_or_tiny(f, g, size, false); }},
+      {{"thin", "needle-like, ill-conditioned triangles"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = thin(g, size); }},
+      {{"polygons", "convex 4- to 200-gons"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = polygons(g, size, false); }},
+      {{"collinear", "convex polygons with collinear vertices and collinear first corners"},
+       [](FuzzScene& f, SplitMix64& g, int size) { f.scene = polygons(g, size, true); }},
+  };
+  return table;
+}
+
+}  // namespace
+
+const std::vector<FamilyInfo>& families() {
+  static const std::vector<FamilyInfo> infos = [] {
+    std::vector<FamilyInfo> v;
+    for (const auto& r : rows()) v.push_back(r.info);
+    return v;
+  }();
+  return infos;
+}
+
+const std::vector<std::string>& family_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& r : rows()) v.push_back(r.info.name);
+    return v;
+  }();
+  return names;
+}
+
 FuzzScene make_scene(const std::string& family, std::uint64_t seed, int size) {
   SplitMix64 g(seed ^ fnv1a(family));
   FuzzScene f;
   f.family = family;
   f.seed = seed;
   f.window = box_window();
-  if (family == "spec") {
-    f.scene = spec(seed, size, g);
-  } else if (family == "mesh") {
-    f.scene = mesh(g, size);
-  } else if (family == "duplicate") {
-    f.scene = duplicate(g, size);
-  } else if (family == "coplanar") {
-    f.scene = coplanar(g, size);
-  } else if (family == "corners") {
-    f.scene = corners(g, size, f.window);
-  } else if (family == "near") {
-    return near_degenerate(seed, static_cast<int>(g.uniform(8, 50)), size);
-  } else if (family == "huge" || family == "tiny") {
-    Window w = f.window;
-    const Rat factor = family == "huge" ? Rat(Int(1) << 40) : Rat(1) / Rat(Int(1) << 40);
-    f.scene = scaled(spec(seed, size, g), factor, w);
-    f.window = w;
-    f.note = family == "huge" ? "coordinates times 2^40" : "coordinates times 2^-40";
-  } else if (family == "thin") {
-    f.scene = thin(g, size);
-  } else if (family == "polygons" || family == "collinear") {
-    f.scene = polygons(g, size, family == "collinear");
-  } else {
-    throw std::invalid_argument("unknown scene family '" + family + "'");
-  }
+  const FamilyRow* row = nullptr;
+  for (const auto& r : rows())
+    if (r.info.name == family) row = &r;
+  if (!row) throw std::invalid_argument("unknown scene family '" + family + "'");
+  row->make(f, g, size);
+  if (family == "near") return f;  // near_degenerate names its own source
   f.scene.source = family + "/" + std::to_string(seed);
   return f;
 }

@@ -20,9 +20,12 @@ struct FuzzScene {
   std::string note;  // what the generator did (e.g. the perturbation size)
 };
 
-// spec, mesh, duplicate, coplanar, corners, near, huge, tiny, thin, polygons
-// (convex 4..200-gons), collinear (the same with collinear vertices)
-const std::vector<std::string>& family_names();
+// The families, from THE table in families.cpp (psp tables lists it).
+struct FamilyInfo {
+  std::string name, summary;
+};
+const std::vector<FamilyInfo>& families();
+const std::vector<std::string>& family_names();  // the same, names only
 
 // Throws std::invalid_argument for an unknown family. `size` bounds the
 // number of triangles (small scenes keep a campaign fast).

@@ -21,20 +21,17 @@ add_executable(psp_tests
   test_checker_hostile.cpp
   test_theorems.cpp
   test_query.cpp
+  test_tables.cpp
 )
 target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
 # changes cdd's types, so it is defined for the one file that includes cdd.
 if(PSP_WITH_CDD)
-  find_library(CDDGMP_LIBRARY cddgmp REQUIRED)
-  find_path(CDD_INCLUDE_DIR cdd.h PATH_SUFFIXES cdd cddlib REQUIRED)  # /usr/include/cdd
-  target_sources(psp_tests PRIVATE reference_cdd.cpp reference_dd_compare.cpp test_dd_reference.cpp)
-  set_source_files_properties(reference_cdd.cpp PROPERTIES COMPILE_DEFINITIONS GMPRATIONAL)
-  target_include_directories(psp_tests PRIVATE ${CDD_INCLUDE_DIR})
-  target_link_libraries(psp_tests PRIVATE ${CDDGMP_LIBRARY})
+  target_sources(psp_tests PRIVATE test_dd_reference.cpp)
+  target_link_libraries(psp_tests PRIVATE psp_reference_cdd)
 endif()
 target_compile_definitions(psp_tests PRIVATE
-  PSP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PSP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # One CTest per test case, with a fixed seed so failures replay.
 catch_discover_tests(psp_tests EXTRA_ARGS --rng-seed 20261214)
 
@@ -86,3 +83,7 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PR
 # (CMake and pkg-config), usage requirements, add_subdirectory hygiene.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# docs/tables.md is exactly `psp tables --markdown` (the tables are the source).
+add_test(NAME tables_doc_current
+  COMMAND sh -c "$0 tables --markdown | diff -u $1 -" $<TARGET_FILE:psp> ${PROJECT_SOURCE_DIR}/docs/tables.md)

@@ -11,6 +11,12 @@ using K = CGAL::Exact_predicates_exact_constructions_kernel;
 K::Point_3 cg(const Point3& p) { return K::Point_3(K::FT(p.x), K::FT(p.y), K::FT(p.z)); }
 }  // namespace
 
+bool cgal_triangles_touch(const Polygon& a, const Polygon& b) {
+  const K::Triangle_3 s(cg(a.vertices[0]), cg(a.vertices[1]), cg(a.vertices[2]));
+  const K::Triangle_3 t(cg(b.vertices[0]), cg(b.vertices[1]), cg(b.vertices[2]));
+  return CGAL::do_intersect(s, t);
+}
+
 bool cgal_line_meets_polygon(const Point3& p, const Point3& q, const Polygon& polygon) {
   const K::Line_3 line(cg(p), cg(q));
   const auto& v = polygon.vertices;

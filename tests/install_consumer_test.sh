@@ -5,7 +5,8 @@
 #     with find_package(psp CONFIG), runs from the repository root and verifies;
 #  3. the same program built with pkg-config alone;
 #  4. the consumer's compile line carries -ffp-contract=off (a usage requirement);
-#  5. as add_subdirectory, psp leaves the parent's CMAKE_BUILD_TYPE alone.
+#  5. as add_subdirectory, psp leaves the parent's CMAKE_BUILD_TYPE alone;
+#  6. CGAL, cddlib and PPL are optional (cross-checks only).
 # usage: install_consumer_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1; build=$2
@@ -57,4 +58,12 @@ CMAKE
 cmake -S "$tmp/parent" -B "$tmp/parent/build" >"$tmp/parent.log" 2>&1 || { cat "$tmp/parent.log"; fail "psp does not configure as a sub-project"; }
 bt=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$tmp/parent/build/CMakeCache.txt")
 [ -z "$bt" ] || fail "as a sub-project psp set the parent's CMAKE_BUILD_TYPE to '$bt'"
+
+# Without CGAL, cddlib and PPL (only cross-checks): configures with CGAL made
+# unfindable, and the layers up to the LP build.
+cmake -S "$src" -B "$tmp/nocgal" -DPSP_WITH_CGAL=OFF -DPSP_WITH_CDD=OFF -DPSP_WITH_PPL=OFF \
+  -DPSP_BUILD_TESTS=OFF -DCGAL_DIR=/nonexistent >"$tmp/nocgal.log" 2>&1 ||
+  { cat "$tmp/nocgal.log"; fail "psp does not configure without CGAL"; }
+cmake --build "$tmp/nocgal" -j2 --target psp_polyhedra >"$tmp/nocgal.log" 2>&1 ||
+  { tail -20 "$tmp/nocgal.log"; fail "psp::polyhedra does not build without CGAL"; }
 echo "install_consumer_test: ok"

@@ -37,6 +37,8 @@ TestLine random_window_line(SplitMix64& rng, const Window& w);
 // Exact 3-D answer from CGAL's exact kernel: does the line pq meet the
 // (convex, planar) polygon? Defined in cgal_oracle.cpp.
 bool cgal_line_meets_polygon(const Point3& p, const Point3& q, const Polygon& polygon);
+// CGAL's exact do_intersect of two closed triangles (the oracle of ours).
+bool cgal_triangles_touch(const Polygon& a, const Polygon& b);
 
 // Exact 3-D ray shooting with CGAL: the polygons the line pq meets, by
 // increasing index, with the parameter t of the intersection p + t (q - p).

@@ -7,7 +7,7 @@
 #include "exact/tree/ray_engine.hpp"
 #include "exact/core/window.hpp"
 #include "support.hpp"
-#include "tests/reference_dd.hpp"
+#include "reference/reference_dd.hpp"
 
 #include <catch2/catch.hpp>
 

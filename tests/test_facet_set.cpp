@@ -9,7 +9,7 @@
 #include "exact/core/window.hpp"
 #include "support.hpp"
 #ifdef PSP_HAVE_CDD_REFERENCE  // cddlib is there (PSP_WITH_CDD)
-#include "tests/reference_dd.hpp"
+#include "reference/reference_dd.hpp"
 #endif
 
 #include <catch2/catch.hpp>

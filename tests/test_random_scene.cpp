@@ -1,3 +1,5 @@
+#include "support.hpp"
+
 #include "exact/core/random_scene.hpp"
 #include "exact/core/window.hpp"
 
@@ -68,4 +70,40 @@ TEST_CASE("touching triangles are detected exactly", "[exact][random][degenerate
   c.vertices = {{1, 1, Rat(1, 1000000)}, {3, 0, 1}, {0, 3, 1}};  // just above
   CHECK(triangles_touch(a, b));
   CHECK_FALSE(triangles_touch(a, c));
+}
+
+// Our separating-axis contact test (exact/core/triangle_contact.cpp) against
+// CGAL's exact kernel, on triangles with coordinates in a tiny grid so that
+// shared vertices, shared edges, edge crossings, coplanar overlaps and
+// touching corners are common.
+TEST_CASE("triangle contact agrees with CGAL on degenerate configurations", "[exact][random][degenerate]") {
+  SplitMix64 g(20261216);
+  auto point = [&](int range) {
+    return Point3{Rat(static_cast<long>(g.uniform(0, range))), Rat(static_cast<long>(g.uniform(0, range))),
+                  Rat(static_cast<long>(g.uniform(0, range))) / Rat(static_cast<long>(g.uniform(1, 2)))};
+  };
+  auto triangle = [&](int range) {
+    for (;;) {
+      Polygon t;
+      t.vertices = {point(range), point(range), point(range)};
+      if (!polygon_defect(t)) return t;
+    }
+  };
+  long touching = 0, pairs = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const int range = k % 3 == 0 ? 2 : 4;
+    Polygon a = triangle(range), b = triangle(range);
+    if (k % 5 == 0) b.vertices[0] = a.vertices[1];                                 // a shared vertex
+    if (k % 7 == 0) b.vertices[1] = a.vertices[0], b.vertices[0] = a.vertices[1];  // a shared edge
+    if (polygon_defect(b)) continue;
+    const bool ours = triangles_touch(a, b), cgal = test::cgal_triangles_touch(a, b);
+    INFO("pair " << k);
+    REQUIRE(ours == cgal);
+    REQUIRE(triangles_touch(b, a) == ours);
+    touching += ours;
+    ++pairs;
+  }
+  // Both answers occur often (the grid is small enough to make contacts common).
+  CHECK(touching > pairs / 5);
+  CHECK(touching < pairs * 4 / 5);
 }

@@ -1,7 +1,7 @@
 # psp::core: what the independent checker may share with the solver.
 add_library(psp_core
-  numbers.cpp plucker.cpp scene.cpp window.cpp random_scene.cpp disjoint_cgal.cpp
-  atomic_file.cpp json_read.cpp)
+  numbers.cpp plucker.cpp scene.cpp window.cpp random_scene.cpp triangle_contact.cpp
+  atomic_file.cpp json_read.cpp trims.cpp)
 add_library(psp::core ALIAS psp_core)
 target_include_directories(psp_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
@@ -11,4 +11,3 @@ target_include_directories(psp_core PUBLIC
 target_compile_options(psp_core PUBLIC -ffp-contract=off)
 target_compile_features(psp_core PUBLIC cxx_std_17)
 target_link_libraries(psp_core PUBLIC ${GMPXX_LIBRARY} ${GMP_LIBRARY})
-target_link_libraries(psp_core PRIVATE CGAL::CGAL)

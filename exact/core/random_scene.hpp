@@ -41,8 +41,8 @@ Scene random_scene(const RandomSceneOptions& options);
 // The same, for the common case: n triangles, a seed, the box size.
 Scene random_scene(int triangles, std::uint64_t seed, std::int64_t size = 65536);
 
-// Exact test (CGAL's exact kernel): do the two triangles share any point?
-// Defined in disjoint_cgal.cpp.
+// Exact test: do the two closed (non-degenerate) triangles share any point?
+// By separating axes, in triangle_contact.cpp.
 bool triangles_touch(const Polygon& a, const Polygon& b);
 
 }  // namespace psp

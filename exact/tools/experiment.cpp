@@ -52,9 +52,10 @@ SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size, std::string* sc
   v["transparent_leaves"] = static_cast<double>(s.transparent_leaves);
   v["nodes"] = static_cast<double>(s.nodes);
   v["height"] = s.height;
-  const std::pair<Trim, std::string> trims[] = {
-      {Trim::C, "c"}, {Trim::G, "g"}, {Trim::CG, "cg"}, {Trim::V, "v"}, {Trim::CGV, "cgv"}};
-  for (const auto& [mode, name] : trims) {
+  for (const auto& info : kTrims) {
+    if (info.trim == Trim::None) continue;
+    const Trim mode = info.trim;
+    const std::string name = info.option;
     const TrimResult t = timed_trim(r.tree, mode);
     const TreeStats ts = t.tree.stats();
     v[name + "_leaves"] = static_cast<double>(ts.leaves);

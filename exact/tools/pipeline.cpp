@@ -17,14 +17,18 @@ CutMethod parse_cut_method(const std::string& name) {
 std::string to_string(CutMethod m) { return m == CutMethod::Rays ? "rays" : "lp"; }
 
 ArithMode parse_arith(const std::string& name) {
-  if (name == "exact") return ArithMode::Exact;
-  if (name == "filtered") return ArithMode::Filtered;
-  if (name == "double") return ArithMode::Double;
-  throw std::invalid_argument("unknown arithmetic '" + name + "' (exact, filtered or double)");
+  std::string names;
+  for (const auto& a : kArithModes) {
+    if (name == a.name) return a.mode;
+    names += (names.empty() ? "" : ", ") + std::string(a.name);
+  }
+  throw std::invalid_argument("unknown arithmetic '" + name + "' (" + names + ")");
 }
 
 std::string to_string(ArithMode m) {
-  return m == ArithMode::Exact ? "exact" : m == ArithMode::Filtered ? "filtered" : "double";
+  for (const auto& a : kArithModes)
+    if (a.mode == m) return a.name;
+  return "?";
 }
 
 namespace {

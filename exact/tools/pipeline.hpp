@@ -20,7 +20,21 @@ std::string to_string(CutMethod m);
 // exact: GMP only; filtered: exact, each sign first decided in floating point
 // with a proven error bound (the default); double: the float build.
 enum class ArithMode { Exact, Filtered, Double };
-ArithMode parse_arith(const std::string& name);  // exact | filtered | double
+// THE table of arithmetic modes (psp tables, --arith, docs/tables.md). A new
+// number type is a row here and an instantiation in pipeline.cpp.
+struct ArithInfo {
+  ArithMode mode;
+  const char* name;
+  bool exact;           // every sign decided exactly
+  const char* summary;
+};
+inline constexpr ArithInfo kArithModes[] = {
+    {ArithMode::Filtered, "filtered", true,
+     "exact: each sign first decided in floating point with a proven error bound, GMP when undecided (default)"},
+    {ArithMode::Exact, "exact", true, "exact: GMP integers and rationals for every operation"},
+    {ArithMode::Double, "double", false, "the float build: doubles with a sign tolerance (--eps); may be wrong"},
+};
+ArithMode parse_arith(const std::string& name);  // a name of kArithModes
 std::string to_string(ArithMode m);
 
 struct PipelineOptions {

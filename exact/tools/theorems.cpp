@@ -756,34 +756,34 @@ bool verify_cell_counterexample(const std::string& scene_file, const std::string
   return signs[0] == signs[1] && sees[0] != sees[1];
 }
 
+// THE table of theorems: `psp theorem`, its --list, the tests and
+// docs/tables.md read it. A new theorem is a row here, its check a function
+// above and its proof (or refutation) a note in proofs-notes/.
 const std::vector<TheoremInfo>& theorems() {
   static const std::vector<TheoremInfo> list = {
       {"skeleton-lemma", "a Plücker polyhedron misses the Grassmann quadric iff its 1-skeleton does (paper, 3.2)",
-       "proofs-notes/skeleton-lemma.md", false},
+       "proofs-notes/skeleton-lemma.md", false, skeleton_lemma},
       {"arrangement-cells", "the untrimmed tree's leaves are exactly the cells of the arrangement of the inserted "
                             "hyperplanes inside the header, whatever the insertion order",
-       "proofs-notes/arrangement.md"},
+       "proofs-notes/arrangement.md", true, arrangement_cells},
       {"stabbing-polyhedron", "a line stabs a convex polygon iff all its edge sides have one sign (paper, 2)",
-       "proofs-notes/stabbing.md"},
+       "proofs-notes/stabbing.md", true, stabbing_polyhedron},
       {"trims-preserve-visibility", "the none, C, G, CG, V and CGV trees see what exact ray shooting sees",
-       "proofs-notes/trims-preserve-visibility.md, proofs-notes/visibility-map.md"},
+       "proofs-notes/trims-preserve-visibility.md, proofs-notes/visibility-map.md", true, trims_preserve_visibility},
       {"visible-polygon-per-cell", "all real lines of one cell of the untrimmed tree see the same polygon first "
                                    "(so a cell could carry its visible polygon without separator splits)",
-       "proofs-notes/visibility-map.md", false},
-      {"size-bound", "leaves <= 2 sum_{i<=5} C(m-1, i) for m hyperplanes in 6-D", "proofs-notes/arrangement.md"},
-      {"depth-first-equals-fig4", "the depth-first builder builds Fig. 4's tree", "proofs-notes/depth-first-equals-fig4.md"},
+       "proofs-notes/visibility-map.md", false, visible_polygon_per_cell},
+      {"size-bound", "leaves <= 2 sum_{i<=5} C(m-1, i) for m hyperplanes in 6-D", "proofs-notes/arrangement.md", true,
+       size_bound},
+      {"depth-first-equals-fig4", "the depth-first builder builds Fig. 4's tree",
+       "proofs-notes/depth-first-equals-fig4.md", true, depth_first_equals_fig4},
   };
   return list;
 }
 
 TheoremResult run_theorem(const std::string& name, const TheoremOptions& o) {
-  if (name == "skeleton-lemma") return skeleton_lemma(o);
-  if (name == "arrangement-cells") return arrangement_cells(o);
-  if (name == "stabbing-polyhedron") return stabbing_polyhedron(o);
-  if (name == "trims-preserve-visibility") return trims_preserve_visibility(o);
-  if (name == "visible-polygon-per-cell") return visible_polygon_per_cell(o);
-  if (name == "size-bound") return size_bound(o);
-  if (name == "depth-first-equals-fig4") return depth_first_equals_fig4(o);
+  for (const auto& t : theorems())
+    if (t.name == name) return t.run(o);
   throw std::invalid_argument("unknown theorem '" + name + "' (psp theorem --list)");
 }
 

@@ -32,6 +32,7 @@ struct TheoremResult {
 struct TheoremInfo {
   std::string name, claim, note;
   bool expected_to_hold = true;  // what the note proves; false: the note refutes it
+  TheoremResult (*run)(const TheoremOptions&) = nullptr;
 };
 
 const std::vector<TheoremInfo>& theorems();

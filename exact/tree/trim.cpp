@@ -7,28 +7,6 @@
 
 namespace psp {
 
-Trim parse_trim(const std::string& name) {
-  if (name == "none") return Trim::None;
-  if (name == "c" || name == "C") return Trim::C;
-  if (name == "g" || name == "G") return Trim::G;
-  if (name == "cg" || name == "CG") return Trim::CG;
-  if (name == "v" || name == "V") return Trim::V;
-  if (name == "cgv" || name == "CGV") return Trim::CGV;
-  throw std::invalid_argument("unknown trim '" + name + "' (none, c, g, cg, v or cgv)");
-}
-
-std::string to_string(Trim t) {
-  switch (t) {
-    case Trim::None: return "none";
-    case Trim::C: return "C";
-    case Trim::G: return "G";
-    case Trim::CG: return "CG";
-    case Trim::V: return "V";
-    case Trim::CGV: return "CGV";
-  }
-  return "?";
-}
-
 namespace {
 
 // Copies the nodes reachable from the root of `scratch` (whose children

@@ -1,16 +1,15 @@
 // Trimming (SPEC §6, the paper's Figs. 5 and 6). Each returns a new tree.
 #pragma once
 
+#include "exact/core/trims.hpp"
 #include "exact/tree/tree.hpp"
 
 #include <string>
 
 namespace psp {
 
-enum class Trim { None, C, G, CG, V, CGV };
-
-Trim parse_trim(const std::string& name);  // none | c | g | cg | v | cgv
-std::string to_string(Trim t);
+// The trims, their names and spellings: exact/core/trims.hpp (Trim,
+// parse_trim, to_string).
 
 // C: sibling leaves merge when both are transparent, or both stab exactly
 // one polygon, the same one in the same direction; repeated upwards.

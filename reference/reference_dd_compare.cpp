@@ -1,6 +1,6 @@
 // Comparing a cone of ours with one another library computed, in a form
 // independent of the generators either picked (see reference_dd.hpp).
-#include "tests/reference_dd.hpp"
+#include "reference/reference_dd.hpp"
 
 #include <algorithm>
 #include <iterator>

@@ -3,7 +3,7 @@
 // This translation unit alone is compiled with -DGMPRATIONAL (see
 // tests/CMakeLists.txt): that makes cdd's number type mpq_t, matching
 // libcddgmp. No cdd type leaks into reference_dd.hpp.
-#include "tests/reference_dd.hpp"
+#include "reference/reference_dd.hpp"
 
 #ifndef GMPRATIONAL
 #error "reference_cdd.cpp needs -DGMPRATIONAL (cddlib's GMP rational build, libcddgmp)"
