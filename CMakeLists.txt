@@ -33,6 +33,30 @@ option(PSP_WITH_PPL "Build the PPL cross-check of the double description" ON)
 option(PSP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(PSP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
+# The Python module (python/): on by default when pybind11 and a Python with
+# its headers are found. Debian's /usr/bin/python3 first: a pyenv or venv
+# python3 earlier on PATH usually lacks pybind11, numpy and pytest.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the psp module and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(PSP_PYTHON_DEFAULT ON)
+else()
+  set(PSP_PYTHON_DEFAULT OFF)
+endif()
+option(PSP_WITH_PYTHON "Build the Python module psp (pybind11)" ${PSP_PYTHON_DEFAULT})
+if(PSP_WITH_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "PSP_WITH_PYTHON needs Python 3 with its headers and pybind11's CMake config "
+                      "(Debian: python3-dev pybind11-dev); found Python3: ${Python3_FOUND}, pybind11: ${pybind11_FOUND}")
+elseif(NOT PSP_WITH_PYTHON AND NOT PSP_PYTHON_DEFAULT)
+  message(STATUS "psp: the Python module is off: no Python 3 headers or no pybind11 "
+                 "(Debian: apt-get install python3-dev pybind11-dev)")
+endif()
+
 if(PSP_BUILD_FUZZERS)
   # Coverage and sanitizers everywhere; the targets add the libFuzzer driver.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
@@ -64,4 +88,9 @@ include(cmake/install.cmake)
 if(PSP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After the tests: python/ registers its pytest run with them.
+if(PSP_WITH_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -13,22 +13,58 @@ Scene load_scene(const std::string& path) { return read_scene(path); }
 
 Scene scene_from_off(const std::string& off_text, const std::string& name) { return parse_off(off_text, name); }
 
+namespace {
+
+// Rationals from user code may be unreduced (mpq_class(2, 4)); the readers
+// give canonical ones, and the polygon checks and the checker expect them.
+Point3 canonical(Point3 p) {
+  p.x.canonicalize();
+  p.y.canonicalize();
+  p.z.canonicalize();
+  return p;
+}
+
+void check_polygon(const std::string& name, const char* what, size_t k, const Polygon& p) {
+  if (auto defect = polygon_defect(p))
+    throw InputError(name, 0, std::string(what) + " " + std::to_string(k) + ": " + *defect);
+}
+
+}  // namespace
+
 Scene scene_from_polygons(const std::vector<std::vector<Point3>>& polygons, const std::string& name) {
-  // Through the OFF parser, so that the polygons are checked (planar,
-  // convex, distinct consecutive vertices) exactly as a file's are.
-  std::ostringstream off;
-  size_t vertices = 0;
-  for (const auto& p : polygons) vertices += p.size();
-  off << "OFF\n" << vertices << ' ' << polygons.size() << " 0\n";
-  for (const auto& p : polygons)
-    for (const auto& v : p) off << v.x << ' ' << v.y << ' ' << v.z << '\n';
-  size_t next = 0;
-  for (const auto& p : polygons) {
-    off << p.size();
-    for (size_t i = 0; i < p.size(); ++i) off << ' ' << next++;
-    off << '\n';
+  Scene scene;
+  scene.source = name;
+  scene.polygons.reserve(polygons.size());
+  for (size_t k = 0; k < polygons.size(); ++k) {
+    std::vector<Point3> points;
+    points.reserve(polygons[k].size());
+    for (const Point3& v : polygons[k]) points.push_back(canonical(v));
+    Polygon p{PolygonVertices(std::move(points)), 0};
+    check_polygon(name, "polygon", k, p);
+    scene.polygons.push_back(std::move(p));
   }
-  return parse_off(off.str(), name);
+  return scene;
+}
+
+Scene scene_from_mesh(std::vector<Point3> vertices, const std::vector<std::vector<std::uint32_t>>& faces,
+                      const std::string& name) {
+  if (vertices.size() > UINT32_MAX)
+    throw InputError(name, 0, "more than " + std::to_string(UINT32_MAX) + " vertices");
+  for (Point3& v : vertices) v = canonical(std::move(v));
+  const auto table = std::make_shared<const PolygonVertices::Table>(std::move(vertices));
+  Scene scene;
+  scene.source = name;
+  scene.polygons.reserve(faces.size());
+  for (size_t k = 0; k < faces.size(); ++k) {
+    for (std::uint32_t i : faces[k])
+      if (i >= table->size())
+        throw InputError(name, 0, "face " + std::to_string(k) + ": vertex index " + std::to_string(i) +
+                                      " out of range (" + std::to_string(table->size()) + " vertices)");
+    Polygon p{PolygonVertices(table, faces[k]), 0};
+    check_polygon(name, "face", k, p);
+    scene.polygons.push_back(std::move(p));
+  }
+  return scene;
 }
 
 Window window_from_string(const std::string& text) { return parse_window(text); }

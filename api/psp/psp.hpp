@@ -24,6 +24,7 @@
 #include "exact/tree/tree.hpp"
 #include "exact/tree/trim.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,9 +44,18 @@ Scene load_scene(const std::string& path);
 Scene scene_from_off(const std::string& off_text, const std::string& name = "scene.off");
 
 /// A scene from polygons given by their vertices (each a convex planar
-/// polygon, vertices in order). Throws psp::InputError for a bad polygon.
+/// polygon, vertices in order). Throws psp::InputError naming the polygon
+/// ("NAME: polygon K: what") for a bad one.
 Scene scene_from_polygons(const std::vector<std::vector<Point3>>& polygons,
                           const std::string& name = "polygons");
+
+/// A scene from a vertex table and faces that index it, like an OFF file's
+/// two sections (the faces share the table, as a parsed file's do). Each face
+/// must be a convex planar polygon, vertices in order. Throws psp::InputError
+/// naming the face ("NAME: face K: what") for an index out of range or a bad
+/// face.
+Scene scene_from_mesh(std::vector<Point3> vertices, const std::vector<std::vector<std::uint32_t>>& faces,
+                      const std::string& name = "mesh");
 
 /// Parses a window "x0,y0,x1,y1,z" (exact rationals such as "1/3" or "0.25").
 Window window_from_string(const std::string& text);

@@ -1,0 +1,135 @@
+"""psp-exact in Python: exact, certified Plücker-space partition trees.
+
+Every coordinate is an exact rational. Values go in as ints, floats (the
+exact binary value a float stores: 0.1 is Fraction(0.1), not 1/10), Fractions
+or strings ("1/3", "0.1" = 1/10), and come out as fractions.Fraction.
+
+    import psp
+    scene = psp.load_scene("tests/data/vectors/random3.off")
+    tree = psp.build(scene, psp.Window("0,0,64,64,-16"), trim="v", certify=True)
+    tree.visible(lines)        # numpy (N, 2, 3) -> int64 polygon ids, -1: none
+    psp.check(tree).verified   # the independent checker
+
+docs/python.md has a tour; docs/api.md the C++ API this binds.
+"""
+
+import os as _os
+
+from . import _psp
+from ._psp import (  # noqa: F401  (re-exported)
+    AuditIssue,
+    BuildLimitExceeded,
+    CheckResult,
+    Hit,
+    InputError,
+    QueryResult,
+    Scene,
+    Tree,
+    Window,
+    default_window,
+)
+
+__version__ = _psp.version()
+
+__all__ = [
+    "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryResult", "Scene", "Tree",
+    "Window", "audit", "build", "check", "default_window", "load_scene", "scene_from_arrays",
+    "scene_from_off", "scene_from_polygons", "__version__",
+]
+
+
+# ------------------------------------------------------------- scenes ---
+
+def load_scene(path):
+    """Reads an OFF or OBJ file (by extension). Raises InputError naming the
+    file and line of a malformed, non-planar or non-convex face."""
+    return _psp._load_scene(_os.fspath(path))
+
+
+def scene_from_off(text, name="scene.off"):
+    """A scene from the text of an OFF file (`name` is used in errors)."""
+    return _psp._scene_from_off(text, name)
+
+
+def _from_off(path_or_text, name=None):
+    """Scene.from_off(path_or_text): an OFF (or OBJ) file's path, or OFF text."""
+    # Text when it holds a line break or starts as OFF does; else a path.
+    if isinstance(path_or_text, str) and ("\n" in path_or_text or path_or_text.lstrip().startswith("OFF")):
+        return scene_from_off(path_or_text, name or "scene.off")
+    return load_scene(path_or_text)
+
+
+Scene.from_off = staticmethod(_from_off)
+
+
+def scene_from_arrays(vertices, faces, name="arrays"):
+    """A scene from a vertex table and faces that index it.
+
+    vertices: a (V, 3) numpy array (float or int: each entry is read as the
+    exact number it stores) or rows of ints, floats, Fractions or strings.
+    faces: an (F, k) integer array or a list of index lists (polygons of any
+    size). Raises InputError("NAME: face K: ...") for a bad face."""
+    return _psp._scene_from_arrays(vertices, faces, name)
+
+
+def scene_from_polygons(polygons, name="polygons"):
+    """A scene from polygons, each a sequence of (x, y, z) vertices in order."""
+    return _psp._scene_from_polygons(polygons, name)
+
+
+Scene.from_arrays = staticmethod(scene_from_arrays)
+Scene.from_polygons = staticmethod(scene_from_polygons)
+
+
+# --------------------------------------------------------------- trees ---
+
+def _window(scene, window):
+    if window is None:
+        return default_window(scene)
+    if isinstance(window, Window):
+        return window
+    if isinstance(window, str):
+        return Window(window)
+    return Window(*window)
+
+
+def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, max_nodes=0, time_limit=0):
+    """Builds the exact tree of the scene behind the window (SPEC §2-§6).
+
+    window: a Window, "x0,y0,x1,y1,z", five numbers, or None for
+    default_window(scene). trim: none, c, g, cg, v or cgv. arithmetic:
+    filtered (exact, float filters first), exact, or double (the float build:
+    not exact). certify: also write the certificate psp.check re-proves.
+    max_nodes, time_limit (seconds): BuildLimitExceeded beyond them (0: none).
+    The build runs without the GIL."""
+    return _psp._build(scene, _window(scene, window), str(trim), str(arithmetic), bool(certify),
+                       int(max_nodes), float(time_limit))
+
+
+# A render binding (psp.render) will be added here once `psp render` is in the C++ API.
+
+
+# ---------------------------------------------- the independent checker ---
+
+def check(tree_or_scene, tree_text=None, certificate_text=""):
+    """The independent checker's verdict (a CheckResult).
+
+    check(tree): a built Tree with its own certificate (build(..., certify=True)).
+    check(scene, tree_text, certificate_text): texts in the documented formats;
+    without a certificate only the tree's consistency is checked."""
+    if isinstance(tree_or_scene, Tree):
+        if tree_text is not None:
+            raise TypeError("check(tree) takes no texts; use check(scene, tree_text, certificate_text)")
+        return _psp._check_tree(tree_or_scene)
+    if not isinstance(tree_or_scene, Scene) or tree_text is None:
+        raise TypeError("use check(tree) or check(scene, tree_text, certificate_text)")
+    return _psp._check_texts(tree_or_scene, tree_text, certificate_text)
+
+
+def audit(scene, tree_text):
+    """Compares a tree text without a certificate (e.g. from a float build)
+    with the exact tree: a list of AuditIssue(node, path, kind, detail, proof),
+    empty when the tree is right. Raises InputError for a malformed text."""
+    if isinstance(tree_text, Tree):
+        tree_text = tree_text.text()
+    return _psp._audit(scene, tree_text)
