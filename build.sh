@@ -10,7 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make libgmp-dev libcgal-dev libboost-dev catch2 libcdd-dev libppl-dev
-          python3 python3-matplotlib)
+          python3 python3-matplotlib
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 
 install_missing() {
   local missing=()

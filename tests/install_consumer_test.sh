@@ -5,7 +5,10 @@
 #     with find_package(psp CONFIG), runs from the repository root and verifies;
 #  3. the same program built with pkg-config alone;
 #  4. the consumer's compile line carries -ffp-contract=off (a usage requirement);
-#  5. as add_subdirectory, psp leaves the parent's CMAKE_BUILD_TYPE alone.
+#  5. as add_subdirectory, psp leaves the parent's CMAKE_BUILD_TYPE alone;
+#  6. when the build has the Python module, docs/python.md's first ```python
+#     block runs from the repository root against the INSTALLED package and
+#     verifies.
 # usage: install_consumer_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1; build=$2
@@ -45,6 +48,25 @@ PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --exists psp || fail "pkg
 c++ -O1 -o "$tmp/consumer/by_pkgconfig" "$tmp/consumer/main.cpp" \
   $(PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --cflags --libs psp) || fail "pkg-config build failed"
 (cd "$src" && "$tmp/consumer/by_pkgconfig") | grep -q "^VERIFIED" || fail "the pkg-config consumer did not verify"
+
+# The Python package, installed (docs/python.md), when the build has it.
+if grep -q '^PSP_WITH_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
+  site="$tmp/prefix/lib/python3/dist-packages"
+  [ -f "$site/psp/__init__.py" ] && ls "$site"/psp/_psp*.so >/dev/null 2>&1 ||
+    fail "cmake --install did not write the Python package into $site/psp"
+  python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+  awk '/^```python$/{on=1; next} /^```$/{if(on){exit}} on' "$src/docs/python.md" >"$tmp/docs_python.py"
+  [ -s "$tmp/docs_python.py" ] || fail "docs/python.md has no \`\`\`python block"
+  # From the repository root, with nothing of the build tree on the path.
+  out=$(cd "$src" && env -u PYTHONPATH PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 \
+        "${python:-/usr/bin/python3}" "$tmp/docs_python.py" 2>&1) || fail "docs/python.md's script failed: $out"
+  echo "$out"
+  grep -q "^VERIFIED" <<<"$out" || fail "docs/python.md's script did not print VERIFIED"
+  grep -q "psp $(sed -n 's/^CMAKE_PROJECT_VERSION:[A-Z]*=//p' "$build/CMakeCache.txt")" <<<"$out" ||
+    fail "docs/python.md's script did not import the installed package's version"
+else
+  echo "note: the build has no Python module (PSP_WITH_PYTHON off): docs/python.md not run"
+fi
 
 # As a sub-project: configure only; the parent's cache keeps its (empty) build type.
 mkdir -p "$tmp/parent"
