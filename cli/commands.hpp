@@ -8,6 +8,7 @@ int cmd_build(int argc, char** argv);
 int cmd_experiment(int argc, char** argv);
 int cmd_audit(int argc, char** argv);
 int cmd_query(int argc, char** argv);
+int cmd_render(int argc, char** argv);
 int cmd_fuzz(int argc, char** argv);
 int cmd_theorem(int argc, char** argv);
 

@@ -23,6 +23,7 @@ const char* kUsage =
     "  check    verify a tree and its certificate with the independent checker\n"
     "  audit    report every wrong node of a tree that has no certificate\n"
     "  query    the oracle: leaf, stabbed polygons and the visible one of a line\n"
+    "  render   pictures: the view from a point of the window, the scene, exports\n"
     "  fuzz     the differential fuzzer: exact against float builds\n"
     "  theorem  the paper's claims checked exactly (psp theorem --list)\n";
 
@@ -34,6 +35,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "experiment") return cmd_experiment(argc, argv);
     if (command == "audit") return cmd_audit(argc, argv);
     if (command == "query") return cmd_query(argc, argv);
+    if (command == "render") return cmd_render(argc, argv);
     if (command == "fuzz") return cmd_fuzz(argc, argv);
     if (command == "theorem") return cmd_theorem(argc, argv);
     if (command == "check") return psp::check::main_with_args("psp check", argc, argv, 2);

@@ -21,8 +21,10 @@ add_executable(psp_tests
   test_checker_hostile.cpp
   test_theorems.cpp
   test_query.cpp
+  test_render.cpp
 )
-target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
+find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks
+target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL ZLIB::ZLIB)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
 # changes cdd's types, so it is defined for the one file that includes cdd.
 if(PSP_WITH_CDD)
@@ -81,3 +83,8 @@ add_test(NAME facet_big_polygon_certified
 # Issue 11: no file includes from a higher layer, the checker stands on core
 # alone, and the check itself catches each kind of violation.
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+
+# psp render (issue 11, item 5): every picture and export kind, and the
+# failure paths (exit 2, a message, nothing written).
+add_test(NAME cli_render
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh $<TARGET_FILE:psp>)

@@ -1,6 +1,11 @@
 # psp::tools: what the command line runs on top of the library: the build
 # pipeline, the paper's experiment, audits of foreign trees and theorem
-# checks. The one layer of exact/ that may use the independent checker.
-add_library(psp_tools pipeline.cpp experiment.cpp audit.cpp theorems.cpp skeleton_lemma.cpp)
+# checks, and the pictures (views, scene pictures, exports). The one layer of
+# exact/ that may use the independent checker.
+add_library(psp_tools pipeline.cpp experiment.cpp audit.cpp theorems.cpp skeleton_lemma.cpp
+  image_io.cpp palette.cpp canvas.cpp ray_shoot.cpp render.cpp scene_picture.cpp export.cpp tree_file.cpp)
 add_library(psp::tools ALIAS psp_tools)
+# zlib deflates the PNG pictures (no libpng: image_io.cpp writes the chunks).
+find_package(ZLIB REQUIRED)
 target_link_libraries(psp_tools PUBLIC psp_certify psp_checker)
+target_link_libraries(psp_tools PRIVATE ZLIB::ZLIB)
