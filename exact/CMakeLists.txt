@@ -5,7 +5,7 @@
 #   psp::polyhedra  double description, LP, Gram matrices, emptiness
 #   psp::tree       builder, engines, trims, visibility, queries, tree files
 #   psp::certify    certificates of every decision of a build
-#   psp::tools      pipeline, experiment, audit, theorems (these may use the
+#   psp::tools      pipeline, experiment, audit, theorems, pictures (these may use the
 #                   independent checker, psp::checker, which sits on core alone)
 #
 # CGAL is confined to two translation units (it is heavy to compile):
