@@ -2,6 +2,7 @@
 #include "psp/psp.hpp"
 
 #include "checker/checker.hpp"
+#include "exact/core/atomic_file.hpp"
 #include "exact/tree/tree_io.hpp"
 
 #include <chrono>
@@ -106,6 +107,27 @@ QueryResult Tree::query(const Point3& p, const Point3& q) const { return query_l
 
 // Recorded sides are part of the format only for untrimmed trees.
 std::string Tree::text() const { return tree_text(tree_, trim_, trim_ == Trim::None); }
+
+View render(const Tree& tree, const ViewOptions& options) {
+  return render_view(tree.tree(), tree.scene(), options);
+}
+
+ViewOptions centre_view(const Window& window, int width, int height) {
+  ViewOptions o;
+  o.eye = Point3{(window.x0 + window.x1) / 2, (window.y0 + window.y1) / 2, window.z};
+  o.width = width;
+  o.height = height;
+  return o;
+}
+
+void save_view(const View& view, const std::string& path) {
+  const auto ends = [&](const std::string& e) {
+    return path.size() > e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends(".png")) write_file_atomically(path, png_bytes(view_image(view)));
+  else if (ends(".svg")) write_file_atomically(path, view_svg(view));
+  else throw std::invalid_argument("save_view: '" + path + "' is neither .png nor .svg");
+}
 
 CheckResult check_tree(const Scene& scene, const std::string& tree_text, const std::string& certificate_text) {
   std::istringstream tree(tree_text), cert(certificate_text);

@@ -11,5 +11,6 @@ void bind_errors(py::module_& m);  // psp.InputError, psp.BuildLimitExceeded
 void bind_scene(py::module_& m);   // Scene, Window and their readers
 void bind_tree(py::module_& m);    // build, Tree, queries
 void bind_check(py::module_& m);   // the independent checker, audit
+void bind_render(py::module_& m);  // View: the view from a point of the window
 
 }  // namespace psp_python

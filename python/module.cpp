@@ -11,5 +11,5 @@ PYBIND11_MODULE(_psp, m) {
   psp_python::bind_scene(m);
   psp_python::bind_tree(m);
   psp_python::bind_check(m);
-  // A render binding (bind_render) goes here once `psp render` is in the API.
+  psp_python::bind_render(m);
 }

@@ -22,8 +22,10 @@ add_executable(psp_tests
   test_theorems.cpp
   test_query.cpp
   test_tables.cpp
+  test_render.cpp
 )
-target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL)
+find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks
+target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL ZLIB::ZLIB)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
 # changes cdd's types, so it is defined for the one file that includes cdd.
 if(PSP_WITH_CDD)
@@ -87,3 +89,8 @@ add_test(NAME install_consumer
 # docs/tables.md is exactly `psp tables --markdown` (the tables are the source).
 add_test(NAME tables_doc_current
   COMMAND sh -c "$0 tables --markdown | diff -u $1 -" $<TARGET_FILE:psp> ${PROJECT_SOURCE_DIR}/docs/tables.md)
+
+# psp render (issue 11, item 5): every picture and export kind, and the
+# failure paths (exit 2, a message, nothing written).
+add_test(NAME cli_render
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh $<TARGET_FILE:psp>)

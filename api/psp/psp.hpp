@@ -20,6 +20,7 @@
 #include "exact/core/window.hpp"
 #include "exact/tools/audit.hpp"
 #include "exact/tools/pipeline.hpp"
+#include "exact/tools/render.hpp"
 #include "exact/tree/query.hpp"
 #include "exact/tree/tree.hpp"
 #include "exact/tree/trim.hpp"
@@ -109,6 +110,19 @@ class Tree {
 /// CGV: polygons that reach the window's plane or overlap), and
 /// BuildLimitExceeded when a limit of the options is reached.
 Tree build(const Scene& scene, const Window& window, const BuildOptions& options = {});
+
+// ------------------------------------------------------------ pictures ---
+
+/// The view from a point of the window (docs/render.md): a pinhole camera at
+/// `options.eye` (strictly inside the window) looking towards +z, each
+/// pixel's ray answered exactly by the tree (ViewPixel::visible, ::leaf).
+/// Throws std::invalid_argument when the view cannot be taken.
+View render(const Tree& tree, const ViewOptions& options);
+/// The options of a view from the window's centre.
+ViewOptions centre_view(const Window& window, int width = 256, int height = 256);
+/// Writes the view's picture, PNG or SVG by the extension of `path`
+/// (atomically: the file is complete or absent).
+void save_view(const View& view, const std::string& path);
 
 // -------------------------------------------------- the independent checker ---
 

@@ -25,6 +25,7 @@ from ._psp import (  # noqa: F401  (re-exported)
     QueryResult,
     Scene,
     Tree,
+    View,
     Window,
     default_window,
 )
@@ -33,7 +34,7 @@ __version__ = _psp.version()
 
 __all__ = [
     "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryResult", "Scene", "Tree",
-    "Window", "audit", "build", "check", "default_window", "load_scene", "scene_from_arrays",
+    "View", "Window", "audit", "build", "check", "default_window", "load_scene", "render", "scene_from_arrays",
     "scene_from_off", "scene_from_polygons", "__version__",
 ]
 
@@ -106,7 +107,15 @@ def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, m
                        int(max_nodes), float(time_limit))
 
 
-# A render binding (psp.render) will be added here once `psp render` is in the C++ API.
+def render(tree, eye=None, size=(256, 256), fov=1):
+    """The view from a point of the window (a View): a pinhole camera at
+    `eye` (default: the window's centre; strictly inside the window) looking
+    towards +z, `size` = (width, height) pixels, `fov` the half-width of the
+    image plane one unit ahead (1: 90 degrees; a Fraction is exact). Every
+    pixel's ray is answered exactly by the tree: View.visible, View.leaf
+    ((H, W) arrays), View.save("view.png" or "view.svg"). docs/render.md."""
+    width, height = size
+    return _psp._render(tree, eye, int(width), int(height), fov)
 
 
 # ---------------------------------------------- the independent checker ---
