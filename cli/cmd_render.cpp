@@ -3,10 +3,10 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "exact/core/atomic_file.hpp"
-#include "exact/tools/export.hpp"
+#include "exact/tools/pictures/export.hpp"
 #include "exact/tools/pipeline.hpp"
-#include "exact/tools/render.hpp"
-#include "exact/tools/scene_picture.hpp"
+#include "exact/tools/pictures/render.hpp"
+#include "exact/tools/pictures/scene_picture.hpp"
 #include "exact/tools/tree_file.hpp"
 
 #include <algorithm>

@@ -2,13 +2,13 @@
 // view is compared with CGAL's exact ray shooting, and the picture files
 // decode back to the pixels they were made from.
 #include "checker/checker.hpp"
-#include "exact/tools/export.hpp"
-#include "exact/tools/image_io.hpp"
-#include "exact/tools/palette.hpp"
+#include "exact/tools/pictures/export.hpp"
+#include "exact/tools/pictures/image_io.hpp"
+#include "exact/tools/pictures/palette.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/tools/ray_shoot.hpp"
-#include "exact/tools/render.hpp"
-#include "exact/tools/scene_picture.hpp"
+#include "exact/tools/pictures/render.hpp"
+#include "exact/tools/pictures/scene_picture.hpp"
 #include "exact/tools/tree_file.hpp"
 #include "exact/tree/tree_io.hpp"
 #include "support.hpp"

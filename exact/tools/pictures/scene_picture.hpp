@@ -7,8 +7,8 @@
 #pragma once
 
 #include "exact/core/window.hpp"
-#include "exact/tools/image_io.hpp"
-#include "exact/tools/render.hpp"
+#include "exact/tools/pictures/image_io.hpp"
+#include "exact/tools/pictures/render.hpp"
 
 #include <optional>
 #include <string>

@@ -1,4 +1,4 @@
-#include "exact/tools/palette.hpp"
+#include "exact/tools/pictures/palette.hpp"
 
 #include <cmath>
 #include <iterator>

@@ -1,7 +1,7 @@
-#include "exact/tools/scene_picture.hpp"
+#include "exact/tools/pictures/scene_picture.hpp"
 
-#include "exact/tools/canvas.hpp"
-#include "exact/tools/palette.hpp"
+#include "exact/tools/pictures/canvas.hpp"
+#include "exact/tools/pictures/palette.hpp"
 
 #include <algorithm>
 #include <array>

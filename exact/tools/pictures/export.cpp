@@ -1,6 +1,6 @@
-#include "exact/tools/export.hpp"
+#include "exact/tools/pictures/export.hpp"
 
-#include "exact/tools/palette.hpp"
+#include "exact/tools/pictures/palette.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -10,7 +10,7 @@
 // are display.
 #pragma once
 
-#include "exact/tools/image_io.hpp"
+#include "exact/tools/pictures/image_io.hpp"
 #include "exact/tree/tree.hpp"
 
 #include <string>

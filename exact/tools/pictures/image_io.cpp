@@ -1,4 +1,4 @@
-#include "exact/tools/image_io.hpp"
+#include "exact/tools/pictures/image_io.hpp"
 
 #include <zlib.h>
 

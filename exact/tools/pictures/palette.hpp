@@ -1,7 +1,7 @@
 // The colours of the pictures (display only: nothing here is an answer).
 #pragma once
 
-#include "exact/tools/image_io.hpp"
+#include "exact/tools/pictures/image_io.hpp"
 
 namespace psp {
 

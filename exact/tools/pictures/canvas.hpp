@@ -4,7 +4,7 @@
 // an answer of the library.
 #pragma once
 
-#include "exact/tools/image_io.hpp"
+#include "exact/tools/pictures/image_io.hpp"
 
 #include <utility>
 #include <vector>

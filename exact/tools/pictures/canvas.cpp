@@ -1,4 +1,4 @@
-#include "exact/tools/canvas.hpp"
+#include "exact/tools/pictures/canvas.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "exact/tools/render.hpp"
+#include "exact/tools/pictures/render.hpp"
 
-#include "exact/tools/palette.hpp"
+#include "exact/tools/pictures/palette.hpp"
 #include "exact/tools/ray_shoot.hpp"
 #include "exact/tree/query.hpp"
 
