@@ -1,5 +1,7 @@
 #include "exact/certify/certify.hpp"
 
+#include "exact/core/version.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <sstream>
@@ -244,7 +246,7 @@ CertifyingEngine::CertifyingEngine(std::ostream& out, LeafAnalysisOptions option
 
 CertifyingEngine::Cell CertifyingEngine::root(const PspTree& t) {
   tree_ = &t;
-  out_ << "PSPCERT 1.0\n";
+  out_ << "PSPCERT 1.0\n" << kProducerComment;  // a comment: the checker never reads it
   out_ << "window " << to_string(t.window.x0) << ' ' << to_string(t.window.y0) << ' '
        << to_string(t.window.x1) << ' ' << to_string(t.window.y1) << ' '
        << to_string(t.window.z) << '\n';

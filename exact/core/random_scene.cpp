@@ -68,7 +68,7 @@ void distribute(SplitMix64& rng, const Box& b, int n, std::vector<Box>& boxes) {
   bool splittable = false;
   for (int a = 0; a < 3; ++a) splittable = splittable || b.hi[a] - b.lo[a] >= 2;
   if (!splittable)
-    throw std::runtime_error("random scene: a box became too small to split; use a larger --size");
+    throw std::invalid_argument("random scene: a box became too small to split; use a larger --size");
   int axis;
   do axis = static_cast<int>(rng.uniform(0, 2));
   while (b.hi[axis] - b.lo[axis] < 2);

@@ -262,6 +262,10 @@ class Tokens {
 
   // False at the end of the input.
   bool next() {
+    if (unread_) {
+      unread_ = false;
+      return true;
+    }
     std::string_view raw;
     while (lines_.next(raw)) {
       if (const size_t hash = raw.find('#'); hash != std::string_view::npos) {
@@ -276,10 +280,14 @@ class Tokens {
     }
     return false;
   }
+  // The next call of next() gives the current tokens again (they stay valid:
+  // the line reader has not moved on).
+  void unget() { unread_ = !tokens.empty(); }
   std::vector<std::string_view> tokens;  // views into the current line
   int line = 0;                          // its number (the last line that had tokens)
 
  private:
+  bool unread_ = false;
   void split(std::string_view raw) {
     tokens.clear();
     size_t i = 0;
@@ -345,10 +353,7 @@ size_t claimed(long count, size_t bytes, size_t per_line) {
                                                      bytes / per_line + 1));
 }
 
-Scene parse_off_lines(LineReader& lines, const std::string& name, size_t bytes) {
-  Scene scene;
-  scene.source = name;
-  Tokens in(name, lines, scene);
+void parse_off_tokens(Tokens& in, Scene& scene, const std::string& name, size_t bytes) {
   if (!in.next()) throw InputError(name, 0, "empty file: expected an OFF header");
   std::vector<std::string> head(in.tokens.begin(), in.tokens.end());
   int count_line = in.line;
@@ -417,13 +422,9 @@ Scene parse_off_lines(LineReader& lines, const std::string& name, size_t bytes) 
   if (in.next())
     throw InputError(name, in.line,
                      "unexpected content after the " + std::to_string(nf) + " faces");
-  return scene;
 }
 
-Scene parse_obj_lines(LineReader& lines, const std::string& name) {
-  Scene scene;
-  scene.source = name;
-  Tokens in(name, lines, scene);
+void parse_obj_tokens(Tokens& in, Scene& scene, const std::string& name) {
   // Faces refer to the vertices defined so far; the table grows behind them
   // (they index it, so its reallocation moves nothing they hold).
   auto table = std::make_shared<PolygonVertices::Table>();
@@ -466,6 +467,21 @@ Scene parse_obj_lines(LineReader& lines, const std::string& name) {
       throw InputError(name, in.line, "unknown OBJ statement '" + std::string(key) + "'");
     }
   }
+}
+
+Scene parse_off_lines(LineReader& lines, const std::string& name, size_t bytes) {
+  Scene scene;
+  scene.source = name;
+  Tokens in(name, lines, scene);
+  parse_off_tokens(in, scene, name, bytes);
+  return scene;
+}
+
+Scene parse_obj_lines(LineReader& lines, const std::string& name) {
+  Scene scene;
+  scene.source = name;
+  Tokens in(name, lines, scene);
+  parse_obj_tokens(in, scene, name);
   return scene;
 }
 
@@ -503,6 +519,24 @@ Scene read_scene(const std::string& path) {
   }
   LineReader lines(path, in);
   return is_obj_name(path) ? parse_obj_lines(lines, path) : parse_off_lines(lines, path, bytes);
+}
+
+Scene read_scene(std::istream& in, const std::string& name) {
+  // A stream has no name to tell its format: its first statement does. OBJ
+  // when it is an OBJ statement, else OFF (as for a file of unknown
+  // extension), whose parser names what is wrong.
+  LineReader lines(name, in);
+  Scene scene;
+  scene.source = name;
+  Tokens first(name, lines, scene);
+  static const std::string_view obj[] = {"v", "f", "vn", "vt", "vp", "o", "g", "s", "usemtl", "mtllib", "l"};
+  bool is_obj = false;
+  if (first.next())
+    for (const auto k : obj) is_obj = is_obj || first.tokens[0] == k;
+  first.unget();
+  if (is_obj) parse_obj_tokens(first, scene, name);
+  else parse_off_tokens(first, scene, name, 0);
+  return scene;
 }
 
 std::string to_off(const Scene& scene, const Window* window) {

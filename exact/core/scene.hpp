@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <istream>
 #include <iterator>
 #include <memory>
 #include <optional>
@@ -236,6 +237,9 @@ constexpr std::size_t kMaxNumberChars = 100000;
 // Throws InputError on any malformed content, non-planar or non-convex face.
 // The polygons of one file share its vertex table (PolygonVertices).
 Scene read_scene(const std::string& path);
+// The same from a stream (standard input, `-`): OBJ when its first statement
+// is one, else OFF. `name` stands for the file in messages ("stdin:3: ...").
+Scene read_scene(std::istream& in, const std::string& name);
 Scene parse_off(const std::string& text, const std::string& name);
 Scene parse_obj(const std::string& text, const std::string& name);
 

@@ -148,8 +148,8 @@ std::vector<SceneRow> read_rows(const std::string& path) {
   std::string line;
   if (!std::getline(lines, line)) return rows;
   if (line != csv_header())
-    throw std::runtime_error(path + ": its columns differ from this version's (" + csv_header() +
-                             "); use another --out");
+    throw InputError(path, 1, "its columns differ from this version's (" + csv_header() +
+                                  "); use another --out");
   const size_t columns = scene_columns().size() + 2;
   while (std::getline(lines, line)) {
     if (lines.eof() && !text.empty() && text.back() != '\n') break;  // torn last line

@@ -1,5 +1,7 @@
 #include "exact/tree/tree_io.hpp"
 
+#include "exact/core/version.hpp"
+
 #include <sstream>
 
 namespace psp {
@@ -7,6 +9,7 @@ namespace psp {
 void write_tree(std::ostream& out, const PspTree& t, Trim trim, bool with_records) {
   const bool v = trim == Trim::V || trim == Trim::CGV;
   out << (v ? "PSPTREE 1.1\n" : "PSPTREE 1.0\n");
+  out << kProducerComment;  // a comment: no reader gives it a meaning
   out << "window " << to_string(t.window.x0) << ' ' << to_string(t.window.y0) << ' '
       << to_string(t.window.x1) << ' ' << to_string(t.window.y1) << ' ' << to_string(t.window.z)
       << '\n';
