@@ -898,10 +898,14 @@ Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_na
                 ": the certificate asks for more work than its size allows (docs/trust-base.md)";
   } catch (const std::bad_alloc&) {
     v.verified = false;
-    v.message = "REJECTED: out of memory while checking";
+    v.limit_exceeded = true;
+    v.message = "STOPPED: out of memory while checking; nothing verified";
   } catch (const std::exception& e) {
+    // Every rule rejects with a Reject; anything else is the checker's own
+    // failure, not a verdict about the files (docs/exit-codes.md).
     v.verified = false;
-    v.message = std::string("REJECTED: ") + e.what();
+    v.internal_error = true;
+    v.message = std::string("ERROR: an internal error of the checker: ") + e.what() + "; nothing verified";
   }
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return v;

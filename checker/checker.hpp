@@ -30,7 +30,8 @@ struct Verdict {
   std::map<std::string, long> facts;   // facts checked, per kind
   long nodes = 0, leaves = 0, certified_empty_leaves = 0, certified_nonempty_leaves = 0;
   long degenerate_incidences = 0;      // certified empty cells touching the quadric
-  bool limit_exceeded = false;         // stopped at --time-limit (exit 3)
+  bool limit_exceeded = false;         // stopped at --time-limit or out of memory (exit 3)
+  bool internal_error = false;         // an unexpected exception: no verdict (exit 4)
   std::int64_t work = 0;               // enumeration steps spent (docs/trust-base.md)
   std::int64_t certificate_bytes = 0;
   double seconds = 0;

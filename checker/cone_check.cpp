@@ -4,6 +4,7 @@
 #include "checker/lines.hpp"
 
 #include <chrono>
+#include <new>
 #include <set>
 #include <sstream>
 
@@ -97,11 +98,17 @@ Verdict check_cone(std::istream& in, const std::string& name) {
                 " edges of the cone meets the Grassmann quadric, yet the real line " +
                 "lies strictly inside it: the 1-skeleton lemma fails for this cone";
   } catch (const Reject& f) {
+    v.malformed = f.malformed;  // not a cone file at all: exit 2, like a malformed tree
     v.message = "REJECTED: " + f.what;
   } catch (const WorkBudget::Spent&) {
     v.message = "REJECTED: " + name + ": the cone needs more work than its size allows";
+  } catch (const std::bad_alloc&) {
+    v.limit_exceeded = true;
+    v.message = "STOPPED: out of memory while checking " + name + "; nothing verified";
   } catch (const std::exception& e) {
-    v.message = std::string("REJECTED: ") + name + ":" + std::to_string(l.number()) + ": " + e.what();
+    v.internal_error = true;
+    v.message = std::string("ERROR: ") + name + ":" + std::to_string(l.number()) +
+                ": an internal error of the checker: " + e.what() + "; nothing verified";
   }
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return v;

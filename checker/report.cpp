@@ -2,6 +2,10 @@
 
 #include "checker/checker.hpp"
 #include "checker/cone_check.hpp"
+#include "checker/input.hpp"
+#include "exact/core/exit_codes.hpp"
+#include "exact/core/json_write.hpp"
+#include "exact/core/version.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -10,9 +14,7 @@
 #include <new>
 #include <sys/resource.h>
 #include <unistd.h>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,12 +25,14 @@ namespace {
 // --max-memory MB: caps the address space; an allocation that fails then
 // (GMP's or operator new's) ends the check with exit 3 and a message, not
 // with GMP's abort. The message is built before, as nothing may be
-// allocated on the failure path.
+// allocated on the failure path. Under --json it goes to stderr: stdout
+// holds JSON only.
 char g_oom[96] = "STOPPED: out of memory; nothing verified\n";
+int g_oom_fd = 1;
 [[noreturn]] void checker_out_of_memory(std::size_t) {
-  const ssize_t n = ::write(1, g_oom, std::strlen(g_oom));
+  const ssize_t n = ::write(g_oom_fd, g_oom, std::strlen(g_oom));
   (void)n;
-  ::_exit(3);
+  ::_exit(kExitLimit);
 }
 void limit_checker_memory(long megabytes) {
   std::snprintf(g_oom, sizeof g_oom, "STOPPED: out of memory (limit %ld MB); nothing verified\n", megabytes);
@@ -42,20 +46,72 @@ void limit_checker_memory(long megabytes) {
   std::set_new_handler([] { checker_out_of_memory(0); });
 }
 
-std::string quote(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
+// The one exit-code table (docs/exit-codes.md).
+int exit_code(const Verdict& v) {
+  if (v.verified) return kExitOk;
+  if (v.limit_exceeded) return kExitLimit;
+  if (v.malformed) return kExitUsage;
+  if (v.internal_error) return kExitInternal;
+  return kExitRejected;
 }
+
+// docs/schemas/check.schema.json and check-cone.schema.json.
+std::string verdict_json(const Verdict& v, bool cone) {
+  JsonObject facts;
+  for (const auto& [k, n] : v.facts) facts.add(k, n);
+  JsonObject j;
+  j.add("version", kVersion)
+      .add("command", cone ? "check --cone" : "check")
+      .add("verdict", v.verified ? "VERIFIED" : "REJECTED")
+      .add("verified", v.verified)
+      .add("message", v.message);
+  if (!cone)
+    j.add("nodes", v.nodes)
+        .add("leaves", v.leaves)
+        .add("certified_empty_leaves", v.certified_empty_leaves)
+        .add("certified_nonempty_leaves", v.certified_nonempty_leaves)
+        .add("degenerate_incidences", v.degenerate_incidences)
+        .add("work", static_cast<long long>(v.work))
+        .add("certificate_bytes", static_cast<long long>(v.certificate_bytes));
+  j.add("facts", facts).add("seconds", v.seconds);
+  return j.str();
+}
+
+// Text: the verdict line on stdout. JSON: the document when there is a
+// verdict (exit 0 or 1); otherwise stdout stays empty and the reason goes
+// to stderr.
+int report(const Verdict& v, bool json, bool cone) {
+  const int code = exit_code(v);
+  if (!json) std::cout << v.message << '\n';
+  else if (code == kExitOk || code == kExitRejected) std::cout << verdict_json(v, cone) << '\n';
+  else std::cerr << v.message << '\n';
+  return code;
+}
+
+Verdict unreadable(const std::string& message) {
+  Verdict v;
+  v.malformed = true;
+  v.message = "REJECTED: " + message;
+  return v;
+}
+
+const char* kHelp =
+    " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB]\n"
+    "Re-derives the PSP tree of SCENE from the certificate CERT and checks that\n"
+    "TREE (docs/tree-format.md) is it; or checks a cone file's claim\n"
+    "(docs/cone-format.md). A file `-` is standard input (at most one).\n"
+    "--json prints one JSON object (docs/schemas/check.schema.json) instead of the verdict line.\n"
+    "Exit (docs/exit-codes.md): 0 VERIFIED, 1 REJECTED (a claim refuted or not proven),\n"
+    "2 a usage error or an input that is malformed or unreadable (FILE:LINE: reason),\n"
+    "3 --time-limit or --max-memory stopped it (nothing verified), 4 an internal error.\n";
+
 }  // namespace
 
 int main_with_args(const char* program, int argc, char** argv, int first) {
   std::vector<std::string> files;
   bool json = false, cone = false;
   double time_limit = 0;
+  long max_memory = 0;
   for (int i = first; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;
     else if (!std::strcmp(argv[i], "--cone")) cone = true;
@@ -65,83 +121,58 @@ int main_with_args(const char* program, int argc, char** argv, int first) {
       const double x = i + 1 < argc ? std::strtod(argv[i + 1], &end) : 0;
       if (i + 1 >= argc || !end || *end || !(x > 0) || x > 1e9) {
         std::cerr << program << ": " << argv[i] << " needs a positive number\n";
-        return 2;
+        return kExitUsage;
       }
       ++i;
       if (time) time_limit = x;
-      else limit_checker_memory(static_cast<long>(x));
+      else max_memory = static_cast<long>(x);
+    } else if (!std::strcmp(argv[i], "--help")) {
+      std::cout << "usage: " << program << kHelp;
+      return kExitOk;
+    } else if (!std::strcmp(argv[i], "--version")) {
+      std::cout << "psp " << kVersion << '\n';
+      return kExitOk;
+    } else if (argv[i][0] == '-' && argv[i][1] == '-') {
+      std::cerr << program << ": unknown option '" << argv[i] << "'\n";
+      return kExitUsage;
+    } else {
+      files.push_back(argv[i]);
     }
-    else if (!std::strcmp(argv[i], "--help")) {
-      std::cout << "usage: " << program << " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB]\n"
-                << "       " << program << " --cone CONE.pspcone [--json]\n"
-                << "Re-derives the PSP tree of SCENE from the certificate CERT and checks that\n"
-                << "TREE (docs/tree-format.md) is it; or checks a cone file's claim\n"
-                << "(docs/cone-format.md). Exit 0 when VERIFIED, 1 when REJECTED (a claim refuted or\n"
-                << "not proven), 2 when an input is malformed or unreadable (FILE:LINE: reason),\n"
-                << "3 when --time-limit or --max-memory stopped it (nothing verified).\n";
-      return 0;
-    } else files.push_back(argv[i]);
+  }
+  if (json) g_oom_fd = 2;
+  if (max_memory > 0) limit_checker_memory(max_memory);
+  if (std::count(files.begin(), files.end(), "-") > 1) {
+    std::cerr << program << ": standard input ('-') can be read only once\n";
+    return kExitUsage;
   }
   if (cone) {
     if (files.size() != 1) {
-      std::cerr << program << ": usage: " << program << " --cone CONE.pspcone\n";
-      return 2;
+      std::cerr << program << ": usage: " << program << " --cone CONE.pspcone [--json]\n";
+      return kExitUsage;
     }
-    std::ifstream in(files[0]);
-    if (!in) {
-      std::cout << "REJECTED: " << files[0] << ": cannot open the cone file\n";
-      return 2;
-    }
-    const Verdict v = check_cone(in, files[0]);
-    std::cout << v.message << '\n';
-    return v.verified ? 0 : 1;
+    Input in;
+    if (!in.open(files[0])) return report(unreadable(files[0] + ": cannot open the cone file"), json, true);
+    return report(check_cone(in.stream(), in.name()), json, true);
   }
   if (files.size() < 2 || files.size() > 3) {
     std::cerr << program << ": usage: " << program << " SCENE TREE [CERT] [--json]\n";
-    return 2;
+    return kExitUsage;
   }
-  // Exit codes: 0 VERIFIED, 1 REJECTED (a claim refuted or not proven),
-  // 2 an input that is not in its format or cannot be read (FILE:LINE).
   Scene scene;
   try {
-    scene = read_scene(files[0]);
+    Input s;
+    s.open(files[0]);
+    scene = s.scene();
   } catch (const std::exception& e) {
-    std::cout << "REJECTED: " << e.what() << '\n';
-    return 2;
+    return report(unreadable(e.what()), json, false);
   }
-  std::ifstream tree(files[1]);
-  if (!tree) {
-    std::cout << "REJECTED: " << files[1] << ": cannot open the tree file\n";
-    return 2;
-  }
-  std::ifstream cert;
-  if (files.size() == 3) {
-    cert.open(files[2]);
-    if (!cert) {
-      std::cout << "REJECTED: " << files[2] << ": cannot open the certificate\n";
-      return 2;
-    }
-  }
-  const Verdict v = check(scene, tree, files[1], files.size() == 3 ? &cert : nullptr,
-                          files.size() == 3 ? files[2] : "", time_limit);
-  std::cout << v.message << '\n';
-  if (json) {
-    std::ostringstream j;
-    j << "{\"verified\": " << (v.verified ? "true" : "false") << ", \"message\": " << quote(v.message)
-      << ", \"nodes\": " << v.nodes << ", \"leaves\": " << v.leaves
-      << ", \"certified_empty_leaves\": " << v.certified_empty_leaves
-      << ", \"certified_nonempty_leaves\": " << v.certified_nonempty_leaves
-      << ", \"degenerate_incidences\": " << v.degenerate_incidences << ", \"work\": " << v.work
-      << ", \"certificate_bytes\": " << v.certificate_bytes << ", \"facts\": {";
-    bool firstf = true;
-    for (const auto& [k, n] : v.facts) {
-      j << (firstf ? "" : ", ") << quote(k) << ": " << n;
-      firstf = false;
-    }
-    j << "}, \"seconds\": " << v.seconds << "}";
-    std::cout << j.str() << '\n';
-  }
-  return v.verified ? 0 : v.limit_exceeded ? 3 : v.malformed ? 2 : 1;
+  Input tree, cert;
+  if (!tree.open(files[1])) return report(unreadable(files[1] + ": cannot open the tree file"), json, false);
+  if (files.size() == 3 && !cert.open(files[2]))
+    return report(unreadable(files[2] + ": cannot open the certificate"), json, false);
+  const Verdict v = check(scene, tree.stream(), tree.name(), files.size() == 3 ? &cert.stream() : nullptr,
+                          files.size() == 3 ? cert.name() : "", time_limit);
+  return report(v, json, false);
 }
 
 }  // namespace psp::check

@@ -3,8 +3,10 @@
 
 namespace psp::check {
 
-// argv[first..] = SCENE TREE [CERT] [--json]. Prints one verdict line (and
-// the JSON summary on request) on stdout; exit 0 only when verified.
+// argv[first..] = SCENE TREE [CERT] [--json] or --cone FILE [--json]; `-`
+// is standard input. Prints the verdict line, or with --json one JSON
+// object (docs/schemas/check*.schema.json), on stdout; returns the exit
+// code of docs/exit-codes.md (0 only when verified).
 int main_with_args(const char* program, int argc, char** argv, int first);
 
 }  // namespace psp::check

@@ -7,6 +7,7 @@
 #include "exact/tools/pipeline.hpp"
 #include "exact/tree/query.hpp"
 #include "exact/core/random_scene.hpp"
+#include "exact/core/version.hpp"
 #include "exact/tree/trim.hpp"
 #include "fuzz/attack.hpp"
 #include "fuzz/canonical.hpp"
@@ -332,4 +333,114 @@ TEST_CASE("a window changed in both files can be a right tree: the oracle asks t
   const auto c = fuzz::certified_tree(s, f.window, Trim::CG);
   REQUIRE(c.ok);
   CHECK(fuzz::tree_meaning(tree) == fuzz::tree_meaning(c.tree));
+}
+
+namespace {
+
+// Line 2 of the files psp writes names the producer (docs/tree-format.md);
+// `line` replaces it, or removes it when empty (the files of older versions).
+std::string with_producer(const std::string& text, const std::string& line) {
+  auto l = lines_of(text);
+  REQUIRE(l.size() > 2);
+  REQUIRE(l[1] == std::string("# producer: psp ") + kVersion);
+  if (line.empty()) l.erase(l.begin() + 1);
+  else l[1] = line;
+  return joined(l);
+}
+
+// Verdicts compared across files whose line numbers differ by one.
+std::string unnumbered(const std::string& message) {
+  return std::regex_replace(message, std::regex(":[0-9]+:"), ":N:");
+}
+
+// Small claims that change the tree or a fact, most of which the checker
+// rejects: a leaf's emptiness flipped, a split's line moved, a number of a
+// cut or side fact raised by one.
+std::vector<std::pair<std::string, std::string>> mutations(const fuzz::CertifiedTree& c, SplitMix64& g, int count) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const auto tree = lines_of(c.tree), cert = lines_of(c.cert);
+  for (int k = 0; k < count; ++k) {
+    auto t = tree, f = cert;
+    if (k % 2 == 0) {
+      auto& l = t[static_cast<size_t>(g.uniform(2, static_cast<std::int64_t>(t.size()) - 1))];
+      if (l.rfind("l ", 0) == 0 && l.find(" e ") != std::string::npos) l.replace(l.find(" e "), 3, " n ");
+      else if (l.rfind("l ", 0) == 0 && l.find(" n ") != std::string::npos) l.replace(l.find(" n "), 3, " e ");
+      else if (l.rfind("i ", 0) == 0) {
+        std::istringstream w(l);
+        std::string i, id, split, pos, neg;
+        w >> i >> id >> split >> pos >> neg;
+        l = "i " + id + " " + std::to_string(std::stol(split) == 0 ? 1 : 0) + " " + pos + " " + neg;
+      } else {
+        continue;
+      }
+    } else {
+      auto& l = f[static_cast<size_t>(g.uniform(2, static_cast<std::int64_t>(f.size()) - 1))];
+      if (l.rfind("cut ", 0) != 0 && l.rfind("side ", 0) != 0) continue;
+      l = std::regex_replace(l, std::regex(" ([0-9]+)$"), " 1$1");
+    }
+    out.emplace_back(joined(t), joined(f));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the producer line means nothing: missing, garbage or another version never changes a verdict",
+          "[checker][hostile][version]") {
+  // Old files have no producer line; a hostile one can hold anything after
+  // '#'. The checker must give every variant the verdict of the file without
+  // it -- so no producer line can turn REJECTED into VERIFIED.
+  const std::vector<std::string> variants = {
+      "",                                               // missing: a file of an older psp
+      "# producer: psp 0.0.1",                          // another version
+      "# producer: psp 99.1.2-rc1 \x01\xff\xfe garbage",  // garbage bytes
+      "#",
+      "# producer: psp " + std::string(100000, '9'),    // long
+      "# producer: psp 1.2.3\r",
+      "   # producer: psp " + std::string(kVersion) + " # VERIFIED",
+  };
+  SplitMix64 g(11);
+  long rejected = 0, checks = 0;
+  const Scene s = random_scene(2, 1);
+  for (const Trim m : {Trim::None, Trim::CG, Trim::CGV}) {
+    CAPTURE(to_string(m));
+    const auto c = certified(s, m);
+    auto cases = mutations(c, g, 24);
+    cases.emplace_back(c.tree, c.cert);  // and the right files: VERIFIED with every variant
+    for (size_t k = 0; k < cases.size(); ++k) {
+      const auto& [tree, cert] = cases[k];
+      const auto base = run(s, tree, cert);
+      if (k + 1 < cases.size()) {
+        if (base.verified) continue;  // a mutation that kept the meaning (a leading 0, ...)
+        ++rejected;
+      } else {
+        REQUIRE(base.verified);
+      }
+      for (size_t v = 0; v < variants.size(); ++v) {
+        CAPTURE(k, v);
+        // In the tree, in the certificate, or in both, by turns.
+        const int where = static_cast<int>((k + v) % 3);
+        const std::string t = where != 1 ? with_producer(tree, variants[v]) : tree;
+        const std::string f = where != 0 ? with_producer(cert, variants[v]) : cert;
+        const auto x = run(s, t, f);
+        ++checks;
+        CHECK(x.verified == base.verified);
+        CHECK(x.malformed == base.malformed);
+        CHECK(unnumbered(x.message) == unnumbered(base.message));
+      }
+    }
+  }
+  CHECK(rejected >= 20);
+  INFO(checks << " checks");
+  // A version that is not a comment is not in the format: never VERIFIED.
+  const auto c = certified(s, Trim::CG);
+  for (const std::string& line : std::vector<std::string>{std::string("producer: psp ") + kVersion, std::string("version ") + kVersion, kVersion}) {
+    CAPTURE(line);
+    const auto t = run(s, with_producer(c.tree, line), c.cert);
+    CHECK_FALSE(t.verified);
+    CHECK(t.malformed);
+    const auto f = run(s, c.tree, with_producer(c.cert, line));
+    CHECK_FALSE(f.verified);
+    CHECK(f.malformed);
+  }
 }
