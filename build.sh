@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make libgmp-dev libcgal-dev libboost-dev catch2 libcdd-dev libppl-dev
-          python3 python3-matplotlib)
+          python3 python3-matplotlib python3-jsonschema)
 
 install_missing() {
   local missing=()

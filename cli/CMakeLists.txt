@@ -5,3 +5,6 @@ target_link_libraries(psp_cli PUBLIC Threads::Threads)
 target_link_libraries(psp_cli PUBLIC psp_tools psp_fuzz)
 add_executable(psp main.cpp)
 target_link_libraries(psp PRIVATE psp_cli psp_checker)
+# The machine contract (docs/exit-codes.md, docs/json-output.md): exit codes,
+# `-` for standard input, the fuzz reports for CI.
+target_sources(psp_cli PRIVATE exit_status.cpp fuzz_report.cpp input.cpp junit.cpp)

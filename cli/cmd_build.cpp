@@ -1,11 +1,13 @@
 // psp build SCENE.off | --random N --seed K  [--window ...] [--trim ...] [--json]
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/json.hpp"
 #include "cli/limits.hpp"
 #include "cli/progress.hpp"
 #include "cli/scene_source.hpp"
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/tree/ray_engine.hpp"
 #include "exact/tree/tree_io.hpp"
@@ -57,8 +59,8 @@ void write_disagreements(const std::string& dir, const Scene& scene, const Windo
   write_file_atomically(dir + "/scene.off", to_off(scene, &window));
   std::string lines;
   for (const auto& d : r.leaves.disagreements) {
-    JsonObject j;
-    j.add("node", static_cast<long>(d.node))
+    JsonObject j;  // docs/schemas/build-disagreement-line.schema.json
+    j.add("version", kVersion).add("node", static_cast<long>(d.node))
         .add("path", node_path(r.tree, d.node))
         .add("reason", to_string(d.kind));
     lines += j.str() + "\n";
@@ -71,7 +73,7 @@ void write_disagreements(const std::string& dir, const Scene& scene, const Windo
 int cmd_build(int argc, char** argv) {
   std::vector<OptionSpec> specs = scene_options();
   specs.insert(specs.end(), {
-      {"json", false, "print one JSON object on stdout"},
+      {"json", false, "print one JSON object on stdout (docs/schemas/build.schema.json)"},
       {"trim", true, "none (default), c, g, cg (SPEC §6), v or cgv (the visibility map)"},
       {"cut", true, "cut test: rays (default: signs over the cell's rays) or lp"},
       {"arith", true, "filtered (default: exact, float filters first), exact (GMP only) or double"},
@@ -89,10 +91,11 @@ int cmd_build(int argc, char** argv) {
   specs.insert(specs.end() - 2, limit_specs.begin(), limit_specs.end());
   Args args("build", argc, argv, 2, specs);
   if (args.has("help")) {
-    std::cout << "usage: psp build SCENE.off|--random N [--seed K] [options]\n"
+    std::cout << "usage: psp build SCENE.off|SCENE.obj|-|--random N [--seed K] [options]   (-: stdin)\n"
               << Args::usage(specs) << kExitCodesHelp
-              << "--certify exits 1 and writes nothing when some fact could not be certified.\n";
-    return 0;
+              << "Output files appear only on exit 0; --certify exits 1 and writes nothing when\n"
+                 "some fact could not be certified.\n";
+    return kExitOk;
   }
   // First, so that the memory cap covers everything the command does.
   const Limits limits = apply_limits(args);
@@ -171,7 +174,7 @@ int cmd_build(int argc, char** argv) {
     write_disagreements(args.get("disagreements"), scene, window, r);
 
   if (args.has("json")) {
-    JsonObject j;
+    JsonObject j = json_document("build");
     j.add("scene", scene.source)
         .add("window", to_string(window))
         .add("faces", static_cast<long>(scene.polygons.size()))
@@ -270,9 +273,9 @@ int cmd_build(int argc, char** argv) {
               << " could not be certified (real lines " << lines << ", Farkas combinations " << farkas
               << ", emptiness proofs " << empty << ", other " << uncertified - lines - farkas - empty
               << "); no certificate written to " << cert_dir << "/\n";
-    return 1;
+    return kExitRejected;  // an answer: this tree is not certified
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace psp::cli

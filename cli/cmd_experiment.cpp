@@ -6,8 +6,11 @@
 // interrupted run resumes), then per-n means, fits and plots.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/json.hpp"
 #include "cli/progress.hpp"
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/tools/experiment.hpp"
 
 #include <atomic>
@@ -150,16 +153,36 @@ void check_merge_params(const std::vector<std::string>& dirs, const std::string&
   if (!from.empty() && from != out) write_file_atomically(out + "/params.txt", reference);
 }
 
-void finish(const std::string& out, const std::vector<SceneRow>& rows, bool plots) {
+// Writes the summary, fits and plots; returns whether the plots were made.
+// `human`: print the table (not under --json, whose stdout is JSON only).
+bool finish(const std::string& out, const std::vector<SceneRow>& rows, bool plots, bool human) {
   const std::string table = write_summary(out, rows);
-  std::cout << "\n" << table << "\nwrote " << out << "/summary.csv, " << out << "/fits.csv, "
-            << out << "/fits.md\n";
-  if (!plots) return;
+  if (human)
+    std::cout << "\n" << table << "\nwrote " << out << "/summary.csv, " << out << "/fits.csv, "
+              << out << "/fits.md\n";
+  if (!plots) return false;
   const std::string script = std::string(PSP_SOURCE_DIR) + "/scripts/plot_experiment.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "'";
-  if (std::system(cmd.c_str()) != 0)
+  // The plotter's own output goes to stderr: stdout may be JSON.
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' 1>&2";
+  if (std::system(cmd.c_str()) != 0) {
     std::cerr << "psp experiment: plotting failed (needs Debian's python3-matplotlib; "
                  "run: " << cmd << ")\n";
+    return false;
+  }
+  return true;
+}
+
+// docs/schemas/experiment.schema.json
+std::string summary_json(const std::string& mode, const std::string& out, long scenes, long built,
+                         const std::string& shard, bool plotted) {
+  JsonObject j = json_document("experiment");
+  j.add("mode", mode).add("out", out).add("scenes", scenes).add("built", built);
+  if (shard.empty()) j.raw("shard", "null");
+  else j.add("shard", shard);
+  if (mode == "shard") j.raw("summary", "null").raw("fits", "null");  // the merge writes them
+  else j.add("summary", out + "/summary.csv").add("fits", out + "/fits.csv");
+  j.add("plots", plotted);
+  return j.str();
 }
 
 // "i/N" with 1 <= i <= N.
@@ -185,6 +208,7 @@ int cmd_experiment(int argc, char** argv) {
       {"shard", true, "i/N: run every N-th scene (for batch schedulers)"},
       {"merge", false, "join the scenes*.csv of --out and the given dirs, then summarise"},
       {"no-plots", false, "skip the PNG plots"},
+      {"json", false, "print one JSON object at the end (docs/schemas/experiment.schema.json)"},
       {"quiet", false, "no progress bar"},
       {"help", false, "this help"},
   };
@@ -194,9 +218,11 @@ int cmd_experiment(int argc, char** argv) {
                  "[SHARD_DIR ...] --out DIR\n"
               << Args::usage(specs)
               << "DIR/params.txt records what changes a row (--size, ...): a resume or a merge with\n"
-                 "other parameters exits 2. DIR is locked: a second experiment into it exits 2.\n";
-    return 0;
+                 "other parameters exits 2. DIR is locked: a second experiment into it exits 2.\n"
+              << kExitCodesHelp;
+    return kExitOk;
   }
+  const bool json = args.has("json"), human = !json;
   const std::string out = args.get("out", "experiment-results");
   make_dir(out);
   const DirectoryLock lock_out(out);  // until the process ends
@@ -209,9 +235,10 @@ int cmd_experiment(int argc, char** argv) {
     std::string merged = csv_header() + "\n";
     for (const auto& r : rows) merged += csv_line(r) + "\n";
     write_file_atomically(out + "/merged-scenes.csv", merged);
-    std::cout << "merged " << rows.size() << " scenes into " << out << "/merged-scenes.csv\n";
-    finish(out, rows, plots);
-    return 0;
+    if (human) std::cout << "merged " << rows.size() << " scenes into " << out << "/merged-scenes.csv\n";
+    const bool plotted = finish(out, rows, plots, human);
+    if (json) std::cout << summary_json("merge", out, static_cast<long>(rows.size()), 0, "", plotted) << std::endl;
+    return kExitOk;
   }
   if (!args.positional().empty())
     throw UsageError("psp experiment: unexpected argument '" + args.positional()[0] + "'");
@@ -290,15 +317,21 @@ int cmd_experiment(int argc, char** argv) {
   for (auto& t : pool) t.join();
   progress.finish();
   for (const auto& e : errors) std::cerr << "psp experiment: " << e << '\n';
-  if (!errors.empty()) return 1;
+  if (!errors.empty()) return kExitInternal;  // a scene that threw: no complete answer
   if (shards > 1) {
-    std::cout << "shard " << shard << "/" << shards << " done: " << file
-              << "\nwhen all shards are done: psp experiment --merge --out " << out << "\n";
-    return 0;
+    if (human)
+      std::cout << "shard " << shard << "/" << shards << " done: " << file
+                << "\nwhen all shards are done: psp experiment --merge --out " << out << "\n";
+    else
+      std::cout << summary_json("shard", out, static_cast<long>(done.size()), count,
+                                std::to_string(shard) + "/" + std::to_string(shards), false)
+                << std::endl;
+    return kExitOk;
   }
-  finish(out, done, plots);
-  std::cout << "plots and tables are in " << out << "/\n";
-  return 0;
+  const bool plotted = finish(out, done, plots, human);
+  if (human) std::cout << "plots and tables are in " << out << "/\n";
+  else std::cout << summary_json("run", out, static_cast<long>(done.size()), count, "", plotted) << std::endl;
+  return kExitOk;
 }
 
 }  // namespace psp::cli

@@ -1,7 +1,9 @@
 // psp gen --triangles N --seed K [--size S] [-o FILE.off]
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/core/random_scene.hpp"
 #include "exact/core/window.hpp"
 
@@ -20,8 +22,10 @@ int cmd_gen(int argc, char** argv) {
   Args args("gen", argc, argv, 2, specs, {{"o", "output"}, {"n", "triangles"}});
   if (args.has("help")) {
     std::cout << "usage: psp gen --triangles N [--seed K] [--size S] [-o FILE.off]\n"
-              << Args::usage(specs);
-    return 0;
+              << Args::usage(specs)
+              << "The scene goes to stdout (so: psp gen -n 5 | psp build - ...); no --json.\n"
+              << kExitCodesHelp;
+    return kExitOk;
   }
   if (!args.has("triangles")) throw UsageError("psp gen: --triangles N is required");
   if (!args.positional().empty())
@@ -37,7 +41,7 @@ int cmd_gen(int argc, char** argv) {
   text.insert(text.find('\n') + 1, "# " + scene.source + "\n");
   if (args.has("output")) write_file_atomically(args.get("output"), text);
   else std::cout << text;
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace psp::cli

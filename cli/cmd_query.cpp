@@ -1,8 +1,11 @@
 // psp query SCENE --line px,py,pz,qx,qy,qz   |   psp query SCENE --batch < lines.jsonl
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/input.hpp"
 #include "cli/json.hpp"
 #include "cli/scene_source.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/core/json_read.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/tree/query.hpp"
@@ -25,9 +28,9 @@ std::pair<Point3, Point3> parse_line_text(const std::vector<std::string>& parts,
   return {Point3{v[0], v[1], v[2]}, Point3{v[3], v[4], v[5]}};
 }
 
-std::string answer(const PspTree& tree, const Scene& scene, const Point3& p, const Point3& q) {
+// docs/schemas/query.schema.json; `j` holds the document's head.
+std::string answer(JsonObject j, const PspTree& tree, const Scene& scene, const Point3& p, const Point3& q) {
   const QueryResult r = query_line(tree, scene, p, q);
-  JsonObject j;
   std::ostringstream line;
   line << p << "->" << q;
   j.add("line", line.str())
@@ -79,20 +82,27 @@ int cmd_query(int argc, char** argv) {
   specs.insert(specs.end(), {
       {"line", true, "px,py,pz,qx,qy,qz: the directed line p -> q (exact rationals)"},
       {"batch", false, "read JSON lines {\"line\": [px,py,pz,qx,qy,qz]} on stdin, answer each"},
+      {"json", false, "the output is JSON anyway (accepted for uniformity)"},
       {"trim", true, "query the none (default), c, g, cg, v or cgv tree"},
       {"help", false, "this help"},
   });
   Args args("query", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp query SCENE --line px,py,pz,qx,qy,qz\n       psp query SCENE --batch < lines.jsonl\n"
+                 "SCENE may be - (stdin), but not with --batch, which reads stdin.\n"
               << Args::usage(specs)
               << "A line through the window (in_tree) gets its leaf; any other line gets \"leaf\": null,\n"
                  "its stabbed polygons from its own edge-line signs, and \"visible\": null.\n"
-                 "--batch: lines of at most 1 MiB, no NUL bytes; a bad line gets {\"error\": ...};\n"
-                 "exit 1 if any line failed (a too long line also stops the reading).\n";
-    return 0;
+                 "--batch: JSON Lines out, one per input line (docs/schemas/query-batch-line.schema.json);\n"
+                 "lines of at most 1 MiB, no NUL bytes; a bad line gets {\"error\": ...} and the\n"
+                 "exit code 2 (a too long line also stops the reading).\n"
+              << kExitCodesHelp;
+    return kExitOk;
   }
   if (!args.has("line") && !args.has("batch")) throw UsageError("psp query: give --line or --batch");
+  if (args.has("line") && args.has("batch")) throw UsageError("psp query: give --line or --batch, not both");
+  if (args.has("batch") && !args.positional().empty())
+    claim_stdin("query", {{"the scene", args.positional()[0]}, {"--batch", "-"}});
   const Scene scene = load_scene(args);
   const Window window = choose_window(args, scene);
   Trim mode;
@@ -111,17 +121,18 @@ int cmd_query(int argc, char** argv) {
     while (std::getline(ss, item, ',')) parts.push_back(item);
     try {
       const auto [p, q] = parse_line_text(parts, "--line");
-      std::cout << answer(tree, scene, p, q) << std::endl;
+      std::cout << answer(json_document("query"), tree, scene, p, q) << std::endl;
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("psp query: ") + e.what());
     }
-    return 0;
+    return kExitOk;
   }
+  // JSON Lines: each line carries the version, as every JSON output does.
   std::string text;
   int number = 0, errors = 0;
   auto error_line = [&](const std::string& what) {
     JsonObject j;
-    j.add("error", "stdin:" + std::to_string(number) + ": " + what);
+    j.add("version", kVersion).add("error", "stdin:" + std::to_string(number) + ": " + what);
     std::cout << j.str() << '\n';
     ++errors;
   };
@@ -149,13 +160,15 @@ int cmd_query(int argc, char** argv) {
       std::vector<std::string> parts;
       for (const auto& x : l.items) parts.push_back(x.text);  // numbers keep their exact text
       const auto [p, q] = parse_line_text(parts, "\"line\"");
-      std::cout << answer(tree, scene, p, q) << '\n';
+      JsonObject head;
+      head.add("version", kVersion);
+      std::cout << answer(head, tree, scene, p, q) << '\n';
     } catch (const std::exception& e) {
       error_line(e.what());
     }
   }
   std::cout.flush();
-  return errors ? 1 : 0;
+  return errors ? kExitUsage : kExitOk;  // a malformed line is malformed input
 }
 
 }  // namespace psp::cli

@@ -1,8 +1,10 @@
 // psp theorem --list | NAME... | all: the paper's claims checked exactly.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/json.hpp"
 #include "cli/progress.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/tools/theorems.hpp"
 
 #include <chrono>
@@ -20,7 +22,7 @@ int cmd_theorem(int argc, char** argv) {
       {"trials", true, "skeleton-lemma: random adversarial cones (default 50000)"},
       {"lines", true, "sampled lines per scene or polygon kind (default 400)"},
       {"out", true, "where counterexample files go (default theorem-output)"},
-      {"json", false, "one JSON object per claim"},
+      {"json", false, "one JSON object for the run (docs/schemas/theorem.schema.json)"},
       {"quiet", false, "no progress on stderr"},
       {"help", false, "this help"},
   };
@@ -30,15 +32,25 @@ int cmd_theorem(int argc, char** argv) {
                  "Checks each claim exactly on generated instances and prints the counts it\n"
                  "verified, or a counterexample with a file the checker accepts. Exit 0 when\n"
                  "every verdict is the one its proof note proves, 1 otherwise.\n"
-              << Args::usage(specs);
-    return 0;
+              << Args::usage(specs) << kExitCodesHelp;
+    return kExitOk;
+  }
+  if (args.has("list") && args.has("json")) {  // docs/schemas/theorem-list.schema.json
+    std::vector<std::string> list;
+    for (const auto& t : theorems()) {
+      JsonObject j;
+      j.add("claim", t.name).add("statement", t.claim).add("note", t.note).add("expected_to_hold", t.expected_to_hold);
+      list.push_back(j.str());
+    }
+    std::cout << json_document("theorem --list").raw("claims", json_array(list)).str() << std::endl;
+    return kExitOk;
   }
   if (args.has("list")) {
     for (const auto& t : theorems())
       std::cout << t.name << "\n    " << t.claim << "\n    note: " << t.note
                 << "\n    proven: " << (t.expected_to_hold ? "holds" : "FALSE (refuted by a counterexample)")
                 << '\n';
-    return 0;
+    return kExitOk;
   }
   std::vector<std::string> names = args.positional();
   if (names.empty()) throw UsageError("psp theorem: name a claim, 'all' or --list");
@@ -59,7 +71,9 @@ int cmd_theorem(int argc, char** argv) {
     for (const auto& t : theorems()) known = known || t.name == n;
     if (!known) throw UsageError("psp theorem: unknown claim '" + n + "' (psp theorem --list)");
   }
-  int status = 0;
+  int status = kExitOk;
+  std::vector<std::string> claims;  // --json: one object per claim, printed at the end
+  const auto run_start = std::chrono::steady_clock::now();
   for (const auto& n : names) {
     const TheoremInfo* info = nullptr;
     for (const auto& t : theorems())
@@ -72,20 +86,20 @@ int cmd_theorem(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // A refuted claim counts as expected only with a counterexample the checker accepted.
     const bool as_proven = info->expected_to_hold ? r.holds : (r.holds || r.counterexample_verified);
-    if (!as_proven) status = 1;
+    if (!as_proven) status = kExitRejected;
     if (args.has("json")) {
       JsonObject j;
-      std::string lines;
-      for (const auto& l : r.lines) lines += (lines.empty() ? "" : "\n") + l;
+      std::vector<std::string> lines;
+      for (const auto& l : r.lines) lines.push_back(json_quote(l));
       j.add("claim", n)
           .add("holds", r.holds)
           .add("expected_to_hold", info->expected_to_hold)
           .add("as_proven", as_proven)
           .add("counterexample", r.counterexample)
           .add("note", info->note)
-          .add("details", lines)
+          .raw("details", json_array(lines))
           .add("seconds", seconds);
-      std::cout << j.str() << std::endl;
+      claims.push_back(j.str());
     } else {
       std::printf("%s: %s  (%.1f s)\n", n.c_str(),
                   r.holds ? (info->expected_to_hold ? "HOLDS on every instance" : "no counterexample found this time")
@@ -97,6 +111,13 @@ int cmd_theorem(int argc, char** argv) {
       for (const auto& l : r.lines) std::printf("  %s\n", l.c_str());
       std::printf("  note: %s\n", info->note.c_str());
     }
+  }
+  if (args.has("json")) {
+    JsonObject doc = json_document("theorem");
+    doc.add("as_proven", status == kExitOk)
+        .add("seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count())
+        .raw("claims", json_array(claims));
+    std::cout << doc.str() << std::endl;
   }
   return status;
 }

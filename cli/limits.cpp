@@ -14,11 +14,6 @@
 
 namespace psp::cli {
 
-const char* kExitCodesHelp =
-    "exit codes: 0 done; 1 an error (a failed certification, a write error, ...);\n"
-    "  2 a usage error or a malformed input; 3 a limit (--max-nodes, --time-limit,\n"
-    "  --max-memory) stopped the command. Nothing is written unless it exits 0.\n";
-
 std::vector<OptionSpec> limit_options() {
   return {
       {"max-nodes", true, "stop (exit 3, nothing written) when the tree grows past N nodes"},
@@ -36,7 +31,7 @@ char g_oom_message[96] = "psp: out of memory\n";
   const ssize_t n = ::write(2, g_oom_message, std::strlen(g_oom_message));
   (void)n;
   remove_live_temporaries();
-  ::_exit(kLimitExit);
+  ::_exit(kExitLimit);
 }
 
 }  // namespace
@@ -63,7 +58,7 @@ void Watchdog::arm(std::chrono::steady_clock::time_point deadline, std::string m
     std::fputs(message.c_str(), stderr);
     std::fflush(stderr);
     remove_live_temporaries();
-    ::_exit(kLimitExit);
+    ::_exit(kExitLimit);
   });
 }
 

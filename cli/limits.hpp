@@ -1,10 +1,11 @@
 // Resource limits of a command (psp build --max-nodes, --time-limit,
 // --max-memory), shared so that other commands (the checker's) can adopt
-// them. Exceeding any limit exits with kLimitExit, after removing the
+// them. Exceeding any limit exits with kExitLimit, after removing the
 // registered temporaries (exact/core/atomic_file.hpp): no output is left behind.
 #pragma once
 
 #include "cli/args.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/tree/builder.hpp"
 
 #include <condition_variable>
@@ -16,8 +17,6 @@
 
 namespace psp::cli {
 
-constexpr int kLimitExit = 3;
-
 // Thrown by a command that stopped at a limit; main() prints it, exits 3.
 class LimitError : public std::runtime_error {
  public:
@@ -27,17 +26,14 @@ class LimitError : public std::runtime_error {
 // --max-nodes N, --time-limit SECONDS, --max-memory MB.
 std::vector<OptionSpec> limit_options();
 
-// The help text's paragraph on exit codes 0..3.
-extern const char* kExitCodesHelp;
-
 // --max-memory MB: caps the address space (RLIMIT_AS) and makes every
 // allocation failure, in GMP or operator new, print
-// "psp: out of memory (limit N MB)", remove the temporaries and _exit(3)
+// "psp: out of memory (limit N MB)", remove the temporaries and _exit(kExitLimit)
 // (instead of GMP's abort or an uncaught std::bad_alloc).
 void limit_memory(long megabytes);
 
 // --time-limit: a thread that, if still armed `grace` seconds after the
-// deadline, prints `message`, removes the temporaries and _exit(3). It
+// deadline, prints `message`, removes the temporaries and _exit(kExitLimit). It
 // covers the phases without a budget check of their own (trims, the
 // visibility section); the builder's own check (BuildBudget) usually stops
 // first and more cleanly. Disarm before committing outputs.

@@ -2,9 +2,12 @@
 #include "cli/args.hpp"
 #include "checker/report.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/limits.hpp"
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/core/scene.hpp"
+#include "exact/core/version.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -15,7 +18,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: psp COMMAND [options]   (psp COMMAND --help for its options)\n"
+    "usage: psp COMMAND [options]   (psp COMMAND --help for its options; psp --version)\n"
     "\n"
     "  gen      write a random scene of SPEC §7 as OFF\n"
     "  build    build the exact PSP tree of a scene and print its statistics\n"
@@ -38,25 +41,15 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "theorem") return cmd_theorem(argc, argv);
     if (command == "check") return psp::check::main_with_args("psp check", argc, argv, 2);
     std::cerr << "psp: unknown command '" << command << "'\n" << kUsage;
-    return 2;
-  } catch (const UsageError& e) {
-    std::cerr << e.what() << '\n';
-    return 2;
-  } catch (const LimitError& e) {
-    std::cerr << e.what() << '\n';
-    return kLimitExit;
-  } catch (const psp::InputError& e) {
-    std::cerr << "psp: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "psp " << command << ": error: " << e.what() << '\n';
-    return 1;
+    return psp::kExitUsage;
+  } catch (...) {
+    return exit_status_of_exception(command);  // 2, 3 or 4: never a verdict
   }
 }
 
 // A result nobody received is a failure: stdout is flushed and checked (a
 // full disk, `> /dev/full`, a closed pipe), for both iostream and printf
-// output, and a failed write turns a success into exit 1.
+// output, and a failed write turns a success into exit 4.
 int check_stdout(const std::string& command, int rc) {
   errno = 0;
   std::cout.flush();
@@ -65,7 +58,7 @@ int check_stdout(const std::string& command, int rc) {
   const int err = errno;
   std::cerr << "psp " << command << ": error writing to standard output"
             << (err ? std::string(": ") + std::strerror(err) : std::string()) << '\n';
-  return rc != 0 ? rc : 1;
+  return rc != 0 ? rc : psp::kExitInternal;
 }
 
 }  // namespace
@@ -73,7 +66,11 @@ int check_stdout(const std::string& command, int rc) {
 int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
     std::cout << kUsage;
-    return check_stdout("help", argc < 2 ? 2 : 0);
+    return check_stdout("help", argc < 2 ? psp::kExitUsage : psp::kExitOk);
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::cout << "psp " << psp::kVersion << '\n';
+    return check_stdout("--version", psp::kExitOk);
   }
   psp::install_temporary_cleanup();  // SIGINT/SIGTERM remove half-written outputs
   const std::string command = argv[1];

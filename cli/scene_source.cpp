@@ -1,5 +1,6 @@
 #include "cli/scene_source.hpp"
 
+#include "cli/input.hpp"
 #include "exact/core/random_scene.hpp"
 
 namespace psp::cli {
@@ -26,7 +27,7 @@ Scene load_scene(const Args& args) {
   }
   if (args.positional().empty())
     throw UsageError("psp " + args.command() + ": missing the scene file (or --random N)");
-  return read_scene(args.positional()[0]);
+  return read_scene_input(args.positional()[0]);
 }
 
 Window choose_window(const Args& args, const Scene& scene) {

@@ -12,8 +12,9 @@ namespace psp::cli {
 // The options every scene-taking command accepts.
 std::vector<OptionSpec> scene_options();
 
-// Reads the scene named by the first positional argument, or generates
-// the --random one. Throws UsageError when neither or both are given.
+// Reads the scene named by the first positional argument (`-`: standard
+// input), or generates the --random one. Throws UsageError when neither or
+// both are given.
 Scene load_scene(const Args& args);
 
 // --window if given, else the scene's default (exact/core/window.hpp).

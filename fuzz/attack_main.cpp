@@ -5,6 +5,7 @@
 #include "fuzz/attack.hpp"
 
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "fuzz/oracle_cases.hpp"
 
 #include <csignal>
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
         for (size_t k = 0; k < psp::fuzz::oracle_cases().size(); ++k)
           if (psp::fuzz::oracle_cases()[k].solver.ok)
             psp::write_file_atomically(dir + "/case" + std::to_string(k) + ".bin", psp::fuzz::oracle_input(k));
-        return 0;
+        return psp::kExitOk;
       }
       else if (a == "--help") {
         std::cout << "usage: psp-attack [--mutations N] [--seconds S] [--seed K] [--size N] [--per-tree N] [--per-tree-seconds S]\n"
@@ -62,16 +63,16 @@ int main(int argc, char** argv) {
                      "       psp-attack --write-corpus DIR   (seed inputs of the fuzz_checker target)\n"
                      "Mutates certified trees and certificates and checks each; exit 1 if a mutation\n"
                      "that changes the tree's meaning is VERIFIED (written to DIR).\n";
-        return 0;
+        return psp::kExitOk;
       } else throw std::invalid_argument("unknown option " + a);
     }
   } catch (const std::exception& e) {
     std::cerr << "psp-attack: " << e.what() << '\n';
-    return 2;
+    return psp::kExitUsage;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto r = psp::fuzz::run_attack(o, &std::cerr, &g_stop);
   psp::fuzz::print_report(std::cout, r);
-  return r.failures ? 1 : 0;
+  return r.failures ? psp::kExitRejected : psp::kExitOk;  // docs/exit-codes.md
 }

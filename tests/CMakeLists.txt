@@ -46,6 +46,17 @@ add_test(NAME cli_end_to_end
 add_test(NAME cli_faults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+target_sources(psp_tests PRIVATE test_machine_contract.cpp)
+# The machine contract (issue 11): every row of the exit-code table for every
+# command, `-` for standard input, the version; and every --json output
+# against its schema in docs/schemas/ (Debian's python3-jsonschema).
+add_test(NAME cli_contract
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:psp> $<TARGET_FILE:psp-check>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_json_schemas
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_json_test.sh $<TARGET_FILE:psp> $<TARGET_FILE:psp-check>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/docs/schemas)
+
 # Every claim of `psp theorem` on a small budget, as the README runs it.
 add_test(NAME theorem_all_small
   COMMAND psp theorem all --scenes 3 --max-n 4 --lines 100 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/theorem-output)

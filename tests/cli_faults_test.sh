@@ -58,16 +58,17 @@ for sig in INT TERM; do
 done
 set +m
 
-# 3. A failed write to stdout is an error (iostream and printf output).
+# 3. A failed write to stdout is an error (iostream and printf output): exit
+# 4, never 1, which is an answer (docs/exit-codes.md).
 if [ -w /dev/full ]; then
   "$PSP" build --random 2 --json --quiet >/dev/full 2>"$TMP/err"; rc=$?
-  check "json to /dev/full fails" test "$rc" -ne 0
+  check "json to /dev/full exits 4" test "$rc" -eq 4
   check "json to /dev/full explained" grep -q "error writing to standard output" "$TMP/err"
   "$PSP" build --random 2 --quiet >/dev/full 2>"$TMP/err"; rc=$?
-  check "printf summary to /dev/full fails" test "$rc" -ne 0
+  check "printf summary to /dev/full exits 4" test "$rc" -eq 4
   check "printf summary to /dev/full explained" grep -q "error writing to standard output" "$TMP/err"
   "$PSP" gen --triangles 2 >/dev/full 2>/dev/null
-  check "gen to /dev/full fails" test $? -ne 0
+  check "gen to /dev/full exits 4" test $? -eq 4
 fi
 
 # 4. The experiment records its parameters and refuses to resume, or merge,
@@ -105,13 +106,13 @@ q=$("$PSP" query "$DATA/vectors/one_above.off" --window 0,0,4,4,0 --trim cg --li
 check "query inside: a leaf, visible 0" grep -qE '"in_tree": true.*"leaf": [0-9]+.*"visible": 0' <<<"$q"
 # Endless input without newlines stops at 1 MiB, under a memory cap.
 (ulimit -v 1000000; timeout 60 "$PSP" query "$DATA/vectors/one_above.off" --window 0,0,4,4,0 --batch </dev/zero >"$TMP/out" 2>"$TMP/err"); rc=$?
-check "query --batch < /dev/zero exits 1" test "$rc" -eq 1
+check "query --batch < /dev/zero exits 2 (malformed input)" test "$rc" -eq 2
 check "the long line is reported" grep -q 'stdin:1: line longer than 1048576 bytes' "$TMP/out"
 printf '{"line": [2,1,0,2,2,9]}\0\n{"line": [2,1,0,2,2,9]}\n' |
   "$PSP" query "$DATA/vectors/one_above.off" --window 0,0,4,4,0 --batch >"$TMP/out" 2>/dev/null; rc=$?
 check "a NUL byte is an error" grep -q '"error": "stdin:1: a NUL byte in the line"' "$TMP/out"
 check "the next line is still answered" grep -q '"through_window": true' "$TMP/out"
-check "a NUL byte exits 1" test "$rc" -eq 1
+check "a NUL byte exits 2" test "$rc" -eq 2
 
 # 6. Limits: exit 3, a clear message, nothing written.
 "$PSP" build --random 6 --max-nodes 100 --certify "$TMP/lim" --quiet >/dev/null 2>"$TMP/err"; rc=$?

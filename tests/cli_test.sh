@@ -79,7 +79,7 @@ check "bad file prints nothing on stdout" test ! -s "$TMP/stdout"
 
 # gen into an impossible place fails and leaves nothing behind.
 "$PSP" gen --triangles 2 -o "$TMP/nodir/x.off" 2>/dev/null
-check "gen to a missing directory fails" test $? -ne 0
+check "gen to a missing directory exits 4 (a failed write)" test $? -eq 4
 check "nothing half-written" test ! -e "$TMP/nodir"
 
 # Usage errors are clear.

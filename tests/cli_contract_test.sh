@@ -1,0 +1,162 @@
+#!/usr/bin/env bash
+# The machine contract of every command (docs/exit-codes.md): each row of
+# the one exit-code table, per command; `-` for standard input; the version.
+set -u
+PSP="$1"
+PSP_CHECK="$2"
+DATA="$3"
+ROOT="$4"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fails=0
+pass=0
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
+}
+# exits WANT NAME COMMAND...: the command's exit code is WANT (output to
+# $STDOUT, default $TMP/out, and $TMP/err).
+exits() {
+  local want="$1" name="$2"; shift 2
+  "$@" >"${STDOUT:-$TMP/out}" 2>"$TMP/err" </dev/null; local rc=$?
+  check "$name: exit $want (got $rc)" test "$rc" -eq "$want"
+}
+# full NAME COMMAND...: a result written to a full disk is no result: exit 4.
+full() {
+  [ -w /dev/full ] || return 0
+  local name="$1"; shift
+  STDOUT=/dev/full exits $INTERNAL "$name: stdout full" "$@"
+}
+OK=0 REJECTED=1 USAGE=2 LIMIT=3 INTERNAL=4
+
+# Fixtures: a certified CG tree, a wrong tree, a malformed one.
+"$PSP" build --random 3 --seed 2 --trim cg --certify "$TMP/c" --quiet >/dev/null
+S="$TMP/c/scene.off" T="$TMP/c/tree.psptree" C="$TMP/c/certificate.pspcert"
+sed 's/^l \([0-9]*\) n /l \1 e /' "$T" >"$TMP/wrong.psptree"
+printf 'PSPTREE 1.0\nwindow 0 0 1\n' >"$TMP/bad.psptree"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n1 0 zz\n3 0 1 2\n' >"$TMP/bad.off"
+touch "$TMP/a-file"
+CONE="$DATA/skeleton_counterexample.pspcone"
+sed 's/^inside .*/inside 0 0 0 1 1 1/' "$CONE" >"$TMP/refuted.pspcone"
+grep -v '^inside' "$CONE" >"$TMP/malformed.pspcone"
+
+# build
+exits $OK "build" "$PSP" build --random 2 --quiet
+exits $REJECTED "build: facts not certified" "$PSP" build "$DATA/uncertified_huge.off" --certify "$TMP/h" --quiet
+exits $USAGE "build: unknown option" "$PSP" build --random 2 --bogus
+exits $USAGE "build: malformed scene" "$PSP" build "$TMP/bad.off"
+exits $USAGE "build: missing scene" "$PSP" build "$TMP/none.off"
+exits $USAGE "build: certificates need exact arithmetic" "$PSP" build --random 2 --arith double --certify "$TMP/d"
+exits $LIMIT "build: --max-nodes" "$PSP" build --random 6 --max-nodes 100 --quiet
+exits $INTERNAL "build: --certify into a file" "$PSP" build --random 2 --certify "$TMP/a-file" --quiet
+full "build" "$PSP" build --random 2 --quiet --json
+# check / psp-check
+# run_checker NAME ARGS...: `psp check` or `psp-check`, which share one table.
+run_checker() { if [ "$1" = check ]; then shift; "$PSP" check "$@"; else shift; "$PSP_CHECK" "$@"; fi; }
+for n in check psp-check; do
+  c="run_checker $n"
+  exits $OK "$n: VERIFIED" $c "$S" "$T" "$C"
+  exits $REJECTED "$n: REJECTED" $c "$S" "$TMP/wrong.psptree" "$C"
+  exits $REJECTED "$n: no certificate, nothing verified" $c "$S" "$T"
+  exits $USAGE "$n: malformed tree" $c "$S" "$TMP/bad.psptree" "$C"
+  exits $USAGE "$n: malformed scene" $c "$TMP/bad.off" "$T" "$C"
+  exits $USAGE "$n: unreadable certificate" $c "$S" "$T" "$TMP/none.pspcert"
+  exits $USAGE "$n: unknown option" $c "$S" "$T" "$C" --bogus
+  exits $USAGE "$n: bad --time-limit" $c "$S" "$T" "$C" --time-limit x
+  exits $LIMIT "$n: --time-limit" $c "$S" "$T" "$C" --time-limit 0.000001
+  full "$n" $c "$S" "$T" "$C"
+  exits $OK "$n --cone: VERIFIED" $c --cone "$CONE"
+  exits $REJECTED "$n --cone: REJECTED" $c --cone "$TMP/refuted.pspcone"
+  exits $USAGE "$n --cone: malformed" $c --cone "$TMP/malformed.pspcone"
+  exits $USAGE "$n --cone: two files" $c --cone "$CONE" "$CONE"
+done
+# audit
+exits $OK "audit: CORRECT" "$PSP" audit "$S" "$T"
+check "audit: says CORRECT" grep -q '^CORRECT' "$TMP/out"
+exits $REJECTED "audit: WRONG" "$PSP" audit "$S" "$TMP/wrong.psptree"
+exits $REJECTED "audit: a tree of another scene" "$PSP" audit "$DATA/vectors/one_above.off" "$T"
+exits $USAGE "audit: malformed tree" "$PSP" audit "$S" "$TMP/bad.psptree"
+exits $USAGE "audit: one file" "$PSP" audit "$S"
+full "audit" "$PSP" audit "$S" "$T"
+# query
+Q=("$DATA/vectors/one_above.off" --window 0,0,4,4,0)
+exits $OK "query" "$PSP" query "${Q[@]}" --line 2,5/3,0,2,5/3,10
+exits $USAGE "query: a bad line" "$PSP" query "${Q[@]}" --line 1,2,3
+exits $USAGE "query: --line and --batch" "$PSP" query "${Q[@]}" --line 2,5/3,0,2,5/3,10 --batch
+printf 'nonsense\n' | "$PSP" query "${Q[@]}" --batch >/dev/null 2>&1
+check "query --batch: a malformed line exits 2" test $? -eq $USAGE
+full "query" "$PSP" query "${Q[@]}" --line 2,5/3,0,2,5/3,10
+# experiment
+exits $OK "experiment" "$PSP" experiment --max-n 1 --scenes 1 --out "$TMP/e" --no-plots --quiet
+exits $USAGE "experiment: bad shard" "$PSP" experiment --shard 3/2 --out "$TMP/e2"
+exits $INTERNAL "experiment: --out is a file" "$PSP" experiment --max-n 1 --scenes 1 --out "$TMP/a-file" --no-plots
+# fuzz
+exits $OK "fuzz" "$PSP" fuzz --max-scenes 2 --size 2 --quiet --out "$TMP/f"
+exits $USAGE "fuzz: unknown family" "$PSP" fuzz --family nope
+exits $USAGE "fuzz: --junit with --replay" "$PSP" fuzz --replay "$S" --junit "$TMP/j.xml"
+exits $USAGE "fuzz: malformed replay scene" "$PSP" fuzz --replay "$TMP/bad.off"
+exits $INTERNAL "fuzz: --junit into a missing directory" "$PSP" fuzz --max-scenes 1 --size 2 --quiet --out "$TMP/f" --junit "$TMP/no/j.xml"
+check "fuzz: no half-written report" test ! -e "$TMP/no"
+# theorem
+exits $OK "theorem" "$PSP" theorem size-bound --scenes 1 --max-n 2 --quiet --out "$TMP/t"
+exits $USAGE "theorem: unknown claim" "$PSP" theorem no-such-claim
+exits $OK "theorem --list" "$PSP" theorem --list
+# gen
+exits $OK "gen" "$PSP" gen -n 2 -o "$TMP/g.off"
+exits $USAGE "gen: no --triangles" "$PSP" gen
+exits $USAGE "gen: a box too small" "$PSP" gen -n 500 --size 2
+exits $INTERNAL "gen: into a missing directory" "$PSP" gen -n 2 -o "$TMP/no/g.off"
+full "gen" "$PSP" gen -n 2
+# psp itself
+exits $USAGE "psp: unknown command" "$PSP" nonsense
+exits $USAGE "psp: no command" "$PSP"
+exits $OK "psp --help" "$PSP" --help
+
+# `-` is standard input, once per run.
+"$PSP" gen -n 3 --seed 4 | "$PSP" build - --json --quiet >"$TMP/piped.json"
+"$PSP" build "$TMP/g.off" --json --quiet >/dev/null
+"$PSP" gen -n 3 --seed 4 -o "$TMP/s4.off"
+"$PSP" build "$TMP/s4.off" --json --quiet >"$TMP/file.json"
+counts() { grep -oE '"(leaves|nodes|height|window)": ("[^"]*"|[0-9]+)' "$1" | tr '\n' ' '; }
+check "gen | build - equals the file's build" test "$(counts "$TMP/piped.json")" = "$(counts "$TMP/file.json")"
+check "a piped scene is named stdin" grep -q '"scene": "stdin"' "$TMP/piped.json"
+printf 'v 0 0 1\nv 4 0 1\nv 0 4 1\nf 1 2 3\n' >"$TMP/tri.obj"
+"$PSP" build - --window 0,0,4,4,0 --json --quiet <"$TMP/tri.obj" >"$TMP/obj.json"; rc=$?
+check "an OBJ scene on stdin is read as OBJ" test "$rc" -eq 0 -a "$(counts "$TMP/obj.json")" = "$("$PSP" build "$TMP/tri.obj" --window 0,0,4,4,0 --json --quiet | counts /dev/stdin)"
+"$PSP" build - <"$TMP/bad.off" 2>"$TMP/err" >/dev/null; rc=$?
+check "a malformed scene on stdin: exit 2, stdin:LINE" test "$rc" -eq 2 && grep -q "stdin:5: z coordinate" "$TMP/err"
+for n in check psp-check; do
+  c="run_checker $n"
+  $c - "$T" "$C" <"$S" >"$TMP/out"; check "$c: scene on stdin VERIFIED" grep -q VERIFIED "$TMP/out"
+  $c "$S" - "$C" <"$T" >"$TMP/out"; check "$c: tree on stdin VERIFIED" grep -q VERIFIED "$TMP/out"
+  $c "$S" "$T" - <"$C" >"$TMP/out"; check "$c: certificate on stdin VERIFIED" grep -q VERIFIED "$TMP/out"
+  $c "$S" - "$C" <"$TMP/bad.psptree" >"$TMP/out"; rc=$?
+  check "$c: a malformed tree on stdin: exit 2, stdin:LINE" test "$rc" -eq 2 && grep -q "stdin:2" "$TMP/out"
+  $c --cone - <"$CONE" >"$TMP/out"; check "$c --cone: stdin VERIFIED" grep -q VERIFIED "$TMP/out"
+  exits $USAGE "$c: two -" $c - - "$C"
+  exits $USAGE "$c: three -" $c - - -
+done
+"$PSP" audit - "$T" <"$S" >"$TMP/out"; check "audit: scene on stdin" grep -q CORRECT "$TMP/out"
+"$PSP" audit "$S" - <"$T" >"$TMP/out"; check "audit: tree on stdin" grep -q CORRECT "$TMP/out"
+exits $USAGE "audit: two -" "$PSP" audit - -
+check "audit: two - named" grep -q "the scene and the tree both name it" "$TMP/err"
+"$PSP" query - --window 0,0,4,4,0 --line 2,5/3,0,2,5/3,10 <"$DATA/vectors/one_above.off" >"$TMP/out"
+check "query: scene on stdin" grep -q '"visible": 0' "$TMP/out"
+exits $USAGE "query: - with --batch" "$PSP" query - --batch
+"$PSP" fuzz --replay - <"$TMP/g.off" >"$TMP/out"; check "fuzz --replay -" grep -q "exact build" "$TMP/out"
+
+# The version: psp --version, psp-check --version, the project's version,
+# and line 2 of the files psp writes.
+want=$(sed -n 's/^project(psp VERSION \([0-9.]*\).*/\1/p' "$ROOT/CMakeLists.txt")
+check "psp --version is the project's" test "$("$PSP" --version)" = "psp $want"
+check "psp-check --version is the project's" test "$("$PSP_CHECK" --version)" = "psp $want"
+check "the tree file names its producer" test "$(sed -n 2p "$T")" = "# producer: psp $want"
+check "the certificate names its producer" test "$(sed -n 2p "$C")" = "# producer: psp $want"
+# Old files without the line still verify, unchanged.
+for d in renamed_trim other_window; do
+  "$PSP_CHECK" "$DATA/hostile/$d/scene.off" "$DATA/hostile/$d/tree.psptree" "$DATA/hostile/$d/certificate.pspcert" >"$TMP/out"
+  check "an old file ($d) still verifies" grep -q VERIFIED "$TMP/out"
+done
+
+echo "$pass passed, $fails failed"
+[ "$fails" -eq 0 ]
