@@ -64,6 +64,8 @@ for n in check psp-check; do
   exits $USAGE "$n: unknown option" $c "$S" "$T" "$C" --bogus
   exits $USAGE "$n: bad --time-limit" $c "$S" "$T" "$C" --time-limit x
   exits $LIMIT "$n: --time-limit" $c "$S" "$T" "$C" --time-limit 0.000001
+  exits $LIMIT "$n: --max-memory" $c "$S" "$T" "$C" --max-memory 5 --json
+  check "$n: --max-memory --json: stdout empty, the reason on stderr" test ! -s "$TMP/out" -a -s "$TMP/err"
   full "$n" $c "$S" "$T" "$C"
   exits $OK "$n --cone: VERIFIED" $c --cone "$CONE"
   exits $REJECTED "$n --cone: REJECTED" $c --cone "$TMP/refuted.pspcone"

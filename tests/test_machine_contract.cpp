@@ -2,6 +2,7 @@
 // and XML writers that must stay valid whatever bytes they quote, JUnit
 // counts, and scenes read from a stream (`-`).
 #include "cli/args.hpp"
+#include "cli/fuzz_report.hpp"
 #include "cli/input.hpp"
 #include "cli/junit.hpp"
 #include "exact/core/exit_codes.hpp"
@@ -9,6 +10,7 @@
 #include "exact/core/json_write.hpp"
 #include "exact/core/random_scene.hpp"
 #include "exact/core/utf8.hpp"
+#include "exact/core/version.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -118,7 +120,9 @@ TEST_CASE("xml_escape leaves no markup and no character XML 1.0 forbids", "[cont
     CHECK(x.find_first_of("<>\"'") == std::string::npos);
     CHECK(x.find("\xef\xbf\xbe") == std::string::npos);
     CHECK(x.find("\xef\xbf\xbf") == std::string::npos);
-    for (char c : x) CHECK((static_cast<unsigned char>(c) >= 0x20 && c != 0x7f));
+    bool controls = false;
+    for (char c : x) controls = controls || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    CHECK_FALSE(controls);
     // Every '&' starts one of the entities we write.
     CHECK(std::regex_replace(x, std::regex("&(amp|lt|gt|quot|apos|#9|#10|#13);"), "").find('&') == std::string::npos);
   }
@@ -193,4 +197,41 @@ TEST_CASE("standard input can be named once per run", "[contract][stdin]") {
   CHECK(cli::input_name("-") == "stdin");
   CHECK(cli::input_name("a.off") == "a.off");
   CHECK_THROWS_AS(cli::InputFile("/nonexistent/t.psptree", "tree file"), InputError);
+}
+
+TEST_CASE("the fuzz reports agree: a failed scene is a <failure> and a bug, a finding is neither", "[contract][junit]") {
+  cli::FuzzCampaign c;
+  c.families = {"spec", "huge", "thin"};  // thin ran no scene: still in the summary
+  c.out = "findings";
+  const char* fam[] = {"spec", "huge", "spec", "huge"};
+  for (int i = 0; i < 4; ++i) {
+    cli::FuzzSceneRecord r;
+    r.family = fam[i];
+    r.seed = static_cast<std::uint64_t>(10 + i);
+    c.stats[r.family].scenes++;
+    if (i == 1) r.exact_failure = "the checker REJECTED the exact tree: <node 3>", r.reproducer = "findings/x.off";
+    if (i == 2) r.float_differs = true, r.float_reproducer = "findings/y.off";
+    c.scenes.push_back(r);
+  }
+  c.stats["huge"].exact_failures = 1;
+  CHECK(c.bugs() == 1);
+  const JsonValue s = parse_json(cli::fuzz_summary_json(c));
+  CHECK(s["version"].as_string() == kVersion);
+  CHECK(s["scenes"].as_int() == 4);
+  CHECK(s["bugs"].as_int() == 1);
+  CHECK(s["float_findings"].as_int() == 1);
+  REQUIRE(s["families"].items.size() == 3);
+  CHECK(s["families"].items[2]["scenes"].as_int() == 0);
+  REQUIRE(s["exact_failures"].items.size() == 1);
+  CHECK(s["exact_failures"].items[0]["seed"].as_int() == 11);
+  CHECK(s["exact_failures"].items[0]["reproducer"].as_string() == "findings/x.off");
+  const std::string x = cli::fuzz_junit(c);
+  INFO(x);
+  CHECK(x.find("<testsuites name=\"psp fuzz\" tests=\"4\" failures=\"1\"") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"psp.fuzz.huge\" tests=\"2\" failures=\"1\"") != std::string::npos);
+  CHECK(x.find("<testcase classname=\"psp.fuzz.huge\" name=\"huge seed 11\"") != std::string::npos);
+  CHECK(x.find("<failure type=\"exact-build-failure\" message=\"the checker REJECTED the exact tree: &lt;node 3&gt;\">") !=
+        std::string::npos);
+  CHECK(x.find("psp fuzz --replay findings/x.off") != std::string::npos);
+  CHECK(x.find("<system-out>finding (not a failure)") != std::string::npos);
 }

@@ -7,6 +7,7 @@
 #include "checker/checker.hpp"
 #include "exact/tree/builder.hpp"
 #include "exact/core/json_read.hpp"
+#include "exact/core/version.hpp"
 #include "exact/certify/certify.hpp"
 #include "exact/tree/lp_engine.hpp"
 #include "exact/core/random_scene.hpp"
@@ -630,7 +631,7 @@ TheoremResult visible_polygon_per_cell(const TheoremOptions& o) {
         write_file_atomically(scene_file, to_off(s, &w));
         std::ostringstream jl;
         for (const auto& [a, b] : {it->second.first, std::make_pair(p, q)})
-          jl << "{\"line\": [\"" << to_string(a.x) << "\", \"" << to_string(a.y) << "\", \"" << to_string(a.z)
+          jl << "{\"version\": \"" << kVersion << "\", \"line\": [\"" << to_string(a.x) << "\", \"" << to_string(a.y) << "\", \"" << to_string(a.z)
              << "\", \"" << to_string(b.x) << "\", \"" << to_string(b.y) << "\", \"" << to_string(b.z) << "\"]}\n";
         write_file_atomically(lines_file, jl.str());
         r.holds = false;
