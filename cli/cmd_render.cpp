@@ -2,11 +2,14 @@
 //            [--what view|scene] --out F.png|F.svg [--export-visible F.obj|F.ply] [--dot F.dot]
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/input.hpp"
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/tools/pictures/export.hpp"
-#include "exact/tools/pipeline.hpp"
 #include "exact/tools/pictures/render.hpp"
 #include "exact/tools/pictures/scene_picture.hpp"
+#include "exact/tools/pipeline.hpp"
 #include "exact/tools/tree_file.hpp"
 
 #include <algorithm>
@@ -111,13 +114,14 @@ int cmd_render(int argc, char** argv) {
   };
   Args args("render", argc, argv, 2, specs);
   if (args.has("help")) {
-    std::cout << "usage: psp render SCENE --out F.png|F.svg [options]\n"
+    std::cout << "usage: psp render SCENE --out F.png|F.svg [options]   (SCENE or --tree may be -: stdin)\n"
               << Args::usage(specs)
               << "The view: pixel (i, j) is the ray from the eye towards (u_i, w_j, 1), u_i = R(2i+1-W)/W,\n"
                  "w_j = R(2j+1-H)/W; its colour is the polygon the tree says it sees first (exact),\n"
                  "darker where the leaf changes, magenta where the ray's line lies on a leaf boundary.\n"
-                 "The scene picture is display only (doubles). See docs/render.md.\n";
-    return 0;
+                 "The scene picture is display only (doubles). See docs/render.md.\n"
+              << kExitCodesHelp;
+    return kExitOk;
   }
   // Every option is checked before any work, so a bad one costs nothing.
   if (args.positional().size() != 1)
@@ -134,13 +138,13 @@ int cmd_render(int argc, char** argv) {
   std::tie(view.width, view.height) = image_size(args.get("size", "256x256"));
   if (args.has("fov")) view.half_width = rationals("fov", args.get("fov"), 1)[0];
 
-  const Scene scene = read_scene(args.positional()[0]);
+  claim_stdin("render", {{"the scene", args.positional()[0]}, {"--tree", args.get("tree")}});
+  const Scene scene = read_scene_input(args.positional()[0]);
   std::unique_ptr<check::TreeFile> file;
   if (args.has("tree")) {
-    std::ifstream in(args.get("tree"));
-    if (!in) throw UsageError("psp render: " + args.get("tree") + ": cannot open the tree file");
+    InputFile in(args.get("tree"), "tree file");
     try {
-      file = std::make_unique<check::TreeFile>(check::read_tree_file(in, args.get("tree")));
+      file = std::make_unique<check::TreeFile>(check::read_tree_file(in.stream(), in.name()));
     } catch (const check::MalformedFile& e) {
       throw UsageError(std::string("psp render: ") + e.what());
     }
@@ -200,7 +204,7 @@ int cmd_render(int argc, char** argv) {
   } else {
     std::cout << "render: scene picture of " << scene.polygons.size() << " polygons -> " << args.get("out") << '\n';
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace psp::cli
