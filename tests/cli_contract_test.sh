@@ -6,14 +6,7 @@ PSP="$1"
 PSP_CHECK="$2"
 DATA="$3"
 ROOT="$4"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fails=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 # exits WANT NAME COMMAND...: the command's exit code is WANT (output to
 # $STDOUT, default $TMP/out, and $TMP/err).
 exits() {
@@ -173,5 +166,4 @@ for d in renamed_trim other_window; do
   check "an old file ($d) still verifies" grep -q VERIFIED "$TMP/out"
 done
 
-echo "$pass passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -6,14 +6,8 @@
 set -u
 PSP="$1"
 DATA="$2"
-TMP=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$TMP"' EXIT
-fails=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+CLI_LIB_ON_EXIT='kill $(jobs -p) 2>/dev/null;'
+. "$(dirname "$0")/cli_lib.sh"
 no_temporaries() { test -z "$(find "$1" -name '*.tmp*' 2>/dev/null)"; }
 
 # 1. Coordinates of 1,250 digits: some real line cannot be certified. The
@@ -134,5 +128,4 @@ check "--max-memory leaves no temporaries" no_temporaries "$TMP/lim"
 check "generous limits change nothing" test $? -eq 0
 check "exit codes in --help" grep -q "3 a limit" <<<"$("$PSP" build --help)"
 
-echo "$pass passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -11,14 +11,7 @@ DATA="$3"
 SCHEMAS="$4"
 HERE=$(cd "$(dirname "$0")" && pwd)
 PY=/usr/bin/python3  # Debian's, with python3-jsonschema (build.sh installs it)
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fails=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 valid() { "$PY" "$HERE/validate_json.py" "$SCHEMAS/$1.schema.json" "$2"; }
 valid_lines() { "$PY" "$HERE/validate_json.py" --lines "$SCHEMAS/$1.schema.json" "$2"; }
 invalid() { ! "$PY" "$HERE/validate_json.py" "$SCHEMAS/$1.schema.json" "$2" 2>/dev/null; }
@@ -121,5 +114,4 @@ check "an undocumented key is rejected" invalid audit "$TMP/w5.json"
 cat "$TMP/build.json" "$TMP/build.json" >"$TMP/w6.json"
 check "two documents are rejected" invalid build "$TMP/w6.json"
 
-echo "$pass passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -4,14 +4,7 @@
 # message naming the problem and leaves no file (nor temporary) behind.
 set -u
 PSP="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fails=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 magic() { head -c "${#2}" "$1" 2>/dev/null | cmp -s - <(printf '%s' "$2"); }  # magic FILE PREFIX
 nothing_left() { [ -z "$(ls -A "$1")" ]; }
 
@@ -92,5 +85,4 @@ fail_case "V tree of a polygon below the window" "strictly above the window" "$T
 "$PSP" render "$TMP/low.off" --window 0,0,4096,4096,-1024 --trim cg --size 8x8 --out "$B/low.png" >/dev/null
 check "the CG tree renders a polygon below the window" test -s "$B/low.png"
 
-echo "$pass passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

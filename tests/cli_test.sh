@@ -4,14 +4,7 @@
 set -u
 PSP="$1"
 DATA="$2"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fails=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 
 # gen writes a scene that build reads back, and its window comment is used.
 "$PSP" gen --triangles 3 --seed 4 -o "$TMP/s.off"
@@ -94,5 +87,4 @@ check "bad window explained" grep -q "five values" "$TMP/err"
 v=$("$PSP" build "$DATA/vectors/random3.off" --window 0,0,64,64,-16 --json --quiet)
 check "random3 leaves via CLI" grep -q '"leaves": 217,' <<<"$v"
 
-echo "$pass passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish
