@@ -108,6 +108,11 @@ QueryResult Tree::query(const Point3& p, const Point3& q) const { return query_l
 // Recorded sides are part of the format only for untrimmed trees.
 std::string Tree::text() const { return tree_text(tree_, trim_, trim_ == Trim::None); }
 
+VisibleAnswer visible(const Scene& scene, const Window& window, const std::vector<int>& target,
+                      const VisibleOptions& options) {
+  return visible_from_window(scene, window, target, options);
+}
+
 View render(const Tree& tree, const ViewOptions& options) {
   return render_view(tree.tree(), tree.scene(), options);
 }

@@ -2,7 +2,7 @@
 # psp/__init__.py, laid out in the build tree as build/python/psp/ so that
 # PYTHONPATH=build/python imports it, and installed as
 # P/lib/python3/dist-packages/psp. It binds the public API (psp::psp) only.
-pybind11_add_module(_psp MODULE module.cpp errors.cpp convert.cpp arrays.cpp scene.cpp tree.cpp check.cpp render.cpp)
+pybind11_add_module(_psp MODULE module.cpp errors.cpp convert.cpp arrays.cpp scene.cpp tree.cpp check.cpp render.cpp visible.cpp)
 target_link_libraries(_psp PRIVATE psp::psp)
 set_target_properties(_psp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/psp)
 # Copied at configure time; CMake re-runs when the file changes.

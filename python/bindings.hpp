@@ -12,5 +12,6 @@ void bind_scene(py::module_& m);   // Scene, Window and their readers
 void bind_tree(py::module_& m);    // build, Tree, queries
 void bind_check(py::module_& m);   // the independent checker, audit
 void bind_render(py::module_& m);  // View: the view from a point of the window
+void bind_visible(py::module_& m); // from-region visibility
 
 }  // namespace psp_python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_psp, m) {
   psp_python::bind_tree(m);
   psp_python::bind_check(m);
   psp_python::bind_render(m);
+  psp_python::bind_visible(m);
 }

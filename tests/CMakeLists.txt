@@ -23,6 +23,7 @@ add_executable(psp_tests
   test_query.cpp
   test_tables.cpp
   test_render.cpp
+  test_visible.cpp
 )
 find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks
 target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL ZLIB::ZLIB)

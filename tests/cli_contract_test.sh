@@ -50,6 +50,14 @@ exits $USAGE "render: eye outside the window" "$PSP" render "$S" --view 1e9,0,0 
 exits $USAGE "render: malformed scene" "$PSP" render "$TMP/bad.off" --out "$TMP/v4.png"
 exits $USAGE "render: two stdin" "$PSP" render - --tree - --out "$TMP/v5.png"
 check "render: nothing written on failure" test ! -e "$TMP/v3.png" -a ! -e "$TMP/v4.png" -a ! -e "$TMP/v5.png"
+# visible
+exits $OK "visible: VISIBLE" "$PSP" visible "$S" --target-face 0
+exits $OK "visible: HIDDEN" "$PSP" visible "$DATA/hidden_square.off" --target-face 1 --window 0,0,10,10,0
+exits $OK "visible: scene on stdin" sh -c '"$0" visible - --target-face 0 <"$1"' "$PSP" "$S"
+exits $USAGE "visible: no target" "$PSP" visible "$S"
+exits $USAGE "visible: face out of range" "$PSP" visible "$S" --target-face 99
+exits $USAGE "visible: malformed scene" "$PSP" visible "$TMP/bad.off" --target-face 0
+full "visible" "$PSP" visible "$S" --target-face 0 --json
 # tables
 exits $OK "tables" "$PSP" tables
 exits $OK "tables --json" "$PSP" tables --json

@@ -31,6 +31,9 @@ run() {
 
 "$PSP" build --random 3 --seed 2 --trim cg --certify "$TMP/cert" --quiet >/dev/null
 run tables tables 0 tables --json
+run visible visible 0 visible --random 4 --seed 3 --size 64 --target-face 1 --json
+run visible_hidden visible 0 visible "$DATA/hidden_square.off" --target-face 1 --window 0,0,10,10,0 --json
+check "visible_hidden: says HIDDEN" grep -q '"answer": "HIDDEN"' "$TMP/visible_hidden.json"
 "$PSP" build --random 3 --seed 2 --trim cgv --certify "$TMP/certv" --quiet >/dev/null
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet

@@ -20,6 +20,7 @@
 #include "exact/core/window.hpp"
 #include "exact/tools/audit.hpp"
 #include "exact/tools/pipeline.hpp"
+#include "exact/tools/visible.hpp"
 #include "exact/tools/pictures/render.hpp"
 #include "exact/tree/query.hpp"
 #include "exact/tree/tree.hpp"
@@ -110,6 +111,18 @@ class Tree {
 /// CGV: polygons that reach the window's plane or overlap), and
 /// BuildLimitExceeded when a limit of the options is reached.
 Tree build(const Scene& scene, const Window& window, const BuildOptions& options = {});
+
+// ------------------------------------------------- from-region queries ---
+
+/// Is the target (one face, or an object: several faces) VISIBLE from the
+/// window (SPEC §8): do the lines crossing the window's interior upwards
+/// whose first hit lies in the target have interior in line space? A
+/// VISIBLE answer carries a rational witness p -> q (p strictly inside the
+/// window, q strictly inside a target face, the segment missing every other
+/// closed polygon, checked exactly). proofs-notes/from-region.md. This step
+/// takes SPEC §2's rectangular window as the source.
+VisibleAnswer visible(const Scene& scene, const Window& window, const std::vector<int>& target,
+                      const VisibleOptions& options = {});
 
 // ------------------------------------------------------------ pictures ---
 

@@ -26,6 +26,7 @@ from ._psp import (  # noqa: F401  (re-exported)
     Scene,
     Tree,
     View,
+    VisibleAnswer,
     Window,
     default_window,
 )
@@ -34,7 +35,7 @@ __version__ = _psp.version()
 
 __all__ = [
     "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryResult", "Scene", "Tree",
-    "View", "Window", "audit", "build", "check", "default_window", "load_scene", "render", "scene_from_arrays",
+    "View", "VisibleAnswer", "Window", "audit", "build", "check", "default_window", "load_scene", "render", "visible", "scene_from_arrays",
     "scene_from_off", "scene_from_polygons", "__version__",
 ]
 
@@ -105,6 +106,18 @@ def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, m
     The build runs without the GIL."""
     return _psp._build(scene, _window(scene, window), str(trim), str(arithmetic), bool(certify),
                        int(max_nodes), float(time_limit))
+
+
+def visible(scene, target, window=None, early_exit=True):
+    """Is `target` (a face index, or a list of them: an object) VISIBLE from
+    the window (SPEC §8)? Returns a VisibleAnswer: .visible, .answer
+    ("VISIBLE" / "HIDDEN"), .witness ((p, q) of Fractions: p strictly inside
+    the window, q strictly inside a target face, the segment missing every
+    other closed polygon, checked exactly), .witness_face, .stats.
+    window: a Window, "x0,y0,x1,y1,z", five numbers, or None for
+    default_window(scene)."""
+    faces = [int(target)] if isinstance(target, int) else [int(f) for f in target]
+    return _psp._visible(scene, _window(scene, window), faces, bool(early_exit))
 
 
 def render(tree, eye=None, size=(256, 256), fov=1):
