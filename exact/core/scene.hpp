@@ -111,6 +111,10 @@ class PolygonVertices {
   size_type size() const { return table_ ? index_.size() : own_.size(); }
   bool empty() const { return size() == 0; }
   bool shared() const { return table_ != nullptr; }
+  // A shared list's table and indices (nullptr and empty when owned): for
+  // code that identifies vertices by index (mesh objects and edges).
+  const Table* table() const { return table_.get(); }
+  const std::vector<std::uint32_t>& indices() const { return index_; }
 
   const Point3& operator[](size_type i) const { return table_ ? (*table_)[index_[i]] : own_[i]; }
   const Point3& at(size_type i) const {
@@ -196,7 +200,18 @@ struct Scene {
   std::vector<Polygon> polygons;
   std::string source;              // file name, or a description
   std::optional<std::string> window_hint;  // "x0,y0,x1,y1,z" from a file comment
+  // The object each polygon belongs to (from-region queries, SPEC §8):
+  // empty, each polygon is its own object (the default); otherwise one
+  // entry per polygon, an index into object_names (mesh_scene.hpp makes
+  // them from a mesh file: faces, OBJ groups, components or face ranges).
+  std::vector<int> object_of_polygon;
+  std::vector<std::string> object_names;
 };
+
+// The objects of a scene, either way it stores them.
+std::size_t object_count(const Scene& scene);
+int object_of(const Scene& scene, std::size_t polygon);
+std::string object_name(const Scene& scene, std::size_t object);  // "face k" by default
 
 // One directed edge line v_i -> v_{i+1} of a polygon (SPEC §3).
 struct EdgeLine {
@@ -233,12 +248,16 @@ class InputError : public std::runtime_error {
 constexpr std::size_t kMaxSceneLineBytes = std::size_t{16} << 20;  // 16 MiB
 constexpr std::size_t kMaxNumberChars = 100000;
 
-// Reads an OFF or OBJ file (by extension; OFF when unknown), line by line.
-// Throws InputError on any malformed content, non-planar or non-convex face.
-// The polygons of one file share its vertex table (PolygonVertices).
+// Reads an OFF, OBJ or PLY file (by extension; OFF when unknown), line by
+// line (binary PLY: record by record). Throws InputError on any malformed
+// content, degenerate, non-planar or non-convex face. The polygons of one
+// file share its vertex table (PolygonVertices). mesh_scene.hpp's
+// read_mesh_scene reads the same files with options: objects,
+// triangulation, skipping degenerate faces.
 Scene read_scene(const std::string& path);
-// The same from a stream (standard input, `-`): OBJ when its first statement
-// is one, else OFF. `name` stands for the file in messages ("stdin:3: ...").
+// The same from a stream (standard input, `-`): PLY when it starts with the
+// line "ply", OBJ when its first statement is one, else OFF. `name` stands
+// for the file in messages ("stdin:3: ...").
 Scene read_scene(std::istream& in, const std::string& name);
 Scene parse_off(const std::string& text, const std::string& name);
 Scene parse_obj(const std::string& text, const std::string& name);
