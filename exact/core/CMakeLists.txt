@@ -2,9 +2,9 @@
 add_library(psp_core
   numbers.cpp plucker.cpp scene.cpp window.cpp random_scene.cpp triangle_contact.cpp
   atomic_file.cpp json_read.cpp trims.cpp
-  # Mesh input (issue 12): readers, face test, triangulation, objects.
+  # Mesh input (issue 12): readers, face test, triangulation, objects, edges.
   text_input.cpp face_check.cpp mesh.cpp mesh_off.cpp mesh_obj.cpp ply_header.cpp mesh_ply.cpp
-  triangulate.cpp vertex_ids.cpp mesh_objects.cpp mesh_scene.cpp)
+  triangulate.cpp vertex_ids.cpp mesh_objects.cpp mesh_scene.cpp mesh_edges.cpp)
 add_library(psp::core ALIAS psp_core)
 target_include_directories(psp_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
