@@ -91,7 +91,7 @@ int cmd_build(int argc, char** argv) {
   specs.insert(specs.end() - 2, limit_specs.begin(), limit_specs.end());
   Args args("build", argc, argv, 2, specs);
   if (args.has("help")) {
-    std::cout << "usage: psp build SCENE.off|SCENE.obj|-|--random N [--seed K] [options]   (-: stdin)\n"
+    std::cout << "usage: psp build SCENE.off|.obj|.ply|-|--random N [--seed K] [options]   (-: stdin)\n"
               << Args::usage(specs) << kExitCodesHelp
               << "Output files appear only on exit 0; --certify exits 1 and writes nothing when\n"
                  "some fact could not be certified.\n";

@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/input.hpp"
+#include "cli/scene_source.hpp"
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/exit_codes.hpp"
 #include "exact/tools/pictures/export.hpp"
@@ -98,7 +99,7 @@ PspTree load_or_build(const Args& args, const Scene& scene, const Window& window
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
-  const std::vector<OptionSpec> specs = {
+  std::vector<OptionSpec> specs = {
       {"window", true, "x0,y0,x1,y1,z (exact rationals); default: the tree file's, else the scene's"},
       {"tree", true, "answer from this tree file (docs/tree-format.md); default: build the tree now"},
       {"trim", true, "without --tree: the tree to build, v (default), cgv, none, c, g or cg"},
@@ -112,6 +113,8 @@ int cmd_render(int argc, char** argv) {
       {"dot-depth", true, "levels in --dot (default 4)"},
       {"help", false, "this help"},
   };
+  const auto mesh_specs = mesh_options();
+  specs.insert(specs.end() - 1, mesh_specs.begin(), mesh_specs.end());
   Args args("render", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp render SCENE --out F.png|F.svg [options]   (SCENE or --tree may be -: stdin)\n"
@@ -139,7 +142,7 @@ int cmd_render(int argc, char** argv) {
   if (args.has("fov")) view.half_width = rationals("fov", args.get("fov"), 1)[0];
 
   claim_stdin("render", {{"the scene", args.positional()[0]}, {"--tree", args.get("tree")}});
-  const Scene scene = read_scene_input(args.positional()[0]);
+  const Scene scene = read_scene_file(args, args.positional()[0], mesh_options_of(args));
   std::unique_ptr<check::TreeFile> file;
   if (args.has("tree")) {
     InputFile in(args.get("tree"), "tree file");

@@ -12,5 +12,6 @@ int cmd_render(int argc, char** argv);
 int cmd_fuzz(int argc, char** argv);
 int cmd_theorem(int argc, char** argv);
 int cmd_tables(int argc, char** argv);
+int cmd_mesh_info(int argc, char** argv);
 
 }  // namespace psp::cli

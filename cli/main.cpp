@@ -29,7 +29,8 @@ const char* kUsage =
     "  render   pictures: the view from a point of the window, the scene, exports\n"
     "  fuzz     the differential fuzzer: exact against float builds\n"
     "  theorem  the paper's claims checked exactly (psp theorem --list)\n"
-    "  tables   the tables of trims, arithmetic modes, fuzz families, theorems\n";
+    "  tables   the tables of trims, arithmetic modes, fuzz families, theorems\n"
+    "  mesh-info  a mesh file as psp reads it: faces, vertices, edges, objects, bounding box\n";
 
 int run(const std::string& command, int argc, char** argv) {
   using namespace psp::cli;
@@ -43,6 +44,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "fuzz") return cmd_fuzz(argc, argv);
     if (command == "theorem") return cmd_theorem(argc, argv);
     if (command == "tables") return cmd_tables(argc, argv);
+    if (command == "mesh-info") return cmd_mesh_info(argc, argv);
     if (command == "check") return psp::check::main_with_args("psp check", argc, argv, 2);
     std::cerr << "psp: unknown command '" << command << "'\n" << kUsage;
     return psp::kExitUsage;

@@ -3,6 +3,8 @@
 #include "cli/input.hpp"
 #include "exact/core/random_scene.hpp"
 
+#include <iostream>
+
 namespace psp::cli {
 
 std::vector<OptionSpec> scene_options() {
@@ -11,7 +13,32 @@ std::vector<OptionSpec> scene_options() {
       {"seed", true, "seed of --random (default 1)"},
       {"size", true, "box size S of --random (default 65536)"},
       {"window", true, "x0,y0,x1,y1,z (exact rationals); default: the scene's"},
+      {"triangulate", false, "split non-convex faces (ear clipping) and non-planar ones (fans) into triangles"},
+      {"skip-degenerate", false, "skip degenerate faces (collinear, < 3 distinct vertices) instead of failing"},
   };
+}
+
+std::vector<OptionSpec> mesh_options() {
+  const auto all = scene_options();
+  return {all.end() - 2, all.end()};
+}
+
+MeshOptions mesh_options_of(const Args& args) {
+  MeshOptions o;
+  o.triangulate = args.has("triangulate");
+  o.skip_degenerate = args.has("skip-degenerate");
+  return o;
+}
+
+Scene read_scene_file(const Args& args, const std::string& path, const MeshOptions& options,
+                      MeshReport* report) {
+  MeshReport r;
+  Scene scene = is_stdin(path) ? mesh_scene(read_mesh(std::cin, input_name(path)), options, &r)
+                                : read_mesh_scene(path, options, &r);
+  const std::string note = describe(r);
+  if (!note.empty() && !args.has("quiet")) std::cerr << "psp " << args.command() << ": " << input_name(path) << ": " << note << '\n';
+  if (report) *report = std::move(r);
+  return scene;
 }
 
 Scene load_scene(const Args& args) {
@@ -27,7 +54,7 @@ Scene load_scene(const Args& args) {
   }
   if (args.positional().empty())
     throw UsageError("psp " + args.command() + ": missing the scene file (or --random N)");
-  return read_scene_input(args.positional()[0]);
+  return read_scene_file(args, args.positional()[0], mesh_options_of(args));
 }
 
 Window choose_window(const Args& args, const Scene& scene) {

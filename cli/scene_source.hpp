@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cli/args.hpp"
+#include "exact/core/mesh_scene.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/core/window.hpp"
 
@@ -9,8 +10,17 @@
 
 namespace psp::cli {
 
-// The options every scene-taking command accepts.
+// The options every scene-taking command accepts (mesh_options too).
 std::vector<OptionSpec> scene_options();
+
+// --triangulate and --skip-degenerate: how a scene file's faces are taken.
+std::vector<OptionSpec> mesh_options();
+MeshOptions mesh_options_of(const Args& args);
+
+// Reads a scene file (`-`: standard input) with the mesh options of args;
+// a note on what was skipped or triangulated goes to stderr (unless --quiet).
+Scene read_scene_file(const Args& args, const std::string& path, const MeshOptions& options,
+                      MeshReport* report = nullptr);
 
 // Reads the scene named by the first positional argument (`-`: standard
 // input), or generates the --random one. Throws UsageError when neither or
