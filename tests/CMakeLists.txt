@@ -24,6 +24,8 @@ add_executable(psp_tests
   test_tables.cpp
   test_render.cpp
 )
+# Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.
+target_sources(psp_tests PRIVATE mesh_files.cpp test_mesh_input.cpp test_mesh_scene.cpp)
 find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks
 target_link_libraries(psp_tests PRIVATE psp_tools psp_cli psp_checker psp_fuzz Catch2::Catch2 CGAL::CGAL ZLIB::ZLIB)
 # Our double description against cddlib's (GMP rationals). GMPRATIONAL
@@ -105,3 +107,10 @@ add_test(NAME tables_doc_current
 # failure paths (exit 2, a message, nothing written).
 add_test(NAME cli_render
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh $<TARGET_FILE:psp>)
+
+# Mesh input (issue 12) on the command line: mesh-info, PLY scenes in
+# build/query/render, --triangulate, --skip-degenerate, malformed files.
+add_test(NAME cli_mesh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_mesh_test.sh $<TARGET_FILE:psp>)
+# Optional: real meshes from libcgal-demo's archive; skipped when it is absent.
+add_test(NAME mesh_demo_meshes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_demo_test.sh $<TARGET_FILE:psp>)
+set_tests_properties(mesh_demo_meshes PROPERTIES SKIP_RETURN_CODE 77)
