@@ -4,8 +4,11 @@
 // edges (boundary, non-manifold), objects, bounding box, read time.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/input.hpp"
 #include "cli/json.hpp"
 #include "cli/scene_source.hpp"
+#include "exact/core/exit_codes.hpp"
 #include "exact/core/mesh_edges.hpp"
 #include "exact/core/mesh_scene.hpp"
 
@@ -51,12 +54,6 @@ std::string json_double(double v) {
   return buf;
 }
 
-std::string json_list(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-  return out + "]";
-}
-
 }  // namespace
 
 int cmd_mesh_info(int argc, char** argv) {
@@ -70,13 +67,14 @@ int cmd_mesh_info(int argc, char** argv) {
   specs.insert(specs.begin() + 1, mesh_specs.begin(), mesh_specs.end());
   Args args("mesh-info", argc, argv, 2, specs);
   if (args.has("help")) {
-    std::cout << "usage: psp mesh-info SCENE.off|SCENE.obj|SCENE.ply [options]\n"
+    std::cout << "usage: psp mesh-info SCENE.off|SCENE.obj|SCENE.ply|- [options]   (-: stdin)\n"
               << Args::usage(specs)
               << "Prints what psp reads from the file: faces and vertices, the polygons they make, the\n"
                  "distinct edges (an edge shared by two faces is one), boundary edges (one face) and\n"
                  "non-manifold ones (three or more), the objects with their polygon counts, and the\n"
-                 "exact bounding box. See docs/conventions.md, \"Mesh input\".\n";
-    return 0;
+                 "exact bounding box. See docs/conventions.md, \"Mesh input\".\n"
+              << kExitCodesHelp;
+    return kExitOk;
   }
   if (args.positional().size() != 1)
     throw UsageError(args.positional().empty() ? "psp mesh-info: missing the scene file"
@@ -92,7 +90,7 @@ int cmd_mesh_info(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_seconds();
   MeshReport report;
-  Mesh mesh = read_mesh(path);
+  Mesh mesh = is_stdin(path) ? read_mesh(std::cin, input_name(path)) : read_mesh(path);
   const MeshFormat format = mesh.format;
   const std::size_t groups = mesh.groups.size();
   Scene scene;
@@ -103,7 +101,8 @@ int cmd_mesh_info(int argc, char** argv) {
   }
   const double read_seconds = since(start), read_cpu = cpu_seconds() - cpu_start;
   const std::string note = describe(report);
-  if (!note.empty() && !args.has("quiet")) std::cerr << "psp mesh-info: " << path << ": " << note << '\n';
+  if (!note.empty() && !args.has("quiet"))
+    std::cerr << "psp mesh-info: " << input_name(path) << ": " << note << '\n';
 
   const auto edges_start = std::chrono::steady_clock::now();
   const MeshEdges edges = mesh_edges(scene);
@@ -128,8 +127,8 @@ int cmd_mesh_info(int argc, char** argv) {
   const std::string objects_kind = objects_by.substr(0, objects_by.find(':'));
 
   if (args.has("json")) {
-    JsonObject j;
-    j.add("file", path).add("format", format_name(format));
+    JsonObject j = json_document("mesh-info");
+    j.add("file", input_name(path)).add("format", format_name(format));
     j.add("file_faces", static_cast<long>(report.file_faces))
         .add("file_vertices", static_cast<long>(report.file_vertices))
         .add("groups", static_cast<long>(groups));
@@ -154,7 +153,7 @@ int cmd_mesh_info(int argc, char** argv) {
       for (std::size_t k = 0; k < per_object.size() && k < kJsonObjects; ++k)
         list.push_back(
             JsonObject().add("name", object_name(scene, k)).add("faces", static_cast<long>(per_object[k])).str());
-      j.raw("object_list", json_list(list)).add("object_list_truncated", per_object.size() > kJsonObjects);
+      j.raw("object_list", json_array(list)).add("object_list_truncated", per_object.size() > kJsonObjects);
     }
     if (have_box) {
       std::vector<std::string> exact, approx;
@@ -164,16 +163,16 @@ int cmd_mesh_info(int argc, char** argv) {
         approx.push_back(json_double(lo[a].get_d()));
         approx.push_back(json_double(hi[a].get_d()));
       }
-      j.raw("bbox", json_list(exact)).raw("bbox_approx", json_list(approx));
+      j.raw("bbox", json_array(exact)).raw("bbox_approx", json_array(approx));
     } else {
       j.raw("bbox", "null").raw("bbox_approx", "null");
     }
     j.add("read_seconds", read_seconds).add("read_cpu_seconds", read_cpu);
     j.add("edge_seconds", edge_seconds).add("edge_cpu_seconds", edge_cpu);
     std::cout << j.str() << '\n';
-    return 0;
+    return kExitOk;
   }
-  std::cout << "mesh " << path << " (" << format_name(format) << "): " << report.file_faces << " faces, "
+  std::cout << "mesh " << input_name(path) << " (" << format_name(format) << "): " << report.file_faces << " faces, "
             << report.file_vertices << " vertices in the file\n";
   std::cout << "faces: " << scene.polygons.size() << " (" << sizes[0] << " triangles, " << sizes[1]
             << " quads, " << sizes[2] << " larger)";
@@ -195,7 +194,7 @@ int cmd_mesh_info(int argc, char** argv) {
     std::cout << "bounding box: none (no faces)\n";
   std::cout << "read " << seconds(read_seconds) << " (cpu " << seconds(read_cpu) << "), edges "
             << seconds(edge_seconds) << " (cpu " << seconds(edge_cpu) << ")\n";
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace psp::cli

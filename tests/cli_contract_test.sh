@@ -109,6 +109,15 @@ check "fuzz: no half-written report" test ! -e "$TMP/no"
 exits $OK "theorem" "$PSP" theorem size-bound --scenes 1 --max-n 2 --quiet --out "$TMP/t"
 exits $USAGE "theorem: unknown claim" "$PSP" theorem no-such-claim
 exits $OK "theorem --list" "$PSP" theorem --list
+# mesh-info
+exits $OK "mesh-info" "$PSP" mesh-info "$S"
+exits $OK "mesh-info: scene on stdin" sh -c '"$0" mesh-info - --json <"$1"' "$PSP" "$S"
+check "mesh-info: stdin named stdin" grep -q '"file": "stdin"' "$TMP/out"
+exits $USAGE "mesh-info: malformed scene" "$PSP" mesh-info "$TMP/bad.off"
+exits $USAGE "mesh-info: missing scene" "$PSP" mesh-info "$TMP/none.off"
+exits $USAGE "mesh-info: bad --objects" "$PSP" mesh-info "$S" --objects nope
+exits $USAGE "mesh-info: a range past the end" "$PSP" mesh-info "$S" --objects ranges:0-99
+full "mesh-info" "$PSP" mesh-info "$S" --json
 # gen
 exits $OK "gen" "$PSP" gen -n 2 -o "$TMP/g.off"
 exits $USAGE "gen: no --triangles" "$PSP" gen

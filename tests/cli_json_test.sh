@@ -67,6 +67,9 @@ run fuzz fuzz 0 fuzz --max-scenes 6 --seconds 120 --size 2 --quiet --out "$TMP/f
 run fuzz_replay fuzz-replay 0 fuzz --replay "$TMP/g.off" --json
 run theorem theorem 0 theorem stabbing-polyhedron size-bound --scenes 1 --max-n 2 --lines 20 --quiet --out "$TMP/th" --json
 run theorem_list theorem-list 0 theorem --list --json
+run mesh_info mesh-info 0 mesh-info "$DATA/vectors/mesh2.off" --json
+run mesh_info_components mesh-info 0 mesh-info "$DATA/vectors/tetra.off" --objects components --json
+check "mesh-info: one closed component" grep -q '"boundary_edges": 0, .*"objects": 1, ' "$TMP/mesh_info_components.json"
 "$PSP" build "$DATA/vectors/mesh2.off" --window 0,0,4,4,0 --disagreements "$TMP/dis" --quiet >/dev/null
 check "disagreements.jsonl: every line valid" valid_lines build-disagreement-line "$TMP/dis/disagreements.jsonl"
 # A huge-coordinate scene the float build gets wrong: a finding, not a bug.

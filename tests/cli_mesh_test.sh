@@ -4,14 +4,7 @@
 # malformed input exiting 2 with FILE:LINE (or the byte of binary PLY).
 set -u
 PSP="$1"
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-fails=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 counts() { grep -oE '"(faces|lines_inserted|leaves|transparent_leaves|nodes|height|window)": ("[^"]*"|[0-9]+)' | tr '\n' ' '; }
 
 # A random scene as OFF and as ASCII PLY (its window as a PLY comment).
@@ -103,5 +96,12 @@ bad "magic" "notply.ply:1: not a PLY file" mesh-info "$TMP/notply.ply"
 bad "bad --objects" "--objects must be" mesh-info "$TMP/square.ply" --objects parts
 bad "range past the end" "goes past the last face" mesh-info "$TMP/square.ply" --objects ranges:0-5
 
-echo "cli_mesh: $pass passed, $fails failed"
-test $fails -eq 0
+# PLY and OBJ on standard input, told by their first line or statement.
+"$PSP" mesh-info - --json < "$TMP/square.ply" > "$TMP/stdin.json"
+check "stdin: binary PLY" grep -q '"file": "stdin", "format": "PLY binary big endian"' "$TMP/stdin.json"
+"$PSP" mesh-info - --json < "$TMP/car.obj" > "$TMP/stdin.json"
+check "stdin: OBJ" grep -q '"format": "OBJ"' "$TMP/stdin.json"
+"$PSP" build - --quiet --json < "$TMP/s.ply" > "$TMP/stdin.json"
+check "build: PLY on stdin gives the file's tree" test "$(counts < "$TMP/stdin.json")" = "$ply"
+
+finish
