@@ -14,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <new>
+#include <sstream>
 
 // The largest single allocation while a test watches (operator new only:
 // vectors, strings, maps; GMP's limbs are the numbers' own size). The
@@ -421,4 +422,35 @@ TEST_CASE("mesh input: the streamed PLY reader gives what the in-memory one give
     }
     std::remove(path.c_str());
   }
+}
+
+TEST_CASE("mesh input: a stream (standard input) is told PLY by its first line, and has no size to check",
+          "[exact][parse][mesh][stdin]") {
+  const MeshText m = sample_mesh();
+  const Scene off = parse_off(as_off(m), "m.off");
+  for (const char* format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+    CAPTURE(format);
+    const std::string text = as_ply(m, {format, "float"});
+    std::istringstream in(text);
+    const Scene s = read_scene(in, "stdin");
+    same_scene(off, s);
+    CHECK(s.source == "stdin");
+    // Cut short: found while reading (nothing was reserved ahead).
+    std::istringstream cut(text.substr(0, text.size() - 14));  // into the last face
+    Watch w;
+    const std::string e = input_error([&] { read_scene(cut, "stdin"); });
+    CHECK(w.largest() < (std::size_t{1} << 21));  // the reader's buffer, nothing more
+    CHECK_THAT(e, Catch::StartsWith("stdin"));
+    if (std::string(format) != "ascii")
+      CHECK_THAT(e, Catch::Contains("(face 8 of 9)") && Catch::Contains("the file ends inside"));
+  }
+  // A list count of 2^31 - 1 from a stream: the list grows only as values come.
+  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty double x\n"
+                           "property double y\nproperty double z\nelement face 1\n"
+                           "property list int uint vertex_indices\nend_header\n";
+  std::istringstream big(head + ply_bytes("int", 2147483647, false) + std::string(40, '\0'));
+  Watch w;
+  CHECK_THAT(input_error([&] { read_scene(big, "stdin"); }),
+             Catch::Contains("vertex index 0 out of range (0 vertices)"));
+  CHECK(w.largest() < (std::size_t{1} << 21));
 }
