@@ -2,6 +2,7 @@
 
 #include "exact/certify/certify.hpp"
 #include "exact/core/polygon_normal.hpp"
+#include "exact/core/vec3.hpp"
 #include "exact/polyhedra/cone.hpp"
 #include "exact/polyhedra/grassmann.hpp"
 #include "exact/tree/visibility.hpp"
@@ -15,31 +16,24 @@ namespace psp {
 
 namespace {
 
-using V3 = std::array<Rat, 3>;
-V3 sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 cross(const V3& a, const V3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Rat dot3(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // Does the closed segment p + t (q - p), t in [0, 1], meet the closed convex
 // polygon? Cyrus-Beck in the polygon's plane after cutting the segment there.
 bool segment_meets(const Polygon& poly, const Point3& p, const Point3& q) {
   const Normal3 nn = newell_normal(poly);
-  const V3 n{nn.x, nn.y, nn.z};
+  const Vec3 n{nn.x, nn.y, nn.z};
   const Point3& v0 = poly.vertices[0];
-  const Rat sp = dot3(n, sub(p, v0)), sq = dot3(n, sub(q, v0));
+  const Rat sp = dot(n, (p - v0)), sq = dot(n, (q - v0));
   if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) return false;
   // The part of the segment in the plane: one point, or all of it.
   Rat lo = 0, hi = 1;
   if (sp != sq) lo = hi = sp / (sp - sq);
-  const V3 d = sub(q, p);
+  const Vec3 d = (q - p);
   const size_t m = poly.vertices.size();
   for (size_t i = 0; i < m; ++i) {
     const Point3& a = poly.vertices[i];
     const Point3& b = poly.vertices[(i + 1) % m];
-    const V3 inward = cross(n, sub(b, a));  // the polygon turns counter-clockwise about n
-    const Rat at = dot3(inward, sub(p, a)), slope = dot3(inward, d);
+    const Vec3 inward = cross(n, (b - a));  // the polygon turns counter-clockwise about n
+    const Rat at = dot(inward, (p - a)), slope = dot(inward, d);
     // at + t slope >= 0
     if (slope == 0) {
       if (at < 0) return false;
@@ -214,8 +208,8 @@ class Search {
     const Point3 p = along(a, b, (window_.z - a.z) / (b.z - a.z));
     const Polygon& t = scene_.polygons[static_cast<size_t>(face_)];
     const Normal3 nn = newell_normal(t);
-    const V3 n{nn.x, nn.y, nn.z};
-    const Rat ta = dot3(n, sub(a, t.vertices[0])), tb = dot3(n, sub(b, t.vertices[0]));
+    const Vec3 n{nn.x, nn.y, nn.z};
+    const Rat ta = dot(n, (a - t.vertices[0])), tb = dot(n, (b - t.vertices[0]));
     return {p, along(a, b, ta / (ta - tb))};
   }
 
@@ -231,13 +225,13 @@ class Search {
 // Is q strictly inside the convex polygon (in its plane)?
 bool strictly_inside(const Polygon& poly, const Point3& q) {
   const Normal3 nn = newell_normal(poly);
-  const V3 n{nn.x, nn.y, nn.z};
-  if (dot3(n, sub(q, poly.vertices[0])) != 0) return false;
+  const Vec3 n{nn.x, nn.y, nn.z};
+  if (dot(n, (q - poly.vertices[0])) != 0) return false;
   const size_t m = poly.vertices.size();
   for (size_t i = 0; i < m; ++i) {
     const Point3& a = poly.vertices[i];
     const Point3& b = poly.vertices[(i + 1) % m];
-    if (dot3(cross(n, sub(b, a)), sub(q, a)) <= 0) return false;
+    if (dot(cross(n, (b - a)), (q - a)) <= 0) return false;
   }
   return true;
 }
@@ -260,20 +254,20 @@ std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Window& w, i
   const Point3& a = t.vertices[0];
   size_t i1 = 1, i2 = 2;
   const Normal3 nn = newell_normal(t);
-  const V3 n{nn.x, nn.y, nn.z};
+  const Vec3 n{nn.x, nn.y, nn.z};
   for (i2 = 2; i2 < t.vertices.size(); ++i2)
-    if (dot3(cross(sub(t.vertices[i1], a), sub(t.vertices[i2], a)), n) != 0) break;
-  const V3 e1 = sub(t.vertices[i1], a), e2 = sub(t.vertices[i2 % t.vertices.size()], a);
-  const V3 g = cross(e1, e2);
-  const V3 r = sub(witness.second, a);
+    if (dot(cross((t.vertices[i1] - a), (t.vertices[i2] - a)), n) != 0) break;
+  const Vec3 e1 = (t.vertices[i1] - a), e2 = t.vertices[i2 % t.vertices.size()] - a;
+  const Vec3 g = cross(e1, e2);
+  const Vec3 r = (witness.second - a);
   // Cramer's rule in the plane: u = ((r x e2) . g) / (g . g), v = ((e1 x r) . g) / (g . g).
-  const Rat gg = dot3(g, g);
-  const Rat u = dot3(cross(r, e2), g) / gg, v = dot3(cross(e1, r), g) / gg;
+  const Rat gg = dot(g, g);
+  const Rat u = dot(cross(r, e2), g) / gg, v = dot(cross(e1, r), g) / gg;
   for (unsigned k = 0; k <= 64; ++k) {
     const Int grid = Int(1) << k;
     const Point3 p{rounded(witness.first.x, grid), rounded(witness.first.y, grid), w.z};
     const Rat ur = rounded(u, grid), vr = rounded(v, grid);
-    const Point3 q{a.x + ur * e1[0] + vr * e2[0], a.y + ur * e1[1] + vr * e2[1], a.z + ur * e1[2] + vr * e2[2]};
+    const Point3 q{a.x + ur * e1.x + vr * e2.x, a.y + ur * e1.y + vr * e2.y, a.z + ur * e1.z + vr * e2.z};
     if (!(w.x0 < p.x && p.x < w.x1 && w.y0 < p.y && p.y < w.y1) || !strictly_inside(t, q)) continue;
     if (segment_meets_other(scene, p, q, target)) continue;
     return {p, q};

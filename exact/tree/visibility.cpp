@@ -3,6 +3,7 @@
 #include "exact/tree/builder.hpp"
 #include "exact/polyhedra/grassmann.hpp"
 #include "exact/core/polygon_normal.hpp"
+#include "exact/core/vec3.hpp"
 #include "exact/tree/ray_engine.hpp"
 
 #include <functional>
@@ -12,17 +13,9 @@ namespace psp {
 
 namespace {
 
-struct V3 {
-  Rat x, y, z;
-};
-V3 sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-Rat dot3(const V3& a, const Point3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-bool zero(const V3& a) { return a.x == 0 && a.y == 0 && a.z == 0; }
-
 // Newell's normal: never zero for an accepted polygon, even when its first
 // three vertices are collinear (exact/core/polygon_normal.hpp).
-V3 normal_of(const Polygon& p) {
+Vec3 normal_of(const Polygon& p) {
   const Normal3 n = newell_normal(p);
   return {n.x, n.y, n.z};
 }
@@ -32,11 +25,11 @@ V3 normal_of(const Polygon& p) {
 std::optional<SeparatingPlane> separating_plane(const Polygon& p, const Polygon& q) {
   // Candidate normals (separating axes): the two face normals, the cross
   // products of their edges, and the in-plane edge normals (coplanar case).
-  std::vector<V3> axes = {normal_of(p), normal_of(q)};
+  std::vector<Vec3> axes = {normal_of(p), normal_of(q)};
   auto edges = [](const Polygon& a) {
-    std::vector<V3> e;
+    std::vector<Vec3> e;
     for (size_t i = 0; i < a.vertices.size(); ++i)
-      e.push_back(sub(a.vertices[(i + 1) % a.vertices.size()], a.vertices[i]));
+      e.push_back(a.vertices[(i + 1) % a.vertices.size()] - a.vertices[i]);
     return e;
   };
   for (const auto& e : edges(p))
@@ -44,10 +37,10 @@ std::optional<SeparatingPlane> separating_plane(const Polygon& p, const Polygon&
   for (const auto& e : edges(p)) axes.push_back(cross(normal_of(p), e));
   for (const auto& f : edges(q)) axes.push_back(cross(normal_of(q), f));
   for (const auto& n : axes) {
-    if (zero(n)) continue;
-    Rat pmin = dot3(n, p.vertices[0]), pmax = pmin, qmin = dot3(n, q.vertices[0]), qmax = qmin;
-    for (const auto& v : p.vertices) pmin = std::min(pmin, dot3(n, v)), pmax = std::max(pmax, dot3(n, v));
-    for (const auto& v : q.vertices) qmin = std::min(qmin, dot3(n, v)), qmax = std::max(qmax, dot3(n, v));
+    if (is_zero(n)) continue;
+    Rat pmin = dot(n, p.vertices[0]), pmax = pmin, qmin = dot(n, q.vertices[0]), qmax = qmin;
+    for (const auto& v : p.vertices) pmin = std::min(pmin, dot(n, v)), pmax = std::max(pmax, dot(n, v));
+    for (const auto& v : q.vertices) qmin = std::min(qmin, dot(n, v)), qmax = std::max(qmax, dot(n, v));
     // A below B along n with their relative interiors strictly apart: a
     // gap, or touching where at most one of them lies in the touching plane.
     auto apart = [](const Rat& amin, const Rat& amax, const Rat& bmin, const Rat& bmax) {
@@ -62,10 +55,10 @@ std::optional<SeparatingPlane> separating_plane(const Polygon& p, const Polygon&
 }
 
 bool coplanar(const Polygon& p, const Polygon& q) {
-  const V3 n = normal_of(p);
-  const Rat c = dot3(n, p.vertices[0]);
+  const Vec3 n = normal_of(p);
+  const Rat c = dot(n, p.vertices[0]);
   for (const auto& v : q.vertices)
-    if (dot3(n, v) != c) return false;
+    if (dot(n, v) != c) return false;
   return true;
 }
 
