@@ -81,7 +81,7 @@ Mesh read_mesh(std::istream& in, const std::string& name) {
   if (head.substr(0, 4) == "ply\n" || head == "ply\r\n") return read_ply_mesh(lines, name, 0);
   Mesh mesh;
   mesh.source = name;
-  text::Tokens first(name, lines, mesh.window_hint);
+  text::Tokens first(name, lines, mesh.hints);
   const bool obj = first.next() && is_obj_statement(first.tokens[0]);
   first.unget();
   if (obj) read_obj_tokens(first, mesh);

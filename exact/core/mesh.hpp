@@ -10,6 +10,7 @@
 // of a bad value.
 #pragma once
 
+#include "exact/core/query_hints.hpp"
 #include "exact/core/scene.hpp"
 
 #include <cstdint>
@@ -44,7 +45,9 @@ struct Mesh {
   // OBJ: the names of 'g'/'o' statements that faces follow ("default"
   // before any); OFF and PLY: one group, "all".
   std::vector<std::string> groups;
-  std::optional<std::string> window_hint;
+  // The psp comments (psp-window, psp-source, psp-target, psp-objects) and
+  // their lines; mesh_scene checks them against the faces.
+  text::FileHints hints;
 };
 
 const char* format_name(MeshFormat f);  // "OFF", "OBJ", "PLY ascii", ...

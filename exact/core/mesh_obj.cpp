@@ -28,7 +28,7 @@ std::string group_name(const std::vector<std::string_view>& tokens) {
 Mesh read_obj_mesh(text::LineReader& lines, const std::string& name) {
   Mesh mesh;
   mesh.source = name;
-  text::Tokens in(name, lines, mesh.window_hint);
+  text::Tokens in(name, lines, mesh.hints);
   read_obj_tokens(in, mesh);
   return mesh;
 }

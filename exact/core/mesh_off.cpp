@@ -22,7 +22,7 @@ size_t claimed(long count, size_t bytes, size_t per_line) {
 Mesh read_off_mesh(text::LineReader& lines, const std::string& name, size_t bytes) {
   Mesh mesh;
   mesh.source = name;
-  text::Tokens in(name, lines, mesh.window_hint);
+  text::Tokens in(name, lines, mesh.hints);
   read_off_tokens(in, mesh, bytes);
   return mesh;
 }

@@ -50,7 +50,7 @@ class BodyReader {
     mesh.source = name_;
     mesh.format = h_.format;
     mesh.groups = {"all"};
-    mesh.window_hint = h_.window_hint;
+    mesh.hints = h_.hints;
     auto table = std::make_shared<PolygonVertices::Table>();
     mesh.vertices = table;
     nv_ = h_.vertex >= 0 ? h_.elements[h_.vertex].count : 0;

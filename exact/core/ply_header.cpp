@@ -63,7 +63,7 @@ Header read_header(text::LineReader& in, const std::string& name) {
       break;
     }
     if (key == "comment") {
-      text::window_comment(name, in.number(), raw.substr(raw.find("comment") + 7), h.window_hint);
+      text::hint_comment(name, in.number(), raw.substr(raw.find("comment") + 7), h.hints);
     } else if (key == "obj_info") {
       continue;
     } else if (key == "format") {

@@ -39,7 +39,7 @@ struct Element {
 struct Header {
   MeshFormat format = MeshFormat::PlyAscii;
   std::vector<Element> elements;
-  std::optional<std::string> window_hint;  // from "comment psp-window: ..."
+  text::FileHints hints;  // from "comment psp-window: ...", "comment psp-source: ...", ...
   // Roles: the element 'vertex' with its x, y, z properties, the element
   // 'face' with its list 'vertex_indices' (or 'vertex_index'); -1: absent.
   int vertex = -1, face = -1;

@@ -60,6 +60,9 @@ std::string to_off(const Scene& scene, const Window* window) {
   std::ostringstream out;
   out << "OFF\n";
   if (window) out << "# psp-window: " << to_string(*window) << "\n";
+  if (scene.source_hint) out << "# psp-source: " << *scene.source_hint << "\n";
+  if (scene.target_hint) out << "# psp-target: " << *scene.target_hint << "\n";
+  if (scene.objects_hint) out << "# psp-objects: " << *scene.objects_hint << "\n";
   size_t nv = 0;
   for (const auto& p : scene.polygons) nv += p.vertices.size();
   out << nv << ' ' << scene.polygons.size() << " 0\n";

@@ -206,6 +206,9 @@ struct Scene {
   // them from a mesh file: faces, OBJ groups, components or face ranges).
   std::vector<int> object_of_polygon;
   std::vector<std::string> object_names;
+  // A from-region query (SPEC §8) named by file comments, checked by
+  // exact/core/query_hints.hpp: "# psp-source:", "# psp-target:", "# psp-objects:".
+  std::optional<std::string> source_hint, target_hint, objects_hint;
 };
 
 // The objects of a scene, either way it stores them.
@@ -263,7 +266,8 @@ Scene parse_off(const std::string& text, const std::string& name);
 Scene parse_obj(const std::string& text, const std::string& name);
 
 // OFF text of the scene (exact coordinates). The window, if given, is
-// written as a "# psp-window:" comment that read_scene picks up again.
+// written as a "# psp-window:" comment that read_scene picks up again, and
+// so are the scene's query hints (source, target, objects) when it has them.
 std::string to_off(const Scene& scene, const Window* window = nullptr);
 
 }  // namespace psp

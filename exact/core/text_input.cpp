@@ -128,7 +128,7 @@ bool Tokens::next() {
   std::string_view raw;
   while (lines_.next(raw)) {
     if (const size_t hash = raw.find('#'); hash != std::string_view::npos) {
-      window_comment(name_, lines_.number(), raw.substr(hash + 1), hint_);
+      hint_comment(name_, lines_.number(), raw.substr(hash + 1), hints_);
       raw = raw.substr(0, hash);
     }
     split(raw, tokens);

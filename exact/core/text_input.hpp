@@ -3,6 +3,7 @@
 // bytes for binary PLY. Only the current line (or a few bytes) is held.
 #pragma once
 
+#include "exact/core/query_hints.hpp"
 #include "exact/core/scene.hpp"
 
 #include <cstdint>
@@ -49,12 +50,13 @@ class LineReader {
   int number_ = 0;
 };
 
-// The tokens of the next line that has any ('#' starts a comment); a
-// "psp-window:" value in a comment is checked and kept in the scene's hint.
+// The tokens of the next line that has any ('#' starts a comment); the psp
+// comments ("psp-window:", "psp-source:", "psp-target:", "psp-objects:")
+// are read into `hints` (query_hints.hpp's hint_comment).
 class Tokens {
  public:
-  Tokens(const std::string& name, LineReader& lines, std::optional<std::string>& hint)
-      : name_(name), lines_(lines), hint_(hint) {}
+  Tokens(const std::string& name, LineReader& lines, FileHints& hints)
+      : name_(name), lines_(lines), hints_(hints) {}
 
   bool next();  // false at the end of the input
   // The next call of next() gives the current tokens again (they stay
@@ -66,7 +68,7 @@ class Tokens {
  private:
   const std::string& name_;
   LineReader& lines_;
-  std::optional<std::string>& hint_;
+  FileHints& hints_;
   bool unread_ = false;
 };
 
