@@ -1,5 +1,5 @@
 // psp tables [--markdown | --json]: the project's tables of concepts -- trims,
-// arithmetic modes, fuzz scene families, theorems -- printed from the one
+// arithmetic modes, fuzz scene families, apertures, theorems -- printed from the one
 // place each is defined. docs/tables.md is `psp tables --markdown` (a test
 // keeps it current).
 #include "cli/args.hpp"
@@ -7,6 +7,7 @@
 #include "cli/exit_status.hpp"
 #include "cli/json.hpp"
 #include "exact/core/exit_codes.hpp"
+#include "exact/core/query_scenes.hpp"
 #include "exact/core/trims.hpp"
 #include "exact/core/version.hpp"
 #include "exact/tools/pipeline.hpp"
@@ -39,6 +40,10 @@ std::vector<Table> tables() {
   Table fam{"families", "Fuzz scene families", "fuzz/families.cpp (rows())", {"--families", "what it generates"}, {}};
   for (const auto& f : fuzz::families()) fam.rows.push_back({f.name, f.summary});
   out.push_back(fam);
+  Table ap{"apertures", "Apertures (query scenes with their answer)", "exact/core/aperture_scenes.cpp (rows())",
+           {"psp gen --aperture", "answer", "the scene"}, {}};
+  for (const auto& a : apertures()) ap.rows.push_back({a.name, to_string(a.expected), a.summary});
+  out.push_back(ap);
   Table th{"theorems", "Theorems", "exact/tools/theorems.cpp (theorems())",
            {"psp theorem", "claim", "expected", "note"}, {}};
   for (const auto& t : theorems())
@@ -63,7 +68,7 @@ int cmd_tables(int argc, char** argv) {
   Args args("tables", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp tables [--markdown | --json]\n"
-                 "The tables of trims, arithmetic modes, fuzz scene families and theorems.\n"
+                 "The tables of trims, arithmetic modes, fuzz scene families, apertures and theorems.\n"
               << Args::usage(specs) << kExitCodesHelp;
     return kExitOk;
   }

@@ -25,12 +25,12 @@ long FuzzCampaign::bugs() const {
 }
 
 void print_fuzz_table(std::FILE* to, const FuzzCampaign& c) {
-  std::fprintf(to, "%-10s %7s %11s %11s %8s %10s %9s %9s %9s %9s %6s %7s\n", "family", "scenes", "float_trees",
+  std::fprintf(to, "%-19s %7s %11s %11s %8s %10s %9s %9s %9s %9s %6s %7s\n", "family", "scenes", "float_trees",
                "float_trims", "errors", "decisions%", "meets", "plane/ray", "ray/quad", "boundary", "CGV", "BUGS");
   for (const auto& f : c.families) {
     const auto it = c.stats.find(f);
     const FamilyStats st = it == c.stats.end() ? FamilyStats{} : it->second;
-    std::fprintf(to, "%-10s %7ld %11ld %11ld %8ld %10.4f %9ld %9ld %9ld %9ld %6ld %7ld\n", f.c_str(), st.scenes,
+    std::fprintf(to, "%-19s %7ld %11ld %11ld %8ld %10.4f %9ld %9ld %9ld %9ld %6ld %7ld\n", f.c_str(), st.scenes,
                  st.float_trees, st.float_trims, st.float_errors, percent(st.wrong_decisions, st.decisions),
                  degenerate(st, "edge lines meeting"), degenerate(st, "hyperplane through a ray"),
                  degenerate(st, "ray on the quadric"), degenerate(st, "real line only on a boundary"),

@@ -1,6 +1,9 @@
 #include "fuzz/families.hpp"
 
+#include "exact/core/query_scenes.hpp"
+
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 namespace psp::fuzz {
@@ -212,6 +215,41 @@ Scene polygons(SplitMix64& g, int size, bool collinear) {
   return s;
 }
 
+// The smallest window below the whole scene: its bounding box in x and y,
+// a quarter of its height below it (at least 1).
+Window window_below(const Scene& s) {
+  Point3 lo = s.polygons.front().vertices.front(), hi = lo;
+  for (const auto& p : s.polygons)
+    for (const auto& v : p.vertices) {
+      lo = Point3{std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+      hi = Point3{std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+    }
+  return Window{lo.x, lo.y, hi.x, hi.y, lo.z - std::max(Rat(1), Rat((hi.z - lo.z) / 4))};
+}
+
+// A from-region query scene (issue 12) as a window scene, at most `size`
+// polygons kept (the first ones).
+void from_query(FuzzScene& f, QueryScene q, int size) {
+  if (static_cast<int>(q.scene.polygons.size()) > size) q.scene.polygons.resize(static_cast<size_t>(std::max(1, size)));
+  const auto w = source_window(q);
+  f.window = w ? *w : window_below(q.scene);
+  f.scene = q.scene;
+  f.note = q.name + ": " + to_string(q.expected) + (w ? " (the window is the source)" : " (a window below the scene)");
+}
+
+// One of the named apertures, upright, k in 1..30.
+void aperture(FuzzScene& f, SplitMix64& g, int size, const std::vector<std::string>& names) {
+  ApertureOptions o;
+  o.name = names[static_cast<size_t>(g.uniform(0, static_cast<std::int64_t>(names.size()) - 1))];
+  o.k = static_cast<int>(g.uniform(1, 30));
+  o.seed = g.next();
+  o.upright = true;
+  int grid = 1;  // mesh-crack: 2 grid^2 + 1 polygons within size
+  while (2 * (grid + 1) * (grid + 1) + 1 <= size) ++grid;
+  o.grid = grid;
+  from_query(f, aperture_scene(o), std::max(size, 2 * grid * grid + 1));
+}
+
 }  // namespace
 
 FuzzScene near_degenerate(std::uint64_t seed, int k, int size) {
@@ -287,6 +325,45 @@ const std::vector<FamilyRow>& rows() {
        [](FuzzScene& f, SplitMix64& g, int size) { f.scene = polygons(g, size, false); }},
       {{"collinear", "convex polygons with collinear vertices and collinear first corners"},
        [](FuzzScene& f, SplitMix64& g, int size) { f.scene = polygons(g, size, true); }},
+      // Issue 12's query scenes (exact/core/query_scenes.hpp), each kept whole
+      // (an aperture's answer needs all of it): the window is the source when
+      // the source is one, else a window below the scene.
+      {{"slit", "two coplanar walls with a slit of width 16*2^-k (from-region: VISIBLE)"},
+       [](FuzzScene& f, SplitMix64& g, int size) { aperture(f, g, size, {"slit"}); }},
+      {{"crack", "two coplanar walls abutting exactly (from-region: HIDDEN)"},
+       [](FuzzScene& f, SplitMix64& g, int size) { aperture(f, g, size, {"crack"}); }},
+      {{"near-depth", "walls 16*2^-k apart in depth meeting, overlapping or gapping in view"},
+       [](FuzzScene& f, SplitMix64& g, int size) {
+         aperture(f, g, size, {"near-depth", "near-depth-overlap", "near-depth-gap"});
+       }},
+      {{"mesh-crack", "a triangulated wall with shared edges before a target (grid grows with --size)"},
+       [](FuzzScene& f, SplitMix64& g, int size) { aperture(f, g, size, {"mesh-crack"}); }},
+      {{"touching-target", "a target sharing an edge or a vertex with an occluder, hidden or in view"},
+       [](FuzzScene& f, SplitMix64& g, int size) { aperture(f, g, size, {"touching-hidden", "touching-visible"}); }},
+      {{"shared-edge", "a target on the source's edge (from-region only: the source is not in the scene)"},
+       [](FuzzScene& f, SplitMix64& g, int size) { aperture(f, g, size, {"shared-edge", "shared-edge-hidden"}); }},
+      {{"collinear-occluders", "the crack and the slit with collinear vertices on walls and target"},
+       [](FuzzScene& f, SplitMix64& g, int size) { aperture(f, g, size, {"collinear-crack", "collinear-slit"}); }},
+      {{"plane-crossing", "an occluder crossing the source's plane (window below the scene)"},
+       [](FuzzScene& f, SplitMix64& g, int size) {
+         aperture(f, g, size, {"plane-crossing", "plane-crossing-visible"});
+       }},
+      {{"city", "the first --size faces of a city of boxes with a ground (window below the ground)"},
+       [](FuzzScene& f, SplitMix64& g, int size) {
+         CityOptions o;
+         o.boxes = std::max(1, size / 5);
+         o.ground = size > 5 * o.boxes;
+         o.seed = g.next();
+         from_query(f, city_scene(o), size);
+       }},
+      {{"terrain", "a height field of 2 n^2 triangles, n^2 <= --size / 2 (window below it)"},
+       [](FuzzScene& f, SplitMix64& g, int size) {
+         TerrainOptions o;
+         o.cells = 1;
+         while (2 * (o.cells + 1) * (o.cells + 1) <= size) ++o.cells;
+         o.seed = g.next();
+         from_query(f, terrain_scene(o), size);
+       }},
   };
   return table;
 }
