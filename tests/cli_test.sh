@@ -83,6 +83,35 @@ check "unknown option named" grep -q "unknown option '--bogus'" "$TMP/err"
 check "bad window exits 2" test "$rc" -eq 2
 check "bad window explained" grep -q "five values" "$TMP/err"
 
+# gen's query scenes (issue 12): the query in comments, read back by build.
+"$PSP" gen --aperture crack --k 12 --seed 3 --upright -o "$TMP/crack.off"
+check "aperture names its source" grep -q '^# psp-source: ' "$TMP/crack.off"
+check "aperture names its target face" grep -qE '^# psp-target: face [0-9]+$' "$TMP/crack.off"
+check "aperture says its answer" grep -q '^# psp-expected: hidden: ' "$TMP/crack.off"
+check "an upright source is the window" grep -q '^# psp-window: ' "$TMP/crack.off"
+"$PSP" build "$TMP/crack.off" --trim v --quiet --json >"$TMP/crack.json"
+check "build reads a query scene" grep -q '"faces": 3' "$TMP/crack.json"
+"$PSP" gen --aperture slit --k 30 -o "$TMP/slit.off"
+check "a VISIBLE aperture has its witness" grep -q '^# psp-witness: ' "$TMP/slit.off"
+check "same seed, same file" cmp -s "$TMP/slit.off" <("$PSP" gen --aperture slit --k 30)
+"$PSP" gen --city 100 --seed 2 -o "$TMP/city.off"
+check "city of 100 boxes: 501 faces" grep -qE '^[0-9]+ 501 0$' "$TMP/city.off"
+check "city objects" grep -q '^# psp-objects: 5\*100 1$' "$TMP/city.off"
+check "city target is a box" grep -qE '^# psp-target: object [0-9]+$' "$TMP/city.off"
+check "terrain of 200 triangles" grep -qE '^[0-9]+ 200 0$' <("$PSP" gen --terrain 10)
+"$PSP" gen --aperture door 2>"$TMP/err"; rc=$?
+check "unknown aperture exits 2" test "$rc" -eq 2
+check "unknown aperture lists the names" grep -q "one of slit, crack" "$TMP/err"
+"$PSP" gen --city 5 --k 3 2>"$TMP/err"; rc=$?
+check "--k without --aperture exits 2" test "$rc" -eq 2
+"$PSP" gen --city 5 --terrain 3 2>"$TMP/err"; rc=$?
+check "two kinds of scene exit 2" test "$rc" -eq 2
+printf 'OFF\n# psp-target: face 9\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$TMP/badq.off"
+"$PSP" build "$TMP/badq.off" 2>"$TMP/err"; rc=$?
+check "a bad query comment exits 2" test "$rc" -eq 2
+check "a bad query comment names its line" grep -q 'badq.off:2: psp query comment: target face 9 out of range' "$TMP/err"
+check "gen --help lists the apertures" grep -q 'plane-crossing-visible' <("$PSP" gen --help)
+
 # The shared vectors through the command line.
 v=$("$PSP" build "$DATA/vectors/random3.off" --window 0,0,64,64,-16 --json --quiet)
 check "random3 leaves via CLI" grep -q '"leaves": 217,' <<<"$v"
