@@ -105,11 +105,23 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
 
 // ------------------------------------------------------ single cells ---
 
+Vec6<Int> ray_sum(const Cone<Int>& cell) {
+  Vec6<Int> sum{};
+  for (size_t i = 0; i < cell.ray_count(); ++i)
+    for (int k = 0; k < 6; ++k) sum[k] += cell.ray(i)[k];
+  return sum;
+}
+
+std::optional<std::pair<Point3, Point3>> real_line_in_cell(const Cone<Int>& cell, const EmptinessResult<Int>& r,
+                                                           const Vec6<Int>& interior) {
+  std::vector<Vec6<Int>> constraints;
+  for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(cell.facet(f));
+  return real_line_inside(constraints, *r.positive, *r.negative, interior, cell.rays());
+}
+
 const Vec6<Int>& CellCertifier::interior(const Cell& cell, long key) {
   if (interior_key_ != key) {
-    for (auto& x : interior_) x = 0;
-    for (size_t i = 0; i < cell.ray_count(); ++i)
-      for (int k = 0; k < 6; ++k) interior_[k] += cell.ray(i)[k];
+    interior_ = ray_sum(cell);
     interior_key_ = key;
   }
   return interior_;
@@ -225,9 +237,7 @@ std::string CellCertifier::empty(const Cell& cell, int tau, const std::optional<
 
 std::optional<std::string> CellCertifier::real_line(const Cell& cell, const EmptinessResult<Int>& r,
                                                     long key) {
-  std::vector<Vec6<Int>> constraints;
-  for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(cell.facet(f));
-  const auto line = real_line_inside(constraints, *r.positive, *r.negative, interior(cell, key), cell.rays());
+  const auto line = real_line_in_cell(cell, r, interior(cell, key));
   if (!line) {
     ++stats.uncertified;
     ++stats.uncertified_lines;

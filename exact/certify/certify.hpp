@@ -49,6 +49,14 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
                                                           const Vec6<Int>& interior,
                                                           const std::vector<Vec6<Int>>& rays);
 
+// The sum of a cone's rays: a strictly interior point of a pointed cone.
+Vec6<Int> ray_sum(const Cone<Int>& cell);
+
+// real_line_inside for a cell whose emptiness test found points with Q > 0
+// and Q < 0 (r.positive, r.negative), from its facets and rays.
+std::optional<std::pair<Point3, Point3>> real_line_in_cell(const Cone<Int>& cell, const EmptinessResult<Int>& r,
+                                                           const Vec6<Int>& interior);
+
 // Certificates about single cells, shared by the build's engine and the
 // visibility trim (exact/tree/visibility.hpp). Each returns the text of a fact's
 // arguments in docs/certificate-format.md; failures count as uncertified

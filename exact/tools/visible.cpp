@@ -191,12 +191,7 @@ class Search {
       return false;
     }
     if (answer.witness) return true;  // counting every cell: keep the first witness
-    std::vector<Vec6<Int>> constraints;
-    for (size_t f = 0; f < c.facet_count(); ++f) constraints.push_back(c.facet(f));
-    Vec6<Int> interior{};
-    for (size_t i = 0; i < c.ray_count(); ++i)
-      for (int k = 0; k < 6; ++k) interior[k] += c.ray(i)[k];
-    const auto line = real_line_inside(constraints, *r.positive, *r.negative, interior, c.rays());
+    const auto line = real_line_in_cell(c, r, ray_sum(c));
     if (!line) throw std::logic_error("visible: a non-empty free cell without a rational real line");
     answer.witness = endpoints(line->first, line->second);
     answer.witness_face = face_;
