@@ -113,6 +113,11 @@ VisibleAnswer visible(const Scene& scene, const Window& window, const std::vecto
   return visible_from_window(scene, window, target, options);
 }
 
+VisibleAnswer visible(const Scene& scene, const Source& source, const std::vector<int>& target,
+                      const VisibleOptions& options) {
+  return visible_from(scene, source, target, options);
+}
+
 View render(const Tree& tree, const ViewOptions& options) {
   return render_view(tree.tree(), tree.scene(), options);
 }

@@ -12,6 +12,8 @@ namespace {
 py::dict stats(const psp::VisibleStats& s) {
   py::dict d;
   d["occluders"] = s.occluders;
+  d["behind_source"] = s.behind_source;
+  d["culled"] = s.culled;
   d["occluders_in_play"] = s.occluders_in_play;
   d["cells"] = s.cells;
   d["splits"] = s.splits;
@@ -20,6 +22,8 @@ py::dict stats(const psp::VisibleStats& s) {
   d["free_cells"] = s.free_cells;
   d["emptiness_tests"] = s.emptiness_tests;
   d["seconds"] = s.seconds;
+  d["seconds_cull"] = s.seconds_cull;
+  d["seconds_search"] = s.seconds_search;
   return d;
 }
 
@@ -29,6 +33,15 @@ psp::VisibleAnswer visible(const psp::Scene& scene, const psp::Window& window, c
   o.early_exit = early_exit;
   py::gil_scoped_release release;
   return psp::visible(scene, window, target, o);
+}
+
+psp::VisibleAnswer visible_source(const psp::Scene& scene, const std::string& source, const std::vector<int>& target,
+                                  bool early_exit) {
+  psp::VisibleOptions o;
+  o.early_exit = early_exit;
+  const psp::Source s = psp::parse_source(source);  // std::invalid_argument becomes ValueError
+  py::gil_scoped_release release;
+  return psp::visible(scene, s, target, o);
 }
 
 }  // namespace
@@ -54,6 +67,8 @@ void bind_visible(py::module_& m) {
         return std::string("<psp.VisibleAnswer ") + (a.visible ? "VISIBLE" : "HIDDEN") + ">";
       });
   m.def("_visible", &visible, py::arg("scene"), py::arg("window"), py::arg("target"), py::arg("early_exit"));
+  m.def("_visible_source", &visible_source, py::arg("scene"), py::arg("source"), py::arg("target"),
+        py::arg("early_exit"));
 }
 
 }  // namespace psp_python

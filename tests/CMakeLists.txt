@@ -24,6 +24,7 @@ add_executable(psp_tests
   test_tables.cpp
   test_render.cpp
   test_visible.cpp
+  test_visible_source.cpp
   test_query_scenes.cpp
 )
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.

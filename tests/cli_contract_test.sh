@@ -58,6 +58,27 @@ exits $USAGE "visible: no target" "$PSP" visible "$S"
 exits $USAGE "visible: face out of range" "$PSP" visible "$S" --target-face 99
 exits $USAGE "visible: malformed scene" "$PSP" visible "$TMP/bad.off" --target-face 0
 full "visible" "$PSP" visible "$S" --target-face 0 --json
+# visible: the source as a polygon (inline, a file, a face), the target as a polygon or an object
+H="$DATA/hidden_square.off" SQ="0,0,0;10,0,0;10,10,0;0,10,0"
+exits $OK "visible: --source inline" "$PSP" visible "$H" --source "$SQ" --target-face 1
+check "visible: --source inline: HIDDEN" grep -q '^HIDDEN' "$TMP/out"
+exits $OK "visible: --source facing down" "$PSP" visible "$H" --source "0,10,0;10,10,0;10,0,0;0,0,0" --target-face 0
+check "visible: facing down sees nothing above" grep -q '^HIDDEN' "$TMP/out"
+exits $OK "visible: --source far beside the wall" "$PSP" visible "$H" --source "195,0,0;205,0,0;205,10,0;195,10,0" --target-face 1 --json
+check "visible: beside the wall: VISIBLE" grep -q '"answer": "VISIBLE"' "$TMP/out"
+printf 'OFF\n3 1 0\n0 0 0\n10 0 0\n0 10 0\n3 0 1 2\n' >"$TMP/tri.off"
+exits $OK "visible: --source FILE" "$PSP" visible "$H" --source "$TMP/tri.off" --target-face 0
+check "visible: --source FILE: the wall is VISIBLE" grep -q '^VISIBLE' "$TMP/out"
+exits $OK "visible: --source-face" "$PSP" visible "$H" --source-face 0 --target-face 1
+check "visible: from the wall, the square is VISIBLE" grep -q '^VISIBLE' "$TMP/out"
+exits $OK "visible: --target POLY" "$PSP" visible "$H" --source "$SQ" --target "1,1,3;2,1,3;2,2,3" --json
+check "visible: a target under the wall is VISIBLE" grep -q '"target": \[2\]' "$TMP/out"
+exits $OK "visible: --target-object" "$PSP" visible "$H" --source "$SQ" --target-object 1
+exits $USAGE "visible: non-convex source" "$PSP" visible "$H" --source "0,0,0;4,0,0;1,1,0;0,4,0" --target-face 1
+exits $USAGE "visible: --source and --window" "$PSP" visible "$H" --source "$SQ" --window 0,0,10,10,0 --target-face 1
+exits $USAGE "visible: a source file of two faces" "$PSP" visible "$H" --source "$H" --target-face 1
+exits $USAGE "visible: unknown object" "$PSP" visible "$H" --source "$SQ" --target-object chair
+exits $USAGE "visible: two targets" "$PSP" visible "$H" --target-face 1 --target-object 1
 # tables
 exits $OK "tables" "$PSP" tables
 exits $OK "tables --json" "$PSP" tables --json

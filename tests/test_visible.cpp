@@ -83,6 +83,9 @@ TEST_CASE("visible: agrees with the CGV visibility map on random scenes, with ch
         VisibleOptions lazy;
         lazy.emptiness_on_split = false;
         CHECK(visible_from_window(s, w, {f}, lazy).visible == a.visible);
+        VisibleOptions uncut;
+        uncut.shaft_culling = false;
+        CHECK(visible_from_window(s, w, {f}, uncut).visible == a.visible);
       }
     }
   // Both answers occur (else the comparison proves little).

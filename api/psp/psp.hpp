@@ -119,9 +119,12 @@ Tree build(const Scene& scene, const Window& window, const BuildOptions& options
 /// whose first hit lies in the target have interior in line space? A
 /// VISIBLE answer carries a rational witness p -> q (p strictly inside the
 /// window, q strictly inside a target face, the segment missing every other
-/// closed polygon, checked exactly). proofs-notes/from-region.md. This step
-/// takes SPEC §2's rectangular window as the source.
+/// closed polygon, checked exactly). proofs-notes/from-region.md.
 VisibleAnswer visible(const Scene& scene, const Window& window, const std::vector<int>& target,
+                      const VisibleOptions& options = {});
+/// The same from any convex planar source polygon (SPEC §8: make_source or
+/// parse_source("x,y,z;x,y,z;..."); the lines leave it along n_S).
+VisibleAnswer visible(const Scene& scene, const Source& source, const std::vector<int>& target,
                       const VisibleOptions& options = {});
 
 // ------------------------------------------------------------ pictures ---

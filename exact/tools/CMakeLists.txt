@@ -3,7 +3,7 @@
 # checks, and the pictures (views, scene pictures, exports). The one layer of
 # exact/ that may use the independent checker.
 add_library(psp_tools pipeline.cpp experiment.cpp audit.cpp theorems.cpp skeleton_lemma.cpp
-  ray_shoot.cpp tree_file.cpp visible.cpp
+  ray_shoot.cpp tree_file.cpp visible.cpp shaft.cpp
   # pictures/: what the library computes, drawn (docs/render.md)
   pictures/image_io.cpp pictures/palette.cpp pictures/canvas.cpp pictures/render.cpp
   pictures/scene_picture.cpp pictures/export.cpp)

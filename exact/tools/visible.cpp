@@ -9,18 +9,24 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <stdexcept>
 
 namespace psp {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+Vec3 normal_vec(const Polygon& poly) {
+  const Normal3 n = newell_normal(poly);
+  return {n.x, n.y, n.z};
+}
+
 // Does the closed segment p + t (q - p), t in [0, 1], meet the closed convex
 // polygon? Cyrus-Beck in the polygon's plane after cutting the segment there.
 bool segment_meets(const Polygon& poly, const Point3& p, const Point3& q) {
-  const Normal3 nn = newell_normal(poly);
-  const Vec3 n{nn.x, nn.y, nn.z};
+  const Vec3 n = normal_vec(poly);
   const Point3& v0 = poly.vertices[0];
   const Rat sp = dot(n, (p - v0)), sq = dot(n, (q - v0));
   if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) return false;
@@ -51,59 +57,101 @@ Point3 along(const Point3& p, const Point3& q, const Rat& t) {
   return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z)};
 }
 
+// Is q strictly inside the convex polygon (in its plane)?
+bool strictly_inside(const Polygon& poly, const Point3& q) {
+  const Vec3 n = normal_vec(poly);
+  if (dot(n, (q - poly.vertices[0])) != 0) return false;
+  const size_t m = poly.vertices.size();
+  for (size_t i = 0; i < m; ++i) {
+    const Point3& a = poly.vertices[i];
+    const Point3& b = poly.vertices[(i + 1) % m];
+    if (dot(cross(n, (b - a)), (q - a)) <= 0) return false;
+  }
+  return true;
+}
+
+std::vector<Vec6<Int>> edge_normals(const Polygon& poly) {
+  std::vector<Vec6<Int>> out;
+  const size_t m = poly.vertices.size();
+  for (size_t i = 0; i < m; ++i)
+    out.push_back(hyperplane_normal(plucker_integer(poly.vertices[i], poly.vertices[(i + 1) % m])));
+  return out;
+}
+
+// Affine coordinates in a polygon's plane: x = a + u e1 + v e2, over a
+// spanning corner, so that rounding u, v keeps the point in the plane.
+struct PlaneFrame {
+  Point3 a;
+  Vec3 e1, e2, g;
+  explicit PlaneFrame(const std::vector<Point3>& v) : a(v[0]) {
+    Polygon p;
+    p.vertices = v;
+    const Vec3 n = normal_vec(p);
+    size_t i2 = 2;
+    for (; i2 < v.size(); ++i2)
+      if (dot(cross(v[1] - a, v[i2] - a), n) != 0) break;
+    e1 = v[1] - a;
+    e2 = v[i2 % v.size()] - a;
+    g = cross(e1, e2);
+  }
+  // Cramer's rule in the plane: u = ((r x e2) . g) / (g . g), v = ((e1 x r) . g) / (g . g).
+  std::pair<Rat, Rat> coordinates(const Point3& x) const {
+    const Vec3 r = x - a;
+    const Rat gg = dot(g, g);
+    return {dot(cross(r, e2), g) / gg, dot(cross(e1, r), g) / gg};
+  }
+  Point3 point(const Rat& u, const Rat& v) const {
+    return {a.x + u * e1.x + v * e2.x, a.y + u * e1.y + v * e2.y, a.z + u * e1.z + v * e2.z};
+  }
+};
+
+Rat rounded(const Rat& x, const Int& grid) {
+  Int f;
+  mpz_fdiv_q(f.get_mpz_t(), Int(x.get_num() * grid * 2 + x.get_den()).get_mpz_t(), Int(2 * x.get_den()).get_mpz_t());
+  Rat r(f, grid);
+  r.canonicalize();  // GMP's operations need canonical fractions
+  return r;
+}
+
+bool in_target(const std::vector<int>& target, int k) {
+  return std::find(target.begin(), target.end(), k) != target.end();
+}
+
 // One occluder as the search sees it: its edge hyperplanes and the
 // separator that orders it against the target face.
 struct Occluder {
   int polygon;
+  const Polygon* shape;  // its part beyond the source
   std::vector<Hyperplane<Int>> edges;
-  std::optional<Hyperplane<Int>> before_target;  // positive side: the occluder is crossed first
+  // Positive side: the occluder is crossed first. Made when first needed:
+  // most occluders are gone from a cell by their edges alone.
+  mutable std::optional<Hyperplane<Int>> before_target;
 };
 
+// The search over the lines from the source to one target face.
 class Search {
  public:
-  Search(const Scene& scene, const Window& window, const std::vector<int>& target, int face,
-         const VisibleOptions& o, VisibleStats& st)
-      : scene_(scene), window_(window), target_(target), face_(face), o_(o), st_(st) {}
+  Search(const Source& source, const Polygon& face, int face_index, const VisibleOptions& o, VisibleStats& st)
+      : source_(source), face_(face), face_index_(face_index), o_(o), st_(st) {}
 
-  // Every occluder, ordered against this face; false when none can block.
-  void prepare(const std::vector<EdgeLine>& lines) {
-    const Polygon& t = scene_.polygons[static_cast<size_t>(face_)];
-    std::map<int, size_t> slot;
-    for (const auto& l : lines) {
-      if (std::find(target_.begin(), target_.end(), l.polygon) != target_.end()) continue;
-      auto it = slot.find(l.polygon);
-      if (it == slot.end()) {
-        const Polygon& o = scene_.polygons[static_cast<size_t>(l.polygon)];
-        Occluder oc{l.polygon, {}, std::nullopt};
-        // Coplanar with the face: a line crossing both meets them at one
-        // point, which lies in the target: such an occluder never blocks.
-        if (coplanar(o, t)) {
-          slot.emplace(l.polygon, SIZE_MAX);
-          continue;
-        }
-        const auto plane = separating_plane(o, t);
-        if (!plane)
-          throw std::invalid_argument("polygons " + std::to_string(l.polygon) + " and " + std::to_string(face_) +
-                                      " have no separating plane (they intersect): not supported yet");
-        oc.before_target.emplace(plane->normal);
-        it = slot.emplace(l.polygon, occluders_.size()).first;
-        occluders_.push_back(std::move(oc));
-      }
-      if (it->second != SIZE_MAX) occluders_[it->second].edges.emplace_back(hyperplane_normal(l.plucker));
-    }
+  // An occluder (its part beyond the source) that shaft culling kept.
+  void add(int polygon, const Polygon& o) {
+    // Coplanar with the face: a line crossing both meets them at one
+    // point, which lies in the target: such an occluder never blocks.
+    if (coplanar(o, face_)) return;
+    Occluder oc{polygon, &o, {}, std::nullopt};
+    for (const auto& h : edge_normals(o)) oc.edges.emplace_back(h);
+    occluders_.push_back(std::move(oc));
   }
 
   // The cells of lines crossing the face in direction sigma; true on a witness.
   bool run(int sigma, VisibleAnswer& answer) {
     Cone<Int> root = whole_space<Int>();
     try {
-      for (const auto& h : header_normals(window_)) add_halfspace(root, h);
-      for (const auto& l : edge_lines(face_scene())) {
-        Vec6<Int> h = hyperplane_normal(l.plucker);
-        add_halfspace(root, sigma > 0 ? h : negated(h));
-      }
+      for (const auto& h : source_header_normals(source_)) add_halfspace(root, h);
+      for (const auto& h : edge_normals(face_)) add_halfspace(root, sigma > 0 ? h : negated(h));
     } catch (const std::invalid_argument&) {
-      return false;  // no line crosses the window and the face this way
+      return false;  // no line crosses the source and the face this way
     }
     std::vector<int> all(occluders_.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
@@ -112,12 +160,6 @@ class Search {
   }
 
  private:
-  Scene face_scene() const {
-    Scene s;
-    s.polygons.push_back(scene_.polygons[static_cast<size_t>(face_)]);
-    return s;
-  }
-
   // What an occluder is to a cell: gone (no line of it crosses the occluder
   // before the face), blocking (every line does), or undecided, with a
   // hyperplane that cuts the cell.
@@ -133,6 +175,13 @@ class Search {
       if (s == Side::Cut && !cut) cut = &h;
     }
     if (cut) return Verdict::Undecided;
+    if (!o.before_target) {
+      const auto plane = separating_plane(*o.shape, face_);
+      if (!plane)
+        throw std::invalid_argument("polygons " + std::to_string(o.polygon) + " and " + std::to_string(face_index_) +
+                                    " have no separating plane beyond the source (they cross): not supported yet");
+      o.before_target.emplace(plane->normal);
+    }
     const Side order = classify(c, *o.before_target);
     if (order == Side::Negative) return Verdict::Gone;  // the face is crossed first
     if (order == Side::Positive) return Verdict::Blocks;
@@ -194,119 +243,178 @@ class Search {
     const auto line = real_line_in_cell(c, r, ray_sum(c));
     if (!line) throw std::logic_error("visible: a non-empty free cell without a rational real line");
     answer.witness = endpoints(line->first, line->second);
-    answer.witness_face = face_;
+    answer.witness_face = face_index_;
     return true;
   }
 
-  // The line's points on the window's plane and on the face's plane.
+  // The line's points on the source's plane and on the face's plane.
   std::pair<Point3, Point3> endpoints(const Point3& a, const Point3& b) const {
-    const Point3 p = along(a, b, (window_.z - a.z) / (b.z - a.z));
-    const Polygon& t = scene_.polygons[static_cast<size_t>(face_)];
-    const Normal3 nn = newell_normal(t);
-    const Vec3 n{nn.x, nn.y, nn.z};
-    const Rat ta = dot(n, (a - t.vertices[0])), tb = dot(n, (b - t.vertices[0]));
-    return {p, along(a, b, ta / (ta - tb))};
+    const Rat ha = height_above(source_, a), hb = height_above(source_, b);
+    const Vec3 n = normal_vec(face_);
+    const Rat ta = dot(n, (a - face_.vertices[0])), tb = dot(n, (b - face_.vertices[0]));
+    return {along(a, b, ha / (ha - hb)), along(a, b, ta / (ta - tb))};
   }
 
-  const Scene& scene_;
-  const Window& window_;
-  const std::vector<int>& target_;
-  int face_;
+  const Source& source_;
+  const Polygon& face_;
+  int face_index_;
   const VisibleOptions& o_;
   VisibleStats& st_;
   std::vector<Occluder> occluders_;
 };
 
-// Is q strictly inside the convex polygon (in its plane)?
-bool strictly_inside(const Polygon& poly, const Point3& q) {
-  const Normal3 nn = newell_normal(poly);
-  const Vec3 n{nn.x, nn.y, nn.z};
-  if (dot(n, (q - poly.vertices[0])) != 0) return false;
-  const size_t m = poly.vertices.size();
-  for (size_t i = 0; i < m; ++i) {
-    const Point3& a = poly.vertices[i];
-    const Point3& b = poly.vertices[(i + 1) % m];
-    if (dot(cross(n, (b - a)), (q - a)) <= 0) return false;
+}  // namespace
+
+VisibilityQuery::VisibilityQuery(const Scene& scene, const Source& source, const VisibleOptions& options)
+    : scene_(scene), source_(source), options_(options) {
+  std::vector<Box> boxes, all;
+  for (const auto& poly : scene.polygons) {
+    all.push_back(outward_box(poly.vertices));
+    in_plane_.push_back(std::all_of(poly.vertices.begin(), poly.vertices.end(),
+                                    [&](const Point3& x) { return height_above(source_, x) == 0; }));
+    beyond_.push_back(beyond_source(source_, poly));
+    if (!beyond_.back()) {
+      ++behind_;
+      continue;
+    }
+    boxed_.push_back(static_cast<int>(beyond_.size() - 1));
+    boxes.push_back(outward_box(beyond_.back()->vertices));
   }
+  boxes_ = BoxTree(std::move(boxes));
+  all_boxes_ = BoxTree(std::move(all));
+}
+
+bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p, const Point3& q) const {
+  if (!strictly_inside(source_, p) || !(height_above(source_, q) > 0)) return false;
+  bool in_face = false;
+  for (const int f : target)
+    in_face = in_face || (f >= 0 && static_cast<size_t>(f) < scene_.polygons.size() &&
+                          strictly_inside(scene_.polygons[static_cast<size_t>(f)], q));
+  if (!in_face) return false;
+  std::vector<int> near;
+  all_boxes_.overlapping(outward_box(std::vector<Point3>{p, q}), near);
+  for (const int k : near)
+    if (!in_plane_[static_cast<size_t>(k)] && !in_target(target, k) &&
+        segment_meets(scene_.polygons[static_cast<size_t>(k)], p, q))
+      return false;
   return true;
 }
 
-Rat rounded(const Rat& x, const Int& grid) {
-  Int f;
-  mpz_fdiv_q(f.get_mpz_t(), Int(x.get_num() * grid * 2 + x.get_den()).get_mpz_t(), Int(2 * x.get_den()).get_mpz_t());
-  Rat r(f, grid);
-  r.canonicalize();  // GMP's operations need canonical fractions
-  return r;
-}
-
-}  // namespace
-
-std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Window& w, int face, const std::vector<int>& target,
-                                          const std::pair<Point3, Point3>& witness) {
-  const Polygon& t = scene.polygons[static_cast<size_t>(face)];
-  // q in affine coordinates of the face's plane: q = a + u (b - a) + v (c - a)
-  // over a spanning corner, so that rounding u, v keeps q in the plane.
-  const Point3& a = t.vertices[0];
-  size_t i1 = 1, i2 = 2;
-  const Normal3 nn = newell_normal(t);
-  const Vec3 n{nn.x, nn.y, nn.z};
-  for (i2 = 2; i2 < t.vertices.size(); ++i2)
-    if (dot(cross((t.vertices[i1] - a), (t.vertices[i2] - a)), n) != 0) break;
-  const Vec3 e1 = (t.vertices[i1] - a), e2 = t.vertices[i2 % t.vertices.size()] - a;
-  const Vec3 g = cross(e1, e2);
-  const Vec3 r = (witness.second - a);
-  // Cramer's rule in the plane: u = ((r x e2) . g) / (g . g), v = ((e1 x r) . g) / (g . g).
-  const Rat gg = dot(g, g);
-  const Rat u = dot(cross(r, e2), g) / gg, v = dot(cross(e1, r), g) / gg;
+std::pair<Point3, Point3> VisibilityQuery::simpler(int face, const std::vector<int>& target,
+                                                   const std::pair<Point3, Point3>& witness) const {
+  const Polygon& t = scene_.polygons[static_cast<size_t>(face)];
+  const PlaneFrame fs(source_.corners), ft(t.vertices);
+  const auto [ps, pt] = fs.coordinates(witness.first);
+  const auto [qs, qt] = ft.coordinates(witness.second);
   for (unsigned k = 0; k <= 64; ++k) {
     const Int grid = Int(1) << k;
-    const Point3 p{rounded(witness.first.x, grid), rounded(witness.first.y, grid), w.z};
-    const Rat ur = rounded(u, grid), vr = rounded(v, grid);
-    const Point3 q{a.x + ur * e1.x + vr * e2.x, a.y + ur * e1.y + vr * e2.y, a.z + ur * e1.z + vr * e2.z};
-    if (!(w.x0 < p.x && p.x < w.x1 && w.y0 < p.y && p.y < w.y1) || !strictly_inside(t, q)) continue;
-    if (segment_meets_other(scene, p, q, target)) continue;
-    return {p, q};
+    const Point3 p = fs.point(rounded(ps, grid), rounded(pt, grid));
+    const Point3 q = ft.point(rounded(qs, grid), rounded(qt, grid));
+    if (is_witness(target, p, q)) return {p, q};
   }
   return witness;
 }
 
-bool segment_meets_other(const Scene& scene, const Point3& p, const Point3& q, const std::vector<int>& except) {
-  for (size_t k = 0; k < scene.polygons.size(); ++k) {
-    if (std::find(except.begin(), except.end(), static_cast<int>(k)) != except.end()) continue;
-    if (segment_meets(scene.polygons[k], p, q)) return true;
+VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
+  const auto start = Clock::now();
+  if (target.empty()) throw std::invalid_argument("visible: the target has no face");
+  for (const int f : target)
+    if (f < 0 || static_cast<size_t>(f) >= scene_.polygons.size())
+      throw std::invalid_argument("visible: target face " + std::to_string(f) + " is not in the scene (" +
+                                  std::to_string(scene_.polygons.size()) + " polygons)");
+  VisibleAnswer answer;
+  VisibleStats& st = answer.stats;
+  st.occluders = static_cast<long>(scene_.polygons.size() - target.size());
+  st.behind_source = behind_;
+  for (const int f : target) st.behind_source -= beyond_[static_cast<size_t>(f)] ? 0 : 1;
+  long boxed_occluders = static_cast<long>(boxed_.size());
+  for (const int f : target) boxed_occluders -= beyond_[static_cast<size_t>(f)] ? 1 : 0;
+  std::vector<int> candidates;
+  for (const int face : target) {
+    const auto& t = beyond_[static_cast<size_t>(face)];
+    if (!t) continue;  // no part of the face beyond the source: no line reaches it
+    auto cull_start = Clock::now();
+    Search s(source_, *t, face, options_, st);
+    candidates.clear();
+    long kept = 0;
+    if (options_.shaft_culling) {
+      const Shaft shaft(source_, *t);
+      boxes_.overlapping(shaft.box(), candidates);
+      for (int& c : candidates) c = boxed_[static_cast<size_t>(c)];
+      std::sort(candidates.begin(), candidates.end());  // file order, as without culling
+      for (const int k : candidates) {
+        if (in_target(target, k)) continue;
+        const Polygon& o = *beyond_[static_cast<size_t>(k)];
+        if (shaft.misses(o)) continue;
+        s.add(k, o);
+        ++kept;
+      }
+    } else {
+      for (const int k : boxed_) {
+        if (in_target(target, k)) continue;
+        s.add(k, *beyond_[static_cast<size_t>(k)]);
+        ++kept;
+      }
+    }
+    st.culled += boxed_occluders - kept;
+    st.seconds_cull += since(cull_start);
+    const auto search_start = Clock::now();
+    for (const int sigma : {+1, -1})
+      if (s.run(sigma, answer)) answer.visible = true;
+    st.seconds_search += since(search_start);
+    if (answer.visible && options_.early_exit) break;
   }
-  return false;
+  if (answer.witness) {
+    if (options_.simple_witness) answer.witness = simpler(answer.witness_face, target, *answer.witness);
+    const auto& [p, q] = *answer.witness;
+    // Belt and braces: the witness is checked in 3-D before it is given.
+    if (!is_witness(target, p, q))
+      throw std::logic_error("visible: the witness fails the exact segment test");
+  }
+  st.seconds = since(start);
+  return answer;
+}
+
+VisibleAnswer visible_from(const Scene& scene, const Source& source, const std::vector<int>& target,
+                           const VisibleOptions& options) {
+  return VisibilityQuery(scene, source, options).answer(target);
 }
 
 VisibleAnswer visible_from_window(const Scene& scene, const Window& window, const std::vector<int>& target,
                                   const VisibleOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  if (target.empty()) throw std::invalid_argument("visible: the target has no face");
+  return visible_from(scene, source_of(window), target, options);
+}
+
+std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Source& source, int face,
+                                          const std::vector<int>& target, const std::pair<Point3, Point3>& witness) {
+  return VisibilityQuery(scene, source).simpler(face, target, witness);
+}
+
+bool is_witness(const Scene& scene, const Source& source, const std::vector<int>& target, const Point3& p,
+                const Point3& q) {
+  if (!strictly_inside(source, p) || !(height_above(source, q) > 0)) return false;
+  bool in_face = false;
   for (const int f : target)
-    if (f < 0 || static_cast<size_t>(f) >= scene.polygons.size())
-      throw std::invalid_argument("visible: target face " + std::to_string(f) + " is not in the scene (" +
-                                  std::to_string(scene.polygons.size()) + " polygons)");
-  if (auto why = visibility_unsupported(scene, window)) throw std::invalid_argument("visible: " + *why);
-  VisibleAnswer answer;
-  answer.stats.occluders = static_cast<long>(scene.polygons.size() - target.size());
-  const std::vector<EdgeLine> lines = edge_lines(scene);
-  for (const int face : target) {
-    Search s(scene, window, target, face, options, answer.stats);
-    s.prepare(lines);
-    for (const int sigma : {+1, -1})
-      if (s.run(sigma, answer)) answer.visible = true;
-    if (answer.visible && options.early_exit) break;
+    in_face = in_face || (f >= 0 && static_cast<size_t>(f) < scene.polygons.size() &&
+                          strictly_inside(scene.polygons[static_cast<size_t>(f)], q));
+  if (!in_face) return false;
+  // A polygon in the source's plane (the source face itself, say) meets a
+  // line from the source only at p, never beyond it: not an occluder.
+  std::vector<int> except = target;
+  for (size_t k = 0; k < scene.polygons.size(); ++k) {
+    const auto& v = scene.polygons[k].vertices;
+    if (std::all_of(v.begin(), v.end(), [&](const Point3& x) { return height_above(source, x) == 0; }))
+      except.push_back(static_cast<int>(k));
   }
-  if (answer.witness) {
-    if (options.simple_witness)
-      answer.witness = simpler_witness(scene, window, answer.witness_face, target, *answer.witness);
-    const auto& [p, q] = *answer.witness;
-    // Belt and braces: the witness is checked in 3-D before it is given.
-    if (segment_meets_other(scene, p, q, target))
-      throw std::logic_error("visible: the witness segment meets an occluder");
+  return !segment_meets_other(scene, p, q, except);
+}
+
+bool segment_meets_other(const Scene& scene, const Point3& p, const Point3& q, const std::vector<int>& except) {
+  for (size_t k = 0; k < scene.polygons.size(); ++k) {
+    if (in_target(except, static_cast<int>(k))) continue;
+    if (segment_meets(scene.polygons[k], p, q)) return true;
   }
-  answer.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return answer;
+  return false;
 }
 
 }  // namespace psp

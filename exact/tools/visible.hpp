@@ -1,12 +1,16 @@
 // From-region visibility (SPEC §8, issue 12): is a target polygon (or an
-// object: a set of polygons) VISIBLE from the window -- does the set of
-// lines crossing the window's interior upwards whose first hit lies in the
-// target have interior in line space? -- with a rational witness line when
-// it is.
+// object: a set of polygons) VISIBLE from a source polygon -- does the set
+// of lines crossing the source's interior along n_S whose first hit lies in
+// the target have interior in line space? -- with a rational witness line
+// when it is.
 //
-// The search partitions the lines that cross both the window and one target
-// face (a cone of Plücker space: the window's header halfspaces and the
-// face's edge halfspaces, for either crossing direction) lazily: a cell is
+// Only the part of each polygon beyond the source's plane can be a first
+// hit (source.hpp's beyond_source clips it). For each target face, the
+// occluders that can meet a segment from the source to the face survive
+// shaft culling (shaft.hpp); the search then partitions the lines that
+// cross both the source and the face (a cone of Plücker space: the source's
+// header halfspaces and the face's edge halfspaces, for either crossing
+// direction) lazily: a cell is
 //   blocked  when every line of it crosses one occluder before the target
 //            (all of the occluder's edge sides have one strict sign on the
 //            cell, and the separator of occluder and target puts the
@@ -17,16 +21,16 @@
 //   empty    when it holds no real line;
 // and is otherwise split by a hyperplane (an occluder edge, or a separator)
 // that cuts it. Only occluders some line of the cell can cross are carried
-// down (lazy insertion). proofs-notes/from-region.md proves the rules.
-//
-// This first step takes SPEC §2's rectangular window as the source and
-// scenes the visibility trim supports (every polygon above the window's
-// plane, every pair apart); the general source polygon of SPEC §8 follows.
+// down (lazy insertion). proofs-notes/from-region.md proves the rules,
+// proofs-notes/shaft.md the culling.
 #pragma once
 
 #include "exact/core/scene.hpp"
+#include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
+#include "exact/tools/shaft.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,40 +38,81 @@
 namespace psp {
 
 struct VisibleOptions {
-  bool early_exit = true;     // stop at the first witness (off: count every cell)
+  bool early_exit = true;          // stop at the first witness (off: count every cell)
   bool emptiness_on_split = true;  // close empty cells as soon as they appear
-  bool simple_witness = true;  // round the witness to the coarsest dyadic grid that still passes
+  bool simple_witness = true;      // round the witness to the coarsest dyadic grid that still passes
+  bool shaft_culling = true;       // drop occluders outside the source-target hull before the search
 };
 
 struct VisibleStats {
   long occluders = 0;          // polygons of the scene outside the target
-  long occluders_in_play = 0;  // ... that some line to the target can cross (at the root)
+  long behind_source = 0;      // ... with no part beyond the source's plane
+  long culled = 0;             // ... outside every face's shaft (summed over faces)
+  long occluders_in_play = 0;  // ... that some line to the target can cross (at the root, summed over faces)
   long cells = 0, splits = 0, blocked = 0, empty = 0, free_cells = 0;
   long emptiness_tests = 0;
-  double seconds = 0;
+  double seconds = 0, seconds_cull = 0, seconds_search = 0;
 };
 
 struct VisibleAnswer {
   bool visible = false;
-  // VISIBLE: p strictly inside the window, q strictly inside a target face,
+  // VISIBLE: p strictly inside the source, q strictly inside a target face,
   // the segment [p, q] meeting no other closed polygon (checked exactly).
   std::optional<std::pair<Point3, Point3>> witness;
   int witness_face = -1;
   VisibleStats stats;
 };
 
-// Throws std::invalid_argument for a target outside the scene, an empty
-// target, or a scene the search does not support yet (why names it).
+// Queries against one scene and one source: the clipping and the box
+// hierarchy are made once, for a PVS's many targets. The scene must outlive it.
+class VisibilityQuery {
+ public:
+  VisibilityQuery(const Scene& scene, const Source& source, const VisibleOptions& options = {});
+  // Throws std::invalid_argument for a target outside the scene, an empty
+  // target, or an occluder that crosses a target face (not supported yet).
+  VisibleAnswer answer(const std::vector<int>& target) const;
+  const Source& source() const { return source_; }
+  // is_witness, with the polygons the segment's box can meet found by a
+  // box hierarchy first (the same answer, without testing every polygon).
+  bool is_witness(const std::vector<int>& target, const Point3& p, const Point3& q) const;
+  // simpler_witness (below), with is_witness above.
+  std::pair<Point3, Point3> simpler(int face, const std::vector<int>& target,
+                                    const std::pair<Point3, Point3>& witness) const;
+
+ private:
+  const Scene& scene_;
+  Source source_;
+  VisibleOptions options_;
+  std::vector<std::optional<Polygon>> beyond_;  // per polygon: its part beyond the source's plane
+  std::vector<int> boxed_;                      // polygons with a part beyond, in box-tree order
+  BoxTree boxes_;
+  BoxTree all_boxes_;     // every polygon, whole: for the witness's segment
+  std::vector<bool> in_plane_;  // polygons in the source's plane (never occluders)
+  long behind_ = 0;
+};
+
+VisibleAnswer visible_from(const Scene& scene, const Source& source, const std::vector<int>& target,
+                           const VisibleOptions& options = {});
+// SPEC §2's window as the source (source_of(window)).
 VisibleAnswer visible_from_window(const Scene& scene, const Window& window, const std::vector<int>& target,
                                   const VisibleOptions& options = {});
 
-// A witness with small numbers: p and q (in the face's affine coordinates)
-// rounded to the grid 2^-k for the least k at which p stays strictly inside
-// the window, q strictly inside the face and the segment misses every other
-// closed polygon -- all checked exactly; the witness itself when no k <= 64
-// does. (The free set is open, so near the search's witness such points exist.)
-std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Window& window, int face,
+// A witness with small numbers: p (in the source's affine coordinates) and
+// q (in the face's) rounded to the grid 2^-k for the least k at which p
+// stays strictly inside the source, q strictly inside the face and the
+// segment misses every other closed polygon -- all checked exactly; the
+// witness itself when no k <= 64 does. (The free set is open, so near the
+// search's witness such points exist.)
+std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Source& source, int face,
                                           const std::vector<int>& target, const std::pair<Point3, Point3>& witness);
+
+// Is [p, q] a witness for the target: p strictly inside the source, q
+// strictly inside a face of the target beyond the source's plane, and the
+// segment meets no other closed polygon -- other than the target's, and
+// than those in the source's plane (the source face itself), which a line
+// from the source meets only at p, never beyond it? (Exact.)
+bool is_witness(const Scene& scene, const Source& source, const std::vector<int>& target, const Point3& p,
+                const Point3& q);
 
 // Does the segment [p, q] meet a closed polygon of the scene other than
 // those of `except`? (Exact; the witness check.)

@@ -14,6 +14,7 @@ docs/python.md has a tour; docs/api.md the C++ API this binds.
 """
 
 import os as _os
+from fractions import Fraction
 
 from . import _psp
 from ._psp import (  # noqa: F401  (re-exported)
@@ -108,16 +109,33 @@ def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, m
                        int(max_nodes), float(time_limit))
 
 
-def visible(scene, target, window=None, early_exit=True):
+def visible(scene, target, window=None, source=None, early_exit=True):
     """Is `target` (a face index, or a list of them: an object) VISIBLE from
-    the window (SPEC §8)? Returns a VisibleAnswer: .visible, .answer
+    the source (SPEC §8)? Returns a VisibleAnswer: .visible, .answer
     ("VISIBLE" / "HIDDEN"), .witness ((p, q) of Fractions: p strictly inside
-    the window, q strictly inside a target face, the segment missing every
+    the source, q strictly inside a target face, the segment missing every
     other closed polygon, checked exactly), .witness_face, .stats.
-    window: a Window, "x0,y0,x1,y1,z", five numbers, or None for
-    default_window(scene)."""
+    source: a convex planar polygon as a list of (x, y, z) points (ints,
+    Fractions or exact strings; the lines leave it along its right-hand
+    normal) or "x,y,z;x,y,z;..."; without it, the window: a Window,
+    "x0,y0,x1,y1,z", five numbers, or None for default_window(scene)."""
     faces = [int(target)] if isinstance(target, int) else [int(f) for f in target]
+    if source is not None:
+        if window is not None:
+            raise ValueError("give a source or a window, not both")
+        return _psp._visible_source(scene, _source_text(source), faces, bool(early_exit))
     return _psp._visible(scene, _window(scene, window), faces, bool(early_exit))
+
+
+def _source_text(source):
+    if isinstance(source, str):
+        return source
+    points = []
+    for p in source:
+        if len(p) != 3:
+            raise ValueError("a source point needs three coordinates, got %r" % (p,))
+        points.append(",".join(c if isinstance(c, str) else str(Fraction(c)) for c in p))
+    return ";".join(points)
 
 
 def render(tree, eye=None, size=(256, 256), fov=1):

@@ -32,3 +32,22 @@ def test_a_wall_hides_what_is_behind_it():
     assert psp.visible(scene, [1], w, early_exit=False).visible is False
     with pytest.raises(ValueError):
         psp.visible(scene, 7, w)
+
+
+def test_any_convex_source_polygon():
+    scene = psp.load_scene(ROOT / "tests" / "data" / "hidden_square.off")
+    under = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    assert not psp.visible(scene, 1, source=under).visible
+    # The same square given as text, and facing down: nothing above is seen.
+    assert not psp.visible(scene, 0, source="0,10,0;10,10,0;10,0,0;0,0,0").visible
+    # Far beside the wall, lines pass beyond its edge to the square.
+    far = [(195, 0, 0), (205, 0, 0), (205, Fraction(21, 2), 0), ("195", "21/2", 0)]
+    a = psp.visible(scene, 1, source=far)
+    assert a.visible
+    p, q = a.witness
+    assert p[2] == 0 and 195 < p[0] < 205 and 0 < p[1] < Fraction(21, 2)
+    assert q[2] == 10
+    with pytest.raises(ValueError):
+        psp.visible(scene, 1, source=[(0, 0, 0), (4, 0, 0), (1, 1, 0), (0, 4, 0)])  # not convex
+    with pytest.raises(ValueError):
+        psp.visible(scene, 1, window="0,0,10,10,0", source=under)

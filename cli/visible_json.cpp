@@ -1,0 +1,44 @@
+#include "cli/visible_json.hpp"
+
+namespace psp::cli {
+
+std::string point_json(const Point3& p) {
+  return "[" + json_quote(to_string(p.x)) + ", " + json_quote(to_string(p.y)) + ", " + json_quote(to_string(p.z)) + "]";
+}
+
+std::string int_list(const std::vector<int>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
+JsonObject stats_json(const VisibleStats& s) {
+  JsonObject st;
+  st.add("occluders", s.occluders).add("behind_source", s.behind_source).add("culled", s.culled)
+      .add("occluders_in_play", s.occluders_in_play).add("cells", s.cells).add("splits", s.splits)
+      .add("blocked", s.blocked).add("empty", s.empty).add("free_cells", s.free_cells)
+      .add("emptiness_tests", s.emptiness_tests).add("seconds", s.seconds).add("seconds_cull", s.seconds_cull)
+      .add("seconds_search", s.seconds_search);
+  return st;
+}
+
+void add_answer(JsonObject& j, const VisibleAnswer& a) {
+  j.add("answer", a.visible ? "VISIBLE" : "HIDDEN");
+  if (a.witness) {
+    JsonObject w;
+    w.raw("p", point_json(a.witness->first)).raw("q", point_json(a.witness->second)).add("face", a.witness_face);
+    j.add("witness", w);
+  } else {
+    j.raw("witness", "null");
+  }
+}
+
+VisibleOptions visible_options_of(const Args& args) {
+  VisibleOptions o;
+  o.early_exit = !args.has("all-cells");
+  o.emptiness_on_split = !args.has("no-split-emptiness");
+  o.shaft_culling = !args.has("no-shaft-culling");
+  return o;
+}
+
+}  // namespace psp::cli

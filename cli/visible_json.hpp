@@ -1,0 +1,22 @@
+// The JSON of a from-region answer, shared by psp visible and psp pvs
+// (docs/schemas/visible.schema.json, pvs.schema.json).
+#pragma once
+
+#include "cli/args.hpp"
+#include "cli/json.hpp"
+#include "exact/tools/visible.hpp"
+
+#include <string>
+#include <vector>
+
+namespace psp::cli {
+
+std::string point_json(const Point3& p);
+std::string int_list(const std::vector<int>& v);
+JsonObject stats_json(const VisibleStats& s);
+// "answer" and "witness" ({"p", "q", "face"} or null).
+void add_answer(JsonObject& j, const VisibleAnswer& a);
+// --all-cells, --no-split-emptiness, --no-shaft-culling.
+VisibleOptions visible_options_of(const Args& args);
+
+}  // namespace psp::cli

@@ -1,0 +1,115 @@
+#include "exact/core/source.hpp"
+
+#include "exact/core/polygon_normal.hpp"
+#include "exact/core/query_hints.hpp"
+#include "exact/core/window.hpp"
+
+#include <stdexcept>
+
+namespace psp {
+
+namespace {
+
+Vec3 newell(const std::vector<Point3>& v) {
+  Polygon p;
+  p.vertices = v;
+  const Normal3 n = newell_normal(p);
+  return {n.x, n.y, n.z};
+}
+
+}  // namespace
+
+Source make_source(const std::vector<Point3>& vertices) {
+  // Repeated vertices first (consecutive, cyclically), then collinear ones.
+  std::vector<Point3> v;
+  for (const auto& p : vertices)
+    if (v.empty() || !(p == v.back())) v.push_back(p);
+  while (v.size() > 1 && v.front() == v.back()) v.pop_back();
+  if (v.size() < 3) throw std::invalid_argument("the source polygon needs three distinct vertices");
+  const Vec3 n = newell(v);
+  if (is_zero(n)) throw std::invalid_argument("the source polygon's vertices are collinear");
+  for (const auto& p : v)
+    if (dot(n, p - v[0]) != 0) throw std::invalid_argument("the source polygon is not planar");
+  // Drop corners collinear with their neighbours until none is left.
+  for (bool changed = true; changed && v.size() >= 3;) {
+    changed = false;
+    for (size_t i = 0; i < v.size() && v.size() >= 3; ++i) {
+      const Point3& a = v[(i + v.size() - 1) % v.size()];
+      const Point3& b = v[(i + 1) % v.size()];
+      if (is_zero(cross(v[i] - a, b - v[i]))) {
+        v.erase(v.begin() + static_cast<long>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+  if (v.size() < 3) throw std::invalid_argument("the source polygon's vertices are collinear");
+  // Strictly convex, turning one way about n: every corner turns left, and
+  // the turns add up to one revolution (a star polygon turns left too).
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Point3& a = v[(i + v.size() - 1) % v.size()];
+    const Point3& b = v[(i + 1) % v.size()];
+    if (dot(cross(v[i] - a, b - v[i]), n) <= 0) throw std::invalid_argument("the source polygon is not convex");
+  }
+  Polygon p;
+  p.vertices = v;
+  if (auto defect = polygon_defect(p)) throw std::invalid_argument("the source polygon: " + *defect);
+  return Source{v, newell(v)};
+}
+
+Source source_of(const Window& w) {
+  return make_source({{w.x0, w.y0, w.z}, {w.x1, w.y0, w.z}, {w.x1, w.y1, w.z}, {w.x0, w.y1, w.z}});
+}
+
+Source parse_source(const std::string& text) { return make_source(parse_source_hint(text)); }
+
+std::string to_string(const Source& s) { return source_hint(s.corners); }
+
+std::vector<Vec6<Int>> source_header_normals(const Source& s) {
+  std::vector<Vec6<Int>> out;
+  const size_t k = s.corners.size();
+  for (size_t i = 0; i < k; ++i)
+    out.push_back(hyperplane_normal(plucker_integer(s.corners[i], s.corners[(i + 1) % k])));
+  return out;
+}
+
+Rat height_above(const Source& s, const Point3& x) { return dot(s.normal, x - s.corners[0]); }
+
+bool strictly_inside(const Source& s, const Point3& x) {
+  if (height_above(s, x) != 0) return false;
+  const size_t k = s.corners.size();
+  for (size_t i = 0; i < k; ++i) {
+    const Point3& a = s.corners[i];
+    const Point3& b = s.corners[(i + 1) % k];
+    if (dot(cross(s.normal, b - a), x - a) <= 0) return false;
+  }
+  return true;
+}
+
+std::optional<Polygon> beyond_source(const Source& s, const Polygon& polygon) {
+  const auto& v = polygon.vertices;
+  std::vector<Rat> h;
+  bool above = false, below = false;
+  for (const auto& p : v) {
+    h.push_back(height_above(s, p));
+    above = above || h.back() > 0;
+    below = below || h.back() < 0;
+  }
+  if (!above) return std::nullopt;
+  if (!below) return polygon;
+  // Sutherland-Hodgman against one plane, exactly: keep vertices at height
+  // >= 0, add the crossing point of every edge that changes sign.
+  Polygon out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const size_t j = (i + 1) % v.size();
+    if (h[i] >= 0) out.vertices.push_back(v[i]);
+    if ((h[i] > 0 && h[j] < 0) || (h[i] < 0 && h[j] > 0)) {
+      const Rat t = h[i] / (h[i] - h[j]);
+      out.vertices.push_back({v[i].x + t * (v[j].x - v[i].x), v[i].y + t * (v[j].y - v[i].y),
+                              v[i].z + t * (v[j].z - v[i].z)});
+    }
+  }
+  return out;
+}
+
+}  // namespace psp

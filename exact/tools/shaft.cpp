@@ -1,0 +1,158 @@
+#include "exact/tools/shaft.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace psp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double down(const Rat& x) {
+  double d = x.get_d();  // truncates towards zero
+  if (!std::isfinite(d)) return -kInf;
+  if (Rat(d) > x) d = std::nextafter(d, -kInf);
+  return d;
+}
+
+double up(const Rat& x) {
+  double d = x.get_d();
+  if (!std::isfinite(d)) return kInf;
+  if (Rat(d) < x) d = std::nextafter(d, kInf);
+  return d;
+}
+
+template <class Points>
+Box box_of(const Points& points) {
+  Box b{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+  for (const Point3& p : points) {
+    const Rat* c[3] = {&p.x, &p.y, &p.z};
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = std::min(b.lo[a], down(*c[a]));
+      b.hi[a] = std::max(b.hi[a], up(*c[a]));
+    }
+  }
+  return b;
+}
+
+Box merged(const Box& a, const Box& b) {
+  Box m;
+  for (int k = 0; k < 3; ++k) m.lo[k] = std::min(a.lo[k], b.lo[k]), m.hi[k] = std::max(a.hi[k], b.hi[k]);
+  return m;
+}
+
+}  // namespace
+
+Box outward_box(const PolygonVertices& points) { return box_of(points); }
+Box outward_box(const std::vector<Point3>& points) { return box_of(points); }
+
+bool overlap(const Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
+  return true;
+}
+
+BoxTree::BoxTree(std::vector<Box> boxes) : boxes_(std::move(boxes)), order_(boxes_.size()) {
+  std::iota(order_.begin(), order_.end(), 0);
+  if (!boxes_.empty()) build(0, static_cast<int>(boxes_.size()));
+}
+
+int BoxTree::build(int first, int count) {
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Box b = boxes_[static_cast<size_t>(order_[static_cast<size_t>(first)])];
+  for (int i = 1; i < count; ++i) b = merged(b, boxes_[static_cast<size_t>(order_[static_cast<size_t>(first + i)])]);
+  nodes_[static_cast<size_t>(id)].box = b;
+  if (count <= 4) {
+    nodes_[static_cast<size_t>(id)].first = first;
+    nodes_[static_cast<size_t>(id)].count = count;
+    return id;
+  }
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (b.hi[k] - b.lo[k] > b.hi[axis] - b.lo[axis]) axis = k;
+  const auto centre = [&](int i) {
+    const Box& x = boxes_[static_cast<size_t>(i)];
+    return x.lo[static_cast<size_t>(axis)] + x.hi[static_cast<size_t>(axis)];
+  };
+  const int half = count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                   [&](int a, int c) { return centre(a) < centre(c); });
+  const int left = build(first, half);
+  const int right = build(first + half, count - half);
+  nodes_[static_cast<size_t>(id)].left = left;
+  nodes_[static_cast<size_t>(id)].right = right;
+  return id;
+}
+
+void BoxTree::overlapping(const Box& query, std::vector<int>& out) const {
+  if (nodes_.empty()) return;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const Node& n = nodes_[static_cast<size_t>(stack.back())];
+    stack.pop_back();
+    if (!overlap(n.box, query)) continue;
+    if (n.left < 0) {
+      for (int i = 0; i < n.count; ++i) {
+        const int k = order_[static_cast<size_t>(n.first + i)];
+        if (overlap(boxes_[static_cast<size_t>(k)], query)) out.push_back(k);
+      }
+    } else {
+      stack.push_back(n.left);
+      stack.push_back(n.right);
+    }
+  }
+}
+
+Shaft::Shaft(const Source& source, const Polygon& face) {
+  std::vector<Point3> points = source.corners;
+  const std::vector<Point3> f = face.vertices;
+  points.insert(points.end(), f.begin(), f.end());
+  lo_ = hi_ = points[0];
+  for (const auto& p : points) {
+    lo_ = {std::min(lo_.x, p.x), std::min(lo_.y, p.y), std::min(lo_.z, p.z)};
+    hi_ = {std::max(hi_.x, p.x), std::max(hi_.y, p.y), std::max(hi_.z, p.z)};
+  }
+  box_ = outward_box(points);
+  // Planes through an edge of one polygon and a vertex of the other (and
+  // the two polygons' own planes) that hold every point on one side: the
+  // hull's facets among them. Each is exact; any subset would be sound.
+  auto consider = [&](const Point3& a, const Point3& b, const Point3& c) {
+    const Vec3 n = cross(b - a, c - a);
+    if (is_zero(n)) return;
+    bool pos = false, neg = false;
+    for (const auto& p : points) {
+      const Rat s = dot(n, p - a);
+      pos = pos || s > 0;
+      neg = neg || s < 0;
+    }
+    if (pos && neg) return;
+    const Vec3 m = neg ? Vec3{-n.x, -n.y, -n.z} : n;
+    planes_.push_back({m, dot(m, a)});
+  };
+  auto edges_with = [&](const std::vector<Point3>& e, const std::vector<Point3>& v) {
+    for (size_t i = 0; i < e.size(); ++i)
+      for (const auto& p : v) consider(e[i], e[(i + 1) % e.size()], p);
+  };
+  edges_with(source.corners, f);
+  edges_with(f, source.corners);
+  consider(source.corners[0], source.corners[1], source.corners[2]);
+  consider(f[0], f[1], f[2]);
+}
+
+bool Shaft::misses(const Polygon& polygon) const {
+  const auto& v = polygon.vertices;
+  auto all = [&](auto&& pred) { return std::all_of(v.begin(), v.end(), pred); };
+  if (all([&](const Point3& p) { return p.x < lo_.x; }) || all([&](const Point3& p) { return p.x > hi_.x; }) ||
+      all([&](const Point3& p) { return p.y < lo_.y; }) || all([&](const Point3& p) { return p.y > hi_.y; }) ||
+      all([&](const Point3& p) { return p.z < lo_.z; }) || all([&](const Point3& p) { return p.z > hi_.z; }))
+    return true;
+  for (const auto& h : planes_)
+    if (all([&](const Point3& p) { return dot(h.n, p) < h.c; })) return true;
+  return false;
+}
+
+}  // namespace psp
