@@ -9,7 +9,7 @@
 #include "cli/scene_source.hpp"
 #include "cli/visible_json.hpp"
 #include "exact/core/exit_codes.hpp"
-#include "exact/tools/visible.hpp"
+#include "exact/query/visible.hpp"
 
 #include <iostream>
 

@@ -4,7 +4,7 @@
 
 #include "cli/args.hpp"
 #include "cli/json.hpp"
-#include "exact/tools/visible.hpp"
+#include "exact/query/visible.hpp"
 
 #include <string>
 #include <vector>

@@ -7,8 +7,8 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(PSP_INSTALL_TARGETS psp_core psp_polyhedra psp_tree psp_certify psp_tools psp_checker psp_api)
-foreach(t psp_core psp_polyhedra psp_tree psp_certify psp_tools psp_checker)
+set(PSP_INSTALL_TARGETS psp_core psp_polyhedra psp_tree psp_certify psp_query psp_tools psp_checker psp_api)
+foreach(t psp_core psp_polyhedra psp_tree psp_certify psp_query psp_tools psp_checker)
   string(REPLACE "psp_" "" short ${t})
   set_target_properties(${t} PROPERTIES EXPORT_NAME ${short})
 endforeach()

@@ -5,6 +5,7 @@
 #   psp::polyhedra  double description, LP, Gram matrices, emptiness
 #   psp::tree       builder, engines, trims, visibility, queries, tree files
 #   psp::certify    certificates of every decision of a build
+#   psp::query      from-region visibility: visible, shaft culling, PVS (SPEC §8)
 #   psp::tools      pipeline, experiment, audit, theorems, pictures (these may use the
 #                   independent checker, psp::checker, which sits on core alone)
 #
@@ -14,3 +15,4 @@ add_subdirectory(core)
 add_subdirectory(polyhedra)
 add_subdirectory(tree)
 add_subdirectory(certify)
+add_subdirectory(query)

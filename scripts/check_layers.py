@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The layering rule of the library (docs/layout.md), checked on the includes.
 
-  exact/core < exact/polyhedra < exact/tree < exact/certify < exact/tools
+  exact/core < exact/polyhedra < exact/tree < exact/certify < exact/query < exact/tools
 
 A file of a layer includes only its own layer and those below it; the
 independent checker (checker/) includes only exact/core and itself; no layer
@@ -14,7 +14,7 @@ import pathlib
 import re
 import sys
 
-LAYERS = ["core", "polyhedra", "tree", "certify", "tools"]
+LAYERS = ["core", "polyhedra", "tree", "certify", "query", "tools"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]((?:exact|checker)/[^">]+)[">]')
 SOURCES = (".hpp", ".cpp", ".cc", ".h", ".in")
 

@@ -1,4 +1,4 @@
-// From-region visibility (exact/tools/visible.hpp, issue 12): the answer
+// From-region visibility (exact/query/visible.hpp, issue 12): the answer
 // agrees with the full CGV visibility map (a face is VISIBLE iff some
 // non-empty leaf of the CGV tree sees it), every witness is a segment from
 // the window's interior to the face that exact ray shooting confirms, and
@@ -8,7 +8,7 @@
 #include "exact/core/random_scene.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/tools/ray_shoot.hpp"
-#include "exact/tools/visible.hpp"
+#include "exact/query/visible.hpp"
 
 #include <catch2/catch.hpp>
 

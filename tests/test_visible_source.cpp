@@ -8,7 +8,7 @@
 #include "exact/core/random_scene.hpp"
 #include "exact/core/source.hpp"
 #include "exact/tools/ray_shoot.hpp"
-#include "exact/tools/visible.hpp"
+#include "exact/query/visible.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -20,7 +20,7 @@
 #include "exact/core/window.hpp"
 #include "exact/tools/audit.hpp"
 #include "exact/tools/pipeline.hpp"
-#include "exact/tools/visible.hpp"
+#include "exact/query/visible.hpp"
 #include "exact/tools/pictures/render.hpp"
 #include "exact/tree/query.hpp"
 #include "exact/tree/tree.hpp"

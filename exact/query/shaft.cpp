@@ -1,4 +1,4 @@
-#include "exact/tools/shaft.hpp"
+#include "exact/query/shaft.hpp"
 
 #include <algorithm>
 #include <cmath>

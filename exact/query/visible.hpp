@@ -28,7 +28,7 @@
 #include "exact/core/scene.hpp"
 #include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
-#include "exact/tools/shaft.hpp"
+#include "exact/query/shaft.hpp"
 
 #include <memory>
 #include <optional>

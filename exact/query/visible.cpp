@@ -1,4 +1,4 @@
-#include "exact/tools/visible.hpp"
+#include "exact/query/visible.hpp"
 
 #include "exact/certify/certify.hpp"
 #include "exact/core/polygon_normal.hpp"
