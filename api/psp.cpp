@@ -118,6 +118,14 @@ VisibleAnswer visible(const Scene& scene, const Source& source, const std::vecto
   return visible_from(scene, source, target, options);
 }
 
+PvsResult pvs(const Scene& scene, const Source& source, const PvsOptions& options) {
+  return pvs(scene, source, scene_objects(scene), options);
+}
+
+PvsResult pvs(const Scene& scene, const ViewCell& cell, const PvsOptions& options) {
+  return pvs(scene, cell, scene_objects(scene), options);
+}
+
 View render(const Tree& tree, const ViewOptions& options) {
   return render_view(tree.tree(), tree.scene(), options);
 }

@@ -90,4 +90,13 @@ std::string Args::usage(const std::vector<OptionSpec>& specs) {
   return out.str();
 }
 
+std::pair<int, int> parse_shard(const std::string& command, const std::string& text) {
+  int i = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> i >> slash >> n) || slash != '/' || i < 1 || n < 1 || i > n || !in.eof())
+    throw UsageError("psp " + command + ": --shard must be i/N with 1 <= i <= N, got '" + text + "'");
+  return {i, n};
+}
+
 }  // namespace psp::cli

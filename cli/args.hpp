@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace psp::cli {
@@ -46,5 +47,8 @@ class Args {
   std::map<std::string, std::string> values_;
   std::vector<std::string> positional_;
 };
+
+// --shard "i/N" with 1 <= i <= N (for batch schedulers); UsageError otherwise.
+std::pair<int, int> parse_shard(const std::string& command, const std::string& text);
 
 }  // namespace psp::cli

@@ -185,16 +185,6 @@ std::string summary_json(const std::string& mode, const std::string& out, long s
   return j.str();
 }
 
-// "i/N" with 1 <= i <= N.
-std::pair<int, int> parse_shard(const std::string& s) {
-  int i = 0, n = 0;
-  char slash = 0;
-  std::istringstream in(s);
-  if (!(in >> i >> slash >> n) || slash != '/' || i < 1 || n < 1 || i > n || !in.eof())
-    throw UsageError("psp experiment: --shard must be i/N with 1 <= i <= N, got '" + s + "'");
-  return {i, n};
-}
-
 }  // namespace
 
 int cmd_experiment(int argc, char** argv) {
@@ -248,7 +238,7 @@ int cmd_experiment(int argc, char** argv) {
   const std::int64_t size = args.get_int("size", 65536, 2, std::int64_t{1} << 40);
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = static_cast<int>(args.get_int("jobs", hw, 1, 256));
-  const auto [shard, shards] = args.has("shard") ? parse_shard(args.get("shard")) : std::pair{1, 1};
+  const auto [shard, shards] = args.has("shard") ? parse_shard("experiment", args.get("shard")) : std::pair{1, 1};
   ExperimentParams params;
   params.size = size;
   check_params(out, params_text(params));

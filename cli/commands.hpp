@@ -13,6 +13,7 @@ int cmd_fuzz(int argc, char** argv);
 int cmd_theorem(int argc, char** argv);
 int cmd_tables(int argc, char** argv);
 int cmd_visible(int argc, char** argv);
+int cmd_pvs(int argc, char** argv);
 int cmd_mesh_info(int argc, char** argv);
 
 }  // namespace psp::cli

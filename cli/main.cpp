@@ -30,7 +30,8 @@ const char* kUsage =
     "  fuzz     the differential fuzzer: exact against float builds\n"
     "  theorem  the paper's claims checked exactly (psp theorem --list)\n"
     "  tables   the tables of trims, arithmetic modes, fuzz families, theorems\n"
-    "  visible  is a target visible from the window: a witness line, or HIDDEN (SPEC §8)\n"
+    "  visible  is a target visible from a source polygon: a witness line, or HIDDEN (SPEC §8)\n"
+    "  pvs      every object's answer from a source or from view cells: the potentially visible set\n"
     "  mesh-info  a mesh file as psp reads it: faces, vertices, edges, objects, bounding box\n";
 
 int run(const std::string& command, int argc, char** argv) {
@@ -46,6 +47,7 @@ int run(const std::string& command, int argc, char** argv) {
     if (command == "theorem") return cmd_theorem(argc, argv);
     if (command == "tables") return cmd_tables(argc, argv);
     if (command == "visible") return cmd_visible(argc, argv);
+    if (command == "pvs") return cmd_pvs(argc, argv);
     if (command == "mesh-info") return cmd_mesh_info(argc, argv);
     if (command == "check") return psp::check::main_with_args("psp check", argc, argv, 2);
     std::cerr << "psp: unknown command '" << command << "'\n" << kUsage;

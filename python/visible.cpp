@@ -44,6 +44,45 @@ psp::VisibleAnswer visible_source(const psp::Scene& scene, const std::string& so
   return psp::visible(scene, s, target, o);
 }
 
+// Every object's (object, faces, answer, source_face) as a list.
+py::list entries(const psp::PvsResult& r) {
+  py::list out;
+  for (const auto& e : r.entries)
+    out.append(py::make_tuple(e.object, e.faces, e.answer, e.source_face < 0 ? py::object(py::none())
+                                                                             : py::object(py::int_(e.source_face))));
+  return out;
+}
+
+psp::PvsOptions pvs_options(int jobs, int shard, int shards) {
+  psp::PvsOptions o;
+  o.jobs = jobs;
+  o.shard = shard;
+  o.shards = shards;
+  return o;
+}
+
+py::list pvs_source(const psp::Scene& scene, const std::string& source, int jobs, int shard, int shards) {
+  const psp::Source s = psp::parse_source(source);
+  psp::PvsResult r;
+  {
+    py::gil_scoped_release release;
+    r = psp::pvs(scene, s, pvs_options(jobs, shard, shards));
+  }
+  return entries(r);
+}
+
+py::list pvs_cell(const psp::Scene& scene, py::handle lo, py::handle hi, int jobs, int shard, int shards) {
+  const psp::ViewCell cell{to_point(lo, "cell corner"), to_point(hi, "cell corner")};
+  if (!(cell.lo.x < cell.hi.x && cell.lo.y < cell.hi.y && cell.lo.z < cell.hi.z))
+    throw py::value_error("the view cell's first corner must be below the second on every axis");
+  psp::PvsResult r;
+  {
+    py::gil_scoped_release release;
+    r = psp::pvs(scene, cell, pvs_options(jobs, shard, shards));
+  }
+  return entries(r);
+}
+
 }  // namespace
 
 void bind_visible(py::module_& m) {
@@ -56,7 +95,7 @@ void bind_visible(py::module_& m) {
             if (!a.witness) return py::none();
             return py::make_tuple(to_python(a.witness->first), to_python(a.witness->second));
           },
-          "(p, q) as tuples of Fractions: p strictly inside the window, q strictly inside a target face; or None.")
+          "(p, q) as tuples of Fractions: p strictly inside the source, q strictly inside a target face; or None.")
       .def_property_readonly("witness_face",
                              [](const psp::VisibleAnswer& a) -> py::object {
                                if (a.witness_face < 0) return py::none();
@@ -67,6 +106,10 @@ void bind_visible(py::module_& m) {
         return std::string("<psp.VisibleAnswer ") + (a.visible ? "VISIBLE" : "HIDDEN") + ">";
       });
   m.def("_visible", &visible, py::arg("scene"), py::arg("window"), py::arg("target"), py::arg("early_exit"));
+  m.def("_pvs_source", &pvs_source, py::arg("scene"), py::arg("source"), py::arg("jobs"), py::arg("shard"),
+        py::arg("shards"));
+  m.def("_pvs_cell", &pvs_cell, py::arg("scene"), py::arg("lo"), py::arg("hi"), py::arg("jobs"), py::arg("shard"),
+        py::arg("shards"));
   m.def("_visible_source", &visible_source, py::arg("scene"), py::arg("source"), py::arg("target"),
         py::arg("early_exit"));
 }

@@ -25,6 +25,7 @@ add_executable(psp_tests
   test_render.cpp
   test_visible.cpp
   test_visible_source.cpp
+  test_pvs.cpp
   test_query_scenes.cpp
 )
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.

@@ -79,6 +79,22 @@ exits $USAGE "visible: --source and --window" "$PSP" visible "$H" --source "$SQ"
 exits $USAGE "visible: a source file of two faces" "$PSP" visible "$H" --source "$H" --target-face 1
 exits $USAGE "visible: unknown object" "$PSP" visible "$H" --source "$SQ" --target-object chair
 exits $USAGE "visible: two targets" "$PSP" visible "$H" --target-face 1 --target-object 1
+# pvs
+exits $OK "pvs" "$PSP" pvs "$H" --source "$SQ" --quiet
+check "pvs: the wall VISIBLE, the square HIDDEN" grep -qz 'face 0: VISIBLE.*face 1: HIDDEN' "$TMP/out"
+exits $OK "pvs: scene on stdin" sh -c '"$0" pvs - --source "$1" --quiet <"$2"' "$PSP" "$SQ" "$H"
+exits $OK "pvs --csv" "$PSP" pvs "$H" --source "$SQ" --csv --quiet
+check "pvs --csv: a header and a row per face" test "$(wc -l <"$TMP/out")" -eq 3
+exits $OK "pvs --shard 2/2" "$PSP" pvs "$H" --source "$SQ" --shard 2/2 --json --quiet
+check "pvs --shard 2/2: face 1 only" grep -q '"object": 1,' "$TMP/out"
+check "pvs --shard 2/2: one line" test "$(wc -l <"$TMP/out")" -eq 1
+exits $OK "pvs --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,4" --quiet
+exits $USAGE "pvs: bad shard" "$PSP" pvs "$H" --source "$SQ" --shard 3/2
+exits $USAGE "pvs: --cells and --source" "$PSP" pvs "$H" --source "$SQ" --cells "1,1,1;9,9,4"
+exits $USAGE "pvs: flat --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,1"
+exits $USAGE "pvs: --json and --csv" "$PSP" pvs "$H" --source "$SQ" --json --csv
+exits $USAGE "pvs: malformed scene" "$PSP" pvs "$TMP/bad.off" --source "$SQ"
+full "pvs" "$PSP" pvs "$H" --source "$SQ" --json --quiet
 # tables
 exits $OK "tables" "$PSP" tables
 exits $OK "tables --json" "$PSP" tables --json

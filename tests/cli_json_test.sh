@@ -34,6 +34,13 @@ run tables tables 0 tables --json
 run visible visible 0 visible --random 4 --seed 3 --size 64 --target-face 1 --json
 run visible_hidden visible 0 visible "$DATA/hidden_square.off" --target-face 1 --window 0,0,10,10,0 --json
 check "visible_hidden: says HIDDEN" grep -q '"answer": "HIDDEN"' "$TMP/visible_hidden.json"
+run visible_source visible 0 visible "$DATA/hidden_square.off" --source "0,0,0;10,0,0;10,10,0;0,10,0" --target-face 1 --json
+"$PSP" pvs "$DATA/hidden_square.off" --source "0,0,0;10,0,0;10,10,0;0,10,0" --json --quiet >"$TMP/pvs.jsonl"
+check "pvs: every line valid" valid_lines pvs-line "$TMP/pvs.jsonl"
+check "pvs: one line per face" test "$(wc -l <"$TMP/pvs.jsonl")" -eq 2
+"$PSP" pvs "$DATA/hidden_square.off" --cells "1,1,1;9,9,4;2,1,1" --json --quiet >"$TMP/pvs_cells.jsonl"
+check "pvs --cells: every line valid" valid_lines pvs-line "$TMP/pvs_cells.jsonl"
+check "pvs --cells: a line per cell and face" test "$(wc -l <"$TMP/pvs_cells.jsonl")" -eq 4
 "$PSP" build --random 3 --seed 2 --trim cgv --certify "$TMP/certv" --quiet >/dev/null
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet

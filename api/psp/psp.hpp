@@ -20,6 +20,7 @@
 #include "exact/core/window.hpp"
 #include "exact/tools/audit.hpp"
 #include "exact/tools/pipeline.hpp"
+#include "exact/query/pvs.hpp"
 #include "exact/query/visible.hpp"
 #include "exact/tools/pictures/render.hpp"
 #include "exact/tree/query.hpp"
@@ -126,6 +127,14 @@ VisibleAnswer visible(const Scene& scene, const Window& window, const std::vecto
 /// parse_source("x,y,z;x,y,z;..."); the lines leave it along n_S).
 VisibleAnswer visible(const Scene& scene, const Source& source, const std::vector<int>& target,
                       const VisibleOptions& options = {});
+
+/// The potentially visible set (SPEC §8): every object of the scene (its
+/// faces, OBJ groups, components or ranges as read; each face by default)
+/// VISIBLE with its witness or HIDDEN, from the source; or from a view
+/// cell (VISIBLE iff from one of its six faces, each facing out).
+/// options.shard/shards pick every N-th object, options.jobs threads.
+PvsResult pvs(const Scene& scene, const Source& source, const PvsOptions& options = {});
+PvsResult pvs(const Scene& scene, const ViewCell& cell, const PvsOptions& options = {});
 
 // ------------------------------------------------------------ pictures ---
 

@@ -36,7 +36,7 @@ __version__ = _psp.version()
 
 __all__ = [
     "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryResult", "Scene", "Tree",
-    "View", "VisibleAnswer", "Window", "audit", "build", "check", "default_window", "load_scene", "render", "visible", "scene_from_arrays",
+    "PvsEntry", "View", "VisibleAnswer", "Window", "audit", "build", "check", "default_window", "load_scene", "pvs", "render", "visible", "scene_from_arrays",
     "scene_from_off", "scene_from_polygons", "__version__",
 ]
 
@@ -125,6 +125,47 @@ def visible(scene, target, window=None, source=None, early_exit=True):
             raise ValueError("give a source or a window, not both")
         return _psp._visible_source(scene, _source_text(source), faces, bool(early_exit))
     return _psp._visible(scene, _window(scene, window), faces, bool(early_exit))
+
+
+def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None):
+    """The potentially visible set (SPEC §8): a list of PvsEntry, one per
+    object of the scene (each face unless the scene was read with objects),
+    each with .object, .faces, .answer (a VisibleAnswer: .visible, .witness
+    as Fractions, ...) and .source_face (with a view cell: which of its six
+    faces, -x +x -y +y -z +z, saw it; else None).
+    source: as for visible(); cell: (lo, hi), two corners of a box whose
+    faces look out (VISIBLE iff from one of them); neither: the window.
+    jobs: threads; shard: (i, n) answers objects i, i+n, ... (0 <= i < n)."""
+    i, n = (0, 1) if shard is None else (int(shard[0]), int(shard[1]))
+    if cell is not None:
+        if source is not None or window is not None:
+            raise ValueError("give a cell or a source, not both")
+        lo, hi = cell
+        rows = _psp._pvs_cell(scene, lo, hi, int(jobs), i, n)
+    else:
+        if source is None:
+            w = _window(scene, window)
+            source = [(w.x0, w.y0, w.z), (w.x1, w.y0, w.z), (w.x1, w.y1, w.z), (w.x0, w.y1, w.z)]
+        elif window is not None:
+            raise ValueError("give a source or a window, not both")
+        rows = _psp._pvs_source(scene, _source_text(source), int(jobs), i, n)
+    return [PvsEntry(*row) for row in rows]
+
+
+class PvsEntry:
+    """One object's answer in a PVS (see pvs())."""
+
+    __slots__ = ("object", "faces", "answer", "source_face")
+
+    def __init__(self, obj, faces, answer, source_face):
+        self.object, self.faces, self.answer, self.source_face = obj, list(faces), answer, source_face
+
+    @property
+    def visible(self):
+        return self.answer.visible
+
+    def __repr__(self):
+        return "<psp.PvsEntry object=%d %s>" % (self.object, self.answer.answer)
 
 
 def _source_text(source):

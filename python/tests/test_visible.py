@@ -51,3 +51,25 @@ def test_any_convex_source_polygon():
         psp.visible(scene, 1, source=[(0, 0, 0), (4, 0, 0), (1, 1, 0), (0, 4, 0)])  # not convex
     with pytest.raises(ValueError):
         psp.visible(scene, 1, window="0,0,10,10,0", source=under)
+
+
+def test_pvs_of_a_source_and_of_a_view_cell():
+    scene = psp.load_scene(ROOT / "tests" / "data" / "hidden_square.off")
+    under = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    entries = psp.pvs(scene, source=under)
+    assert [e.object for e in entries] == [0, 1]
+    assert [e.visible for e in entries] == [True, False]
+    p, q = entries[0].answer.witness
+    assert all(isinstance(c, Fraction) for c in p + q) and p[2] == 0 and q[2] == 5
+    assert entries[0].source_face is None
+    # Shards: the second of two holds face 1 only; threads change nothing.
+    assert [e.object for e in psp.pvs(scene, source=under, shard=(1, 2))] == [1]
+    assert [e.visible for e in psp.pvs(scene, source=under, jobs=2)] == [True, False]
+    # A view cell under the wall sees the wall (first through its -x face), not the square.
+    cell = psp.pvs(scene, cell=((1, 1, 1), (9, 9, 4)))
+    assert [e.visible for e in cell] == [True, False]
+    assert cell[0].source_face == 0 and cell[1].source_face is None
+    with pytest.raises(ValueError):
+        psp.pvs(scene, cell=((1, 1, 1), (9, 9, 1)))
+    with pytest.raises(ValueError):
+        psp.pvs(scene, source=under, shard=(2, 2))

@@ -1,0 +1,181 @@
+// psp pvs SCENE [--source POLY | --source-face K | --cells LO;HI[;NX,NY,NZ]]
+//   [--objects faces|groups|components|ranges:...] [--json | --csv] [--shard i/N] [--jobs J]:
+// every object's answer from the source (SPEC §8's PVS), or from each view
+// cell of a grid, with its witness.
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/json.hpp"
+#include "cli/progress.hpp"
+#include "cli/query_options.hpp"
+#include "cli/scene_source.hpp"
+#include "cli/visible_json.hpp"
+#include "exact/core/exit_codes.hpp"
+#include "exact/core/query_hints.hpp"
+#include "exact/query/pvs.hpp"
+
+#include <iostream>
+#include <sstream>
+
+namespace psp::cli {
+
+namespace {
+
+// "x,y,z;x,y,z[;NX,NY,NZ]": the box from lo to hi, cut into NX x NY x NZ cells.
+std::vector<ViewCell> parse_cells(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string p; std::getline(in, p, ';');) parts.push_back(p);
+  if (parts.size() != 2 && parts.size() != 3)
+    throw UsageError("psp pvs: --cells '" + text + "': want x0,y0,z0;x1,y1,z1[;NX,NY,NZ]");
+  auto point = [&](const std::string& s) {
+    std::vector<std::string> c;
+    std::stringstream ps(s);
+    for (std::string x; std::getline(ps, x, ',');) c.push_back(x);
+    if (c.size() != 3) throw UsageError("psp pvs: --cells corner '" + s + "' must be x,y,z");
+    Rat v[3];
+    for (int a = 0; a < 3; ++a) {
+      auto r = parse_rational(c[static_cast<size_t>(a)]);
+      if (!r.ok) throw UsageError("psp pvs: --cells corner '" + s + "': " + r.error);
+      v[a] = r.value;
+    }
+    return Point3{v[0], v[1], v[2]};
+  };
+  const Point3 lo = point(parts[0]), hi = point(parts[1]);
+  if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z))
+    throw UsageError("psp pvs: --cells: the first corner must be below the second on every axis");
+  long n[3] = {1, 1, 1};
+  if (parts.size() == 3) {
+    std::stringstream ns(parts[2]);
+    char c1 = 0, c2 = 0;
+    if (!(ns >> n[0] >> c1 >> n[1] >> c2 >> n[2]) || c1 != ',' || c2 != ',' || !ns.eof() || n[0] < 1 || n[1] < 1 ||
+        n[2] < 1 || n[0] * n[1] * n[2] > 4096)
+      throw UsageError("psp pvs: --cells grid '" + parts[2] + "': want NX,NY,NZ >= 1, at most 4096 cells");
+  }
+  std::vector<ViewCell> cells;
+  for (long k = 0; k < n[2]; ++k)
+    for (long j = 0; j < n[1]; ++j)
+      for (long i = 0; i < n[0]; ++i) {
+        auto at = [](const Rat& a, const Rat& b, long t, long count) -> Rat { return a + (b - a) * Rat(t) / Rat(count); };
+        cells.push_back({{at(lo.x, hi.x, i, n[0]), at(lo.y, hi.y, j, n[1]), at(lo.z, hi.z, k, n[2])},
+                         {at(lo.x, hi.x, i + 1, n[0]), at(lo.y, hi.y, j + 1, n[1]), at(lo.z, hi.z, k + 1, n[2])}});
+      }
+  return cells;
+}
+
+std::string point_text(const Point3& p) { return to_string(p.x) + "," + to_string(p.y) + "," + to_string(p.z); }
+
+class Writer {
+ public:
+  Writer(const Args& args, const Scene& scene) : json_(args.has("json")), csv_(args.has("csv")), scene_(scene) {
+    if (csv_) std::cout << "cell,object,name,answer,face,source_face,p,q,cells,seconds\n";
+  }
+  void entry(int cell, const PvsEntry& e) {
+    const VisibleAnswer& a = e.answer;
+    const std::string name = object_name(scene_, static_cast<size_t>(e.object));
+    if (json_) {
+      JsonObject j = json_document("pvs");
+      if (cell >= 0) j.add("cell", cell);
+      j.add("object", e.object).add("name", name).raw("faces", int_list(e.faces));
+      add_answer(j, a);
+      if (cell >= 0) j.add("source_face", e.source_face);
+      j.add("cells", a.stats.cells).add("seconds", a.stats.seconds);
+      std::cout << j.str() << '\n';
+    } else if (csv_) {
+      std::cout << cell << ',' << e.object << ",\"" << name << "\"," << (a.visible ? "VISIBLE" : "HIDDEN") << ','
+                << a.witness_face << ',' << e.source_face << ','
+                << (a.witness ? "\"" + point_text(a.witness->first) + "\"" : "") << ','
+                << (a.witness ? "\"" + point_text(a.witness->second) + "\"" : "") << ',' << a.stats.cells << ','
+                << a.stats.seconds << '\n';
+    } else {
+      if (cell >= 0) std::cout << "cell " << cell << ": ";
+      std::cout << name << ": " << (a.visible ? "VISIBLE" : "HIDDEN");
+      if (a.witness)
+        std::cout << " (face " << a.witness_face << ", witness " << a.witness->first << " -> " << a.witness->second
+                  << ")";
+      std::cout << '\n';
+    }
+  }
+
+ private:
+  bool json_, csv_;
+  const Scene& scene_;
+};
+
+}  // namespace
+
+int cmd_pvs(int argc, char** argv) {
+  std::vector<OptionSpec> specs = scene_options();
+  const auto src = source_options();
+  specs.insert(specs.end(), src.begin(), src.end());
+  specs.insert(specs.end(), {
+      {"cells", true, "x0,y0,z0;x1,y1,z1[;NX,NY,NZ]: the PVS of each view cell of this box's grid instead"},
+      {"json", false, "one JSON line per object (per cell and object with --cells)"},
+      {"csv", false, "CSV with a header line"},
+      {"shard", true, "i/N: answer every N-th object, from the i-th (for batch schedulers)"},
+      {"jobs", true, "J threads (default 1)"},
+      {"quiet", false, "no progress on stderr"},
+      {"all-cells", false, "no early exit: visit every cell (the answers are the same)"},
+      {"no-split-emptiness", false, "test emptiness only at free cells (the answers are the same)"},
+      {"no-shaft-culling", false, "give the search every occluder beyond the source (the answers are the same)"},
+      {"help", false, "this help"},
+  });
+  Args args("pvs", argc, argv, 2, specs);
+  if (args.has("help")) {
+    std::cout << "usage: psp pvs SCENE [--source POLY | --source-face K | --cells LO;HI[;NX,NY,NZ]] [--objects BY]\n"
+                 "                 [--json | --csv] [--shard i/N] [--jobs J]   (-: stdin)\n"
+                 "Every object of the scene (faces by default) VISIBLE, with a witness, or HIDDEN from the\n"
+                 "source (SPEC §8: the potentially visible set); with --cells, from each view cell of the\n"
+                 "grid (an object is VISIBLE from a cell iff from one of its six faces, each facing out).\n"
+                 "A summary goes to stderr. Exit 0 whatever the answers.\n"
+              << Args::usage(specs) << kExitCodesHelp;
+    return kExitOk;
+  }
+  if (args.has("json") && args.has("csv")) throw UsageError("psp pvs: give --json or --csv, not both");
+  Scene scene = load_query_scene(args);
+  PvsOptions o;
+  o.visible = visible_options_of(args);
+  o.jobs = static_cast<int>(args.get_int("jobs", 1, 1, 256));
+  if (args.has("shard")) {
+    const auto [i, n] = parse_shard("pvs", args.get("shard"));
+    o.shard = i - 1;
+    o.shards = n;
+  }
+  std::vector<ViewCell> cells;
+  std::optional<Source> source;
+  if (args.has("cells")) {
+    if (args.has("source") || args.has("source-face") || args.has("window"))
+      throw UsageError("psp pvs: give --cells or a source, not both");
+    cells = parse_cells(args.get("cells"));
+  } else {
+    source = choose_source(args, scene);
+  }
+  const auto objects = scene_objects(scene);
+  Writer out(args, scene);
+  Progress progress("pvs", !args.has("quiet"));
+  const size_t runs = source ? 1 : cells.size();
+  long visible = 0, hidden = 0;
+  double seconds = 0;
+  for (size_t c = 0; c < runs; ++c) {
+    auto tick = [&](size_t done, size_t total) {
+      progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
+                          static_cast<double>(runs),
+                      (runs > 1 ? "cell " + std::to_string(c + 1) + "/" + std::to_string(runs) + ", " : std::string()) +
+                          std::to_string(done) + "/" + std::to_string(total) + " objects");
+    };
+    const PvsResult r = source ? pvs(scene, *source, objects, o, tick) : pvs(scene, cells[c], objects, o, tick);
+    for (const auto& e : r.entries) out.entry(source ? -1 : static_cast<int>(c), e);
+    visible += r.visible;
+    hidden += r.hidden;
+    seconds += r.seconds;
+  }
+  progress.finish();
+  if (!args.has("quiet"))
+    std::cerr << "psp pvs: " << visible << " VISIBLE, " << hidden << " HIDDEN of " << (visible + hidden)
+              << " answers (" << objects.size() << " objects" << (runs > 1 ? ", " + std::to_string(runs) + " cells" : "")
+              << (o.shards > 1 ? ", shard " + std::to_string(o.shard + 1) + "/" + std::to_string(o.shards) : "")
+              << ") in " << seconds << " s\n";
+  return kExitOk;
+}
+
+}  // namespace psp::cli
