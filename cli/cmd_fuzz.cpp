@@ -102,6 +102,8 @@ std::vector<std::string> chosen_families(const std::string& list) {
 }  // namespace
 
 int cmd_fuzz(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--query") return cmd_fuzz_query(argc, argv);
   const std::vector<OptionSpec> specs = {
       {"seconds", true, "how long to run (default 60)"},
       {"seed", true, "first seed (default 1); scene i uses seed + i"},

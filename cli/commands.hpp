@@ -10,6 +10,7 @@ int cmd_audit(int argc, char** argv);
 int cmd_query(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 int cmd_fuzz(int argc, char** argv);
+int cmd_fuzz_query(int argc, char** argv);  // psp fuzz --query
 int cmd_theorem(int argc, char** argv);
 int cmd_tables(int argc, char** argv);
 int cmd_visible(int argc, char** argv);

@@ -1,5 +1,6 @@
 # The differential fuzzer's scene families and comparisons (psp fuzz).
-add_library(psp_fuzz families.cpp differential.cpp certified.cpp attack.cpp canonical.cpp oracle_cases.cpp)
+add_library(psp_fuzz families.cpp differential.cpp certified.cpp attack.cpp canonical.cpp oracle_cases.cpp
+  query_fuzz.cpp)
 target_link_libraries(psp_fuzz PUBLIC psp_tools psp_checker)
 
 # libFuzzer targets (clang): ./fuzz/build.sh, or -DPSP_BUILD_FUZZERS=ON.

@@ -26,6 +26,7 @@ add_executable(psp_tests
   test_visible.cpp
   test_visible_source.cpp
   test_pvs.cpp
+  test_query_fuzz.cpp
   test_query_scenes.cpp
 )
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.
@@ -71,6 +72,11 @@ add_test(NAME theorem_all_small
 # float disagreements are findings written to the output directory.
 add_test(NAME fuzz_campaign_bounded
   COMMAND psp fuzz --max-scenes 72 --seconds 600 --seed 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz-findings)
+
+# The from-region query campaign (issue 12), bounded: apertures in random
+# poses, random sources, terrains and cities; known answers, witnesses by
+# exact ray shooting, sampled clear segments, the skips' off-switches.
+add_test(NAME query_fuzz_bounded COMMAND psp fuzz --query --max-cases 400 --seconds 300 --seed 1 --quiet)
 
 # The adversarial campaign against the checker (issue 10), bounded: mutations
 # of certified trees of every trim and scene family; exit 1 if a mutation

@@ -41,6 +41,7 @@ check "pvs: one line per face" test "$(wc -l <"$TMP/pvs.jsonl")" -eq 2
 "$PSP" pvs "$DATA/hidden_square.off" --cells "1,1,1;9,9,4;2,1,1" --json --quiet >"$TMP/pvs_cells.jsonl"
 check "pvs --cells: every line valid" valid_lines pvs-line "$TMP/pvs_cells.jsonl"
 check "pvs --cells: a line per cell and face" test "$(wc -l <"$TMP/pvs_cells.jsonl")" -eq 4
+run fuzz_query fuzz-query 0 fuzz --query --max-cases 16 --json
 "$PSP" build --random 3 --seed 2 --trim cgv --certify "$TMP/certv" --quiet >/dev/null
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet

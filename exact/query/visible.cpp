@@ -286,16 +286,16 @@ VisibilityQuery::VisibilityQuery(const Scene& scene, const Source& source, const
 
 bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p, const Point3& q) const {
   if (!strictly_inside(source_, p) || !(height_above(source_, q) > 0)) return false;
-  bool in_face = false;
+  int face = -1;
   for (const int f : target)
-    in_face = in_face || (f >= 0 && static_cast<size_t>(f) < scene_.polygons.size() &&
-                          strictly_inside(scene_.polygons[static_cast<size_t>(f)], q));
-  if (!in_face) return false;
+    if (f >= 0 && static_cast<size_t>(f) < scene_.polygons.size() &&
+        strictly_inside(scene_.polygons[static_cast<size_t>(f)], q))
+      face = f;
+  if (face < 0) return false;
   std::vector<int> near;
   all_boxes_.overlapping(outward_box(std::vector<Point3>{p, q}), near);
   for (const int k : near)
-    if (!in_plane_[static_cast<size_t>(k)] && !in_target(target, k) &&
-        segment_meets(scene_.polygons[static_cast<size_t>(k)], p, q))
+    if (!in_plane_[static_cast<size_t>(k)] && k != face && segment_meets(scene_.polygons[static_cast<size_t>(k)], p, q))
       return false;
   return true;
 }
@@ -327,8 +327,6 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
   st.occluders = static_cast<long>(scene_.polygons.size() - target.size());
   st.behind_source = behind_;
   for (const int f : target) st.behind_source -= beyond_[static_cast<size_t>(f)] ? 0 : 1;
-  long boxed_occluders = static_cast<long>(boxed_.size());
-  for (const int f : target) boxed_occluders -= beyond_[static_cast<size_t>(f)] ? 1 : 0;
   std::vector<int> candidates;
   for (const int face : target) {
     const auto& t = beyond_[static_cast<size_t>(face)];
@@ -343,7 +341,7 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
       for (int& c : candidates) c = boxed_[static_cast<size_t>(c)];
       std::sort(candidates.begin(), candidates.end());  // file order, as without culling
       for (const int k : candidates) {
-        if (in_target(target, k)) continue;
+        if (k == face) continue;  // the target's other faces occlude too: the witness then sees this face first
         const Polygon& o = *beyond_[static_cast<size_t>(k)];
         if (shaft.misses(o)) continue;
         s.add(k, o);
@@ -351,12 +349,12 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
       }
     } else {
       for (const int k : boxed_) {
-        if (in_target(target, k)) continue;
+        if (k == face) continue;
         s.add(k, *beyond_[static_cast<size_t>(k)]);
         ++kept;
       }
     }
-    st.culled += boxed_occluders - kept;
+    st.culled += static_cast<long>(boxed_.size()) - 1 - kept;
     st.seconds_cull += since(cull_start);
     const auto search_start = Clock::now();
     for (const int sigma : {+1, -1})
@@ -393,14 +391,15 @@ std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Source& sour
 bool is_witness(const Scene& scene, const Source& source, const std::vector<int>& target, const Point3& p,
                 const Point3& q) {
   if (!strictly_inside(source, p) || !(height_above(source, q) > 0)) return false;
-  bool in_face = false;
+  int face = -1;
   for (const int f : target)
-    in_face = in_face || (f >= 0 && static_cast<size_t>(f) < scene.polygons.size() &&
-                          strictly_inside(scene.polygons[static_cast<size_t>(f)], q));
-  if (!in_face) return false;
+    if (f >= 0 && static_cast<size_t>(f) < scene.polygons.size() &&
+        strictly_inside(scene.polygons[static_cast<size_t>(f)], q))
+      face = f;
+  if (face < 0) return false;
   // A polygon in the source's plane (the source face itself, say) meets a
   // line from the source only at p, never beyond it: not an occluder.
-  std::vector<int> except = target;
+  std::vector<int> except = {face};
   for (size_t k = 0; k < scene.polygons.size(); ++k) {
     const auto& v = scene.polygons[k].vertices;
     if (std::all_of(v.begin(), v.end(), [&](const Point3& x) { return height_above(source, x) == 0; }))

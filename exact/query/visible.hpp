@@ -107,10 +107,11 @@ std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Source& sour
                                           const std::vector<int>& target, const std::pair<Point3, Point3>& witness);
 
 // Is [p, q] a witness for the target: p strictly inside the source, q
-// strictly inside a face of the target beyond the source's plane, and the
-// segment meets no other closed polygon -- other than the target's, and
-// than those in the source's plane (the source face itself), which a line
-// from the source meets only at p, never beyond it? (Exact.)
+// strictly inside a face F of the target beyond the source's plane, and the
+// segment meets no closed polygon but F -- not even another face of the
+// target, so F is its first hit -- except those in the source's plane (the
+// source face itself), which a line from the source meets only at p, never
+// beyond it? (Exact.)
 bool is_witness(const Scene& scene, const Source& source, const std::vector<int>& target, const Point3& p,
                 const Point3& q);
 

@@ -1,0 +1,237 @@
+#include "fuzz/query_fuzz.hpp"
+
+#include "exact/core/polygon_normal.hpp"
+#include "exact/core/query_scenes.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/core/source.hpp"
+#include "exact/query/pvs.hpp"
+#include "exact/query/visible.hpp"
+#include "exact/tools/ray_shoot.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+
+namespace psp::fuzz {
+
+namespace {
+
+Point3 add(const Point3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vec3 scaled(const Vec3& a, const Rat& s) { return {a.x * s, a.y * s, a.z * s}; }
+
+// A point with positive weights on every vertex: strictly inside. Weights
+// over many scales bring points near edges and corners too.
+Point3 interior(const std::vector<Point3>& v, SplitMix64& g) {
+  Rat x = 0, y = 0, z = 0, total = 0;
+  for (const auto& p : v) {
+    const Rat w(g.uniform(1, std::int64_t{1} << g.uniform(0, 30)));
+    x += w * p.x, y += w * p.y, z += w * p.z, total += w;
+  }
+  return {x / total, y / total, z / total};
+}
+
+// A point of a polygon's edge pushed out of the polygon by 2^-k in its
+// plane: lines through it pass just beside the edge (slits, cracks).
+Point3 beside_edge(const Polygon& poly, SplitMix64& g) {
+  const auto& v = poly.vertices;
+  const size_t i = static_cast<size_t>(g.uniform(0, static_cast<std::int64_t>(v.size()) - 1));
+  const Point3& a = v[i];
+  const Point3& b = v[(i + 1) % v.size()];
+  const Rat t = Rat(g.uniform(1, 999)) / 1000;
+  const Point3 e = add(a, scaled(b - a, t));
+  const Normal3 nn = newell_normal(poly);
+  const Vec3 out = cross(b - a, Vec3{nn.x, nn.y, nn.z});  // away from the interior
+  const Rat len2 = dot(out, out);
+  if (len2 == 0) return e;
+  return add(e, scaled(out, 1 / (Rat(Int(1) << static_cast<unsigned>(g.uniform(3, 40))) * len2)));
+}
+
+struct Case {
+  std::string name;
+  Scene scene;
+  Source source;
+  std::vector<std::vector<int>> targets;  // each an object (its faces)
+  Expected expected = Expected::Unknown;  // of targets[0], when known
+};
+
+Case aperture_case(SplitMix64& g) {
+  const auto& all = apertures();
+  ApertureOptions o;
+  o.name = all[static_cast<size_t>(g.uniform(0, static_cast<std::int64_t>(all.size()) - 1))].name;
+  o.k = static_cast<int>(g.uniform(1, 60));
+  o.seed = g.next();
+  o.upright = g.uniform(0, 3) == 0;
+  o.grid = static_cast<int>(g.uniform(1, 4));
+  const QueryScene q = aperture_scene(o);
+  return {q.name, q.scene, make_source(q.source), {object_faces(q, q.target)}, q.expected};
+}
+
+// Random triangles seen from a random triangle or parallelogram anywhere,
+// in any orientation (through the scene, beside it, facing away).
+Case random_case(SplitMix64& g) {
+  const int n = static_cast<int>(g.uniform(2, 8));
+  const std::uint64_t seed = g.next();
+  Case c;
+  c.scene = random_scene(n, seed, 64);
+  for (;;) {
+    const Point3 o{Rat(g.uniform(-32, 96)), Rat(g.uniform(-32, 96)), Rat(g.uniform(-32, 96))};
+    const Vec3 u{Rat(g.uniform(-24, 24)), Rat(g.uniform(-24, 24)), Rat(g.uniform(-24, 24))};
+    const Vec3 v{Rat(g.uniform(-24, 24)), Rat(g.uniform(-24, 24)), Rat(g.uniform(-24, 24))};
+    if (is_zero(cross(u, v))) continue;
+    std::vector<Point3> s = {o, add(o, u), add(o, v)};
+    if (g.uniform(0, 1)) s = {o, add(o, u), add(add(o, u), v), add(o, v)};
+    c.source = make_source(s);
+    break;
+  }
+  for (int f = 0; f < n; ++f) c.targets.push_back({f});
+  c.name = "random n=" + std::to_string(n) + " seed=" + std::to_string(seed) + " source " + to_string(c.source);
+  return c;
+}
+
+Case terrain_case(SplitMix64& g) {
+  TerrainOptions o;
+  o.cells = static_cast<int>(g.uniform(1, 3));
+  o.seed = g.next();
+  const QueryScene q = terrain_scene(o);
+  Case c{q.name, q.scene, make_source(q.source), {}, Expected::Unknown};
+  c.targets = scene_objects(q.scene);
+  return c;
+}
+
+Case city_case(SplitMix64& g) {
+  CityOptions o;
+  o.boxes = static_cast<int>(g.uniform(1, 12));
+  o.seed = g.next();
+  o.view_cell = static_cast<int>(g.uniform(0, 3));
+  const QueryScene q = city_scene(o);
+  Case c{q.name, q.scene, make_source(q.source), {}, Expected::Unknown};
+  std::vector<int> object = q.object;
+  for (int k = 0; k < object_count(q); ++k) c.targets.push_back(object_faces(q, k));
+  return c;
+}
+
+// Is [p, q] clear: the first closed polygon from p towards q is the face
+// at q itself, touching nothing else there? (Exact ray shooting.)
+bool clear(const Scene& scene, const Point3& p, const Point3& q, int face) {
+  const RayHit hit = first_closed_hit(scene, p, Point3{q.x - p.x, q.y - p.y, q.z - p.z});
+  return hit.polygon == face && hit.t == 1 && !hit.tie;
+}
+
+std::vector<Point3> vertices(const Polygon& p) { return p.vertices; }
+
+class Runner {
+ public:
+  Runner(const QueryFuzzOptions& o, QueryFuzzReport& r) : o_(o), r_(r) {}
+
+  void run(const Case& c, SplitMix64& g) {
+    const VisibilityQuery query(c.scene, c.source);
+    VisibleOptions uncut;
+    uncut.shaft_culling = false;
+    const VisibilityQuery plain(c.scene, c.source, uncut);
+    VisibleOptions every;
+    every.early_exit = false;
+    const VisibilityQuery all_cells(c.scene, c.source, every);
+    for (size_t t = 0; t < c.targets.size(); ++t) {
+      const std::vector<int>& target = c.targets[t];
+      const std::string where = c.name + ", target " + std::to_string(t);
+      VisibleAnswer a;
+      try {
+        a = query.answer(target);
+        if (plain.answer(target).visible != a.visible) finding("switch", where + ": --no-shaft-culling changes the answer");
+        if (all_cells.answer(target).visible != a.visible) finding("switch", where + ": --all-cells changes the answer");
+      } catch (const std::exception& e) {
+        finding("error", where + ": " + e.what());
+        continue;
+      }
+      ++r_.targets;
+      (a.visible ? r_.visible : r_.hidden) += 1;
+      if (t == 0 && c.expected != Expected::Unknown) {
+        ++r_.known;
+        if (a.visible != (c.expected == Expected::Visible))
+          finding("answer", where + ": " + (a.visible ? "VISIBLE" : "HIDDEN") + " but the scene is " +
+                                to_string(c.expected) + " by construction");
+      }
+      if (a.visible) {
+        if (!a.witness || !clear(c.scene, a.witness->first, a.witness->second, a.witness_face) ||
+            !strictly_inside(c.source, a.witness->first))
+          finding("witness", where + ": the witness fails exact ray shooting");
+        // The sampler's power: how many VISIBLE answers it confirms.
+        if (sampled_free(c, target, g)) ++r_.visible_sampled;
+        continue;
+      }
+      if (sampled_free(c, target, g)) finding("sample", where + ": HIDDEN, but a sampled segment is clear");
+    }
+  }
+
+ private:
+  // Sampled segments from the source to the target's faces; true when one
+  // is clear (which proves VISIBLE).
+  bool sampled_free(const Case& c, const std::vector<int>& target, SplitMix64& g) {
+    std::vector<int> occluders;
+    for (int k = 0; k < static_cast<int>(c.scene.polygons.size()); ++k)
+      if (std::find(target.begin(), target.end(), k) == target.end()) occluders.push_back(k);
+    for (int i = 0; i < o_.samples; ++i) {
+      const int face = target[static_cast<size_t>(g.uniform(0, static_cast<std::int64_t>(target.size()) - 1))];
+      const Polygon& f = c.scene.polygons[static_cast<size_t>(face)];
+      const Point3 q = interior(vertices(f), g);
+      Point3 p;
+      if (i % 2 == 0 || occluders.empty()) {
+        p = interior(c.source.corners, g);
+      } else {
+        // Aim past an occluder's edge: the line from q through a point
+        // beside the edge, cut by the source's plane.
+        const Point3 e = beside_edge(c.scene.polygons[static_cast<size_t>(
+                                         occluders[static_cast<size_t>(g.uniform(0, static_cast<std::int64_t>(occluders.size()) - 1))])],
+                                     g);
+        const Rat hq = height_above(c.source, q), he = height_above(c.source, e);
+        if (hq == he) continue;
+        p = add(q, scaled(e - q, hq / (hq - he)));
+        if (!strictly_inside(c.source, p)) continue;
+      }
+      if (!(height_above(c.source, q) > 0)) continue;
+      ++r_.samples;
+      if (clear(c.scene, p, q, face)) {
+        ++r_.free_samples;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void finding(const std::string& kind, const std::string& what) { r_.findings.push_back({kind, what}); }
+
+  const QueryFuzzOptions& o_;
+  QueryFuzzReport& r_;
+};
+
+}  // namespace
+
+QueryFuzzReport query_fuzz(const QueryFuzzOptions& options, const std::function<void(long, long)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  QueryFuzzReport r;
+  SplitMix64 g(options.seed);
+  Runner runner(options, r);
+  for (long i = 0; (options.max_cases == 0 || i < options.max_cases) && elapsed() < options.seconds; ++i) {
+    Case c;
+    try {
+      switch (i % 8) {
+        case 0: case 2: case 4: c = aperture_case(g); break;
+        case 1: case 3: case 5: c = random_case(g); break;
+        case 6: c = terrain_case(g); break;
+        default: c = city_case(g); break;
+      }
+    } catch (const std::exception& e) {
+      r.findings.push_back({"error", "case " + std::to_string(i) + ": the generator failed: " + e.what()});
+      continue;
+    }
+    runner.run(c, g);
+    ++r.cases;
+    if (progress) progress(r.cases, options.max_cases);
+  }
+  r.seconds = elapsed();
+  return r;
+}
+
+}  // namespace psp::fuzz
