@@ -118,6 +118,7 @@ int cmd_pvs(int argc, char** argv) {
       {"all-cells", false, "no early exit: visit every cell (the answers are the same)"},
       {"no-split-emptiness", false, "test emptiness only at free cells (the answers are the same)"},
       {"no-shaft-culling", false, "give the search every occluder beyond the source (the answers are the same)"},
+      {"no-back-faces", false, "keep the back faces of closed meshes as occluders (the answers are the same)"},
       {"help", false, "this help"},
   });
   Args args("pvs", argc, argv, 2, specs);

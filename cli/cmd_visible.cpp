@@ -23,6 +23,7 @@ int cmd_visible(int argc, char** argv) {
       {"all-cells", false, "no early exit: visit every cell (the answer is the same)"},
       {"no-split-emptiness", false, "test emptiness only at free cells (the answer is the same)"},
       {"no-shaft-culling", false, "give the search every occluder beyond the source (the answer is the same)"},
+      {"no-back-faces", false, "keep the back faces of closed meshes as occluders (the answer is the same)"},
       {"help", false, "this help"},
   });
   Args args("visible", argc, argv, 2, specs);
@@ -56,7 +57,7 @@ int cmd_visible(int argc, char** argv) {
                 << ")";
     std::cout << "\n" << s.cells << " cells (" << s.blocked << " blocked, " << s.empty << " empty, " << s.free_cells
               << " free), " << s.splits << " splits; of " << s.occluders << " occluders " << s.behind_source
-              << " behind the source, " << s.culled << " culled, " << s.occluders_in_play << " in play; "
+              << " behind the source, " << s.culled << " culled, " << s.back_faces << " back faces, " << s.occluders_in_play << " in play; "
               << s.seconds << " s\n";
   }
   return kExitOk;

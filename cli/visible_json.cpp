@@ -14,7 +14,8 @@ std::string int_list(const std::vector<int>& v) {
 
 JsonObject stats_json(const VisibleStats& s) {
   JsonObject st;
-  st.add("occluders", s.occluders).add("behind_source", s.behind_source).add("culled", s.culled)
+  st.add("occluders", s.occluders).add("behind_source", s.behind_source).add("culled", s.culled).add("back_faces", s.back_faces)
+      .add("back_face_retries", s.back_face_retries)
       .add("occluders_in_play", s.occluders_in_play).add("cells", s.cells).add("splits", s.splits)
       .add("blocked", s.blocked).add("empty", s.empty).add("free_cells", s.free_cells)
       .add("emptiness_tests", s.emptiness_tests).add("seconds", s.seconds).add("seconds_cull", s.seconds_cull)
@@ -38,6 +39,7 @@ VisibleOptions visible_options_of(const Args& args) {
   o.early_exit = !args.has("all-cells");
   o.emptiness_on_split = !args.has("no-split-emptiness");
   o.shaft_culling = !args.has("no-shaft-culling");
+  o.back_faces = !args.has("no-back-faces");
   return o;
 }
 

@@ -104,6 +104,8 @@ Case city_case(SplitMix64& g) {
   o.boxes = static_cast<int>(g.uniform(1, 12));
   o.seed = g.next();
   o.view_cell = static_cast<int>(g.uniform(0, 3));
+  const int faces[4] = {5, 6, 10, 12};  // 6 and 12: closed boxes, whose back faces drop
+  o.box_faces = faces[g.uniform(0, 3)];
   const QueryScene q = city_scene(o);
   Case c{q.name, q.scene, make_source(q.source), {}, Expected::Unknown};
   std::vector<int> object = q.object;
@@ -132,6 +134,9 @@ class Runner {
     VisibleOptions every;
     every.early_exit = false;
     const VisibilityQuery all_cells(c.scene, c.source, every);
+    VisibleOptions fronts;
+    fronts.back_faces = false;
+    const VisibilityQuery all_faces(c.scene, c.source, fronts);
     for (size_t t = 0; t < c.targets.size(); ++t) {
       const std::vector<int>& target = c.targets[t];
       const std::string where = c.name + ", target " + std::to_string(t);
@@ -140,6 +145,8 @@ class Runner {
         a = query.answer(target);
         if (plain.answer(target).visible != a.visible) finding("switch", where + ": --no-shaft-culling changes the answer");
         if (all_cells.answer(target).visible != a.visible) finding("switch", where + ": --all-cells changes the answer");
+        if (all_faces.answer(target).visible != a.visible)
+          finding("switch", where + ": --no-back-faces changes the answer");
       } catch (const std::exception& e) {
         finding("error", where + ": " + e.what());
         continue;

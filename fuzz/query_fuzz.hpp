@@ -9,7 +9,7 @@
 //     just past occluder edges): one that exact ray shooting finds clear
 //     proves VISIBLE (its open neighbourhood of lines is free), so a HIDDEN
 //     answer with such a sample is wrong;
-//   * the same answer with shaft culling and with early exit off.
+//   * the same answer with shaft culling, early exit and back faces off.
 // Any disagreement is a finding; the campaign's exit code is 1 then.
 #pragma once
 

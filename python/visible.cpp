@@ -14,6 +14,8 @@ py::dict stats(const psp::VisibleStats& s) {
   d["occluders"] = s.occluders;
   d["behind_source"] = s.behind_source;
   d["culled"] = s.culled;
+  d["back_faces"] = s.back_faces;
+  d["back_face_retries"] = s.back_face_retries;
   d["occluders_in_play"] = s.occluders_in_play;
   d["cells"] = s.cells;
   d["splits"] = s.splits;

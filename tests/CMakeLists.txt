@@ -27,6 +27,7 @@ add_executable(psp_tests
   test_visible_source.cpp
   test_pvs.cpp
   test_query_fuzz.cpp
+  test_back_faces.cpp
   test_query_scenes.cpp
 )
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.

@@ -1,5 +1,7 @@
 #include "exact/query/visible.hpp"
 
+#include "exact/query/back_faces.hpp"
+
 #include "exact/certify/certify.hpp"
 #include "exact/core/polygon_normal.hpp"
 #include "exact/core/vec3.hpp"
@@ -282,6 +284,7 @@ VisibilityQuery::VisibilityQuery(const Scene& scene, const Source& source, const
   }
   boxes_ = BoxTree(std::move(boxes));
   all_boxes_ = BoxTree(std::move(all));
+  if (options_.back_faces) back_face_ = droppable_back_faces(scene_, source_);
 }
 
 bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p, const Point3& q) const {
@@ -317,6 +320,24 @@ std::pair<Point3, Point3> VisibilityQuery::simpler(int face, const std::vector<i
 
 VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
   const auto start = Clock::now();
+  VisibleAnswer a = search(target, options_.back_faces);
+  // Without back faces the search may free lines that a dropped face
+  // blocks (a mesh that is not embedded): its witness, checked against
+  // every polygon, then fails, and the search runs again with them all.
+  // (A HIDDEN answer stays right with fewer occluders: they only free lines.)
+  if (a.visible && options_.back_faces && !is_witness(target, a.witness->first, a.witness->second)) {
+    const long dropped = a.stats.back_faces;
+    a = search(target, false);
+    a.stats.back_faces = dropped;
+    a.stats.back_face_retries = 1;
+  }
+  if (a.witness && !is_witness(target, a.witness->first, a.witness->second))
+    throw std::logic_error("visible: the witness fails the exact segment test");  // belt and braces
+  a.stats.seconds = since(start);
+  return a;
+}
+
+VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_back_faces) const {
   if (target.empty()) throw std::invalid_argument("visible: the target has no face");
   for (const int f : target)
     if (f < 0 || static_cast<size_t>(f) >= scene_.polygons.size())
@@ -332,6 +353,7 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
     const auto& t = beyond_[static_cast<size_t>(face)];
     if (!t) continue;  // no part of the face beyond the source: no line reaches it
     auto cull_start = Clock::now();
+    const long back_faces_before = st.back_faces;
     Search s(source_, *t, face, options_, st);
     candidates.clear();
     long kept = 0;
@@ -344,17 +366,25 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
         if (k == face) continue;  // the target's other faces occlude too: the witness then sees this face first
         const Polygon& o = *beyond_[static_cast<size_t>(k)];
         if (shaft.misses(o)) continue;
+        if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
+          ++st.back_faces;
+          continue;
+        }
         s.add(k, o);
         ++kept;
       }
     } else {
       for (const int k : boxed_) {
         if (k == face) continue;
+        if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
+          ++st.back_faces;
+          continue;
+        }
         s.add(k, *beyond_[static_cast<size_t>(k)]);
         ++kept;
       }
     }
-    st.culled += static_cast<long>(boxed_.size()) - 1 - kept;
+    st.culled += static_cast<long>(boxed_.size()) - 1 - kept - st.back_faces + back_faces_before;
     st.seconds_cull += since(cull_start);
     const auto search_start = Clock::now();
     for (const int sigma : {+1, -1})
@@ -362,14 +392,8 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
     st.seconds_search += since(search_start);
     if (answer.visible && options_.early_exit) break;
   }
-  if (answer.witness) {
-    if (options_.simple_witness) answer.witness = simpler(answer.witness_face, target, *answer.witness);
-    const auto& [p, q] = *answer.witness;
-    // Belt and braces: the witness is checked in 3-D before it is given.
-    if (!is_witness(target, p, q))
-      throw std::logic_error("visible: the witness fails the exact segment test");
-  }
-  st.seconds = since(start);
+  if (answer.witness && options_.simple_witness)
+    answer.witness = simpler(answer.witness_face, target, *answer.witness);
   return answer;
 }
 

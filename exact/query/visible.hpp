@@ -42,12 +42,15 @@ struct VisibleOptions {
   bool emptiness_on_split = true;  // close empty cells as soon as they appear
   bool simple_witness = true;      // round the witness to the coarsest dyadic grid that still passes
   bool shaft_culling = true;       // drop occluders outside the source-target hull before the search
+  bool back_faces = true;          // drop back faces of closed meshes as occluders (back_faces.hpp)
 };
 
 struct VisibleStats {
   long occluders = 0;          // polygons of the scene outside the target
   long behind_source = 0;      // ... with no part beyond the source's plane
   long culled = 0;             // ... outside every face's shaft (summed over faces)
+  long back_faces = 0;         // ... in the shaft but back faces of a closed mesh (summed over faces)
+  long back_face_retries = 0;  // 1 when a dropped back face blocked the witness and the search ran again
   long occluders_in_play = 0;  // ... that some line to the target can cross (at the root, summed over faces)
   long cells = 0, splits = 0, blocked = 0, empty = 0, free_cells = 0;
   long emptiness_tests = 0;
@@ -80,6 +83,7 @@ class VisibilityQuery {
                                     const std::pair<Point3, Point3>& witness) const;
 
  private:
+  VisibleAnswer search(const std::vector<int>& target, bool drop_back_faces) const;
   const Scene& scene_;
   Source source_;
   VisibleOptions options_;
@@ -88,6 +92,7 @@ class VisibilityQuery {
   BoxTree boxes_;
   BoxTree all_boxes_;     // every polygon, whole: for the witness's segment
   std::vector<bool> in_plane_;  // polygons in the source's plane (never occluders)
+  std::vector<bool> back_face_;  // back faces of closed meshes (options_.back_faces)
   long behind_ = 0;
 };
 
