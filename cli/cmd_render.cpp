@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/input.hpp"
+#include "cli/render_query.hpp"
 #include "cli/scene_source.hpp"
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/exit_codes.hpp"
@@ -106,7 +107,8 @@ int cmd_render(int argc, char** argv) {
       {"view", true, "x,y,z: the eye, strictly inside the window (default: the window's centre)"},
       {"size", true, "WxH pixels (default 256x256; the scene picture 640x480)"},
       {"fov", true, "half-width of the field of view, an exact rational > 0 (default 1: 90 degrees)"},
-      {"what", true, "view (default: the eye's view, answered by the tree) or scene (a 3-D picture)"},
+      {"what", true, "view (default: the eye's view, answered by the tree), scene (a 3-D picture), or pvs / "
+                     "visible (the scene picture with from-region answers and witness lines)"},
       {"out", true, "the picture: F.png or F.svg"},
       {"export-visible", true, "F.obj or F.ply: the polygons, grouped visible / hidden from the view"},
       {"dot", true, "F.dot: the tree's top levels as Graphviz DOT"},
@@ -115,6 +117,8 @@ int cmd_render(int argc, char** argv) {
   };
   const auto mesh_specs = mesh_options();
   specs.insert(specs.end() - 1, mesh_specs.begin(), mesh_specs.end());
+  const auto query_specs = render_query_options();
+  specs.insert(specs.end() - 1, query_specs.begin(), query_specs.end());
   Args args("render", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp render SCENE --out F.png|F.svg [options]   (SCENE or --tree may be -: stdin)\n"
@@ -135,7 +139,13 @@ int cmd_render(int argc, char** argv) {
   const std::string export_kind =
       args.has("export-visible") ? checked_extension(args, "export-visible", {"obj", "ply"}) : "";
   const std::string what = args.get("what", "view");
-  if (what != "view" && what != "scene") throw UsageError("psp render: --what '" + what + "': want view or scene");
+  if (what == "pvs" || what == "visible") {
+    if (args.has("tree") || args.has("export-visible") || args.has("dot"))
+      throw UsageError("psp render: --what " + what + " draws answers of psp " + what + ": no --tree, --export-visible or --dot");
+    return render_query(args, what);
+  }
+  if (what != "view" && what != "scene")
+    throw UsageError("psp render: --what '" + what + "': want view, scene, pvs or visible");
   const int dot_depth = static_cast<int>(args.get_int("dot-depth", 4, 0, 64));
   ViewOptions view;
   std::tie(view.width, view.height) = image_size(args.get("size", "256x256"));

@@ -54,6 +54,19 @@ check "tree file renders the same pixels" cmp -s "$TMP/a.png" "$TMP/b.png"
 c=$("$PSP" render "$S" --size 32x32 --trim cg --out "$TMP/c.png")
 check "a CG tree sees the same polygons" test "$(sed -E 's/, [0-9]+ leaves.*//' <<<"$a")" = "$(sed -E 's/, [0-9]+ leaves.*//' <<<"$c")"
 
+# From-region answers: the PVS of a terrain's source, one query's witness.
+"$PSP" gen --terrain 3 -o "$TMP/terrain.off"
+out=$("$PSP" render "$TMP/terrain.off" --what pvs --out "$TMP/pvs.svg")
+check "pvs picture: an SVG" grep -q "^<svg" "$TMP/pvs.svg"
+nvis=$(sed -E 's/.*: ([0-9]+) VISIBLE.*/\1/' <<<"$out")
+check "pvs picture: a witness line per VISIBLE face ($nvis)" test "$(grep -o 'class="witness"' "$TMP/pvs.svg" | wc -l)" -eq "$nvis"
+check "pvs picture: the HIDDEN faces drawn pale" test "$(grep -o 'polygon poly-[0-9]* hidden' "$TMP/pvs.svg" | wc -l)" -eq $((18 - nvis))
+check "pvs picture: the source drawn" grep -q 'class="source"' "$TMP/pvs.svg"
+"$PSP" render "$TMP/terrain.off" --what visible --target-face 0 --out "$TMP/vis.png" --size 120x90 >/dev/null
+check "visible picture: a PNG" magic "$TMP/vis.png" $'\x89PNG'
+"$PSP" render "$TMP/terrain.off" --what pvs --no-witnesses --out "$TMP/pvs2.svg" >/dev/null
+check "pvs picture --no-witnesses: no witness lines" test "$(grep -c 'class="witness"' "$TMP/pvs2.svg")" -eq 0
+
 # Bad inputs: exit 2, a message naming the problem, nothing written.
 mkdir "$TMP/bad"
 fail_case() {  # fail_case NAME PATTERN ARGS...: exit 2, stderr matches, nothing in bad/
@@ -75,6 +88,9 @@ fail_case "malformed scene" "broken.off:[0-9]+" "$TMP/broken.off" --out "$B/x.pn
 fail_case "bad size" "--size" "$S" --size 0x10 --out "$B/x.png"
 fail_case "bad fov" "half-width" "$S" --fov -1 --out "$B/x.png"
 fail_case "bad what" "--what" "$S" --what tree --out "$B/x.png"
+fail_case "pvs with a tree" "no --tree" "$S" --what pvs --tree "$TMP/cert/tree.psptree" --out "$B/x.png"
+fail_case "visible without a target" "give the target" "$S" --what visible --out "$B/x.png"
+fail_case "pvs from a bad source" "not convex" "$S" --what pvs --source "0,0,0;4,0,0;1,1,0;0,4,0" --out "$B/x.png"
 fail_case "missing out" "--out" "$S"
 fail_case "unreadable tree" "cannot open the tree file" "$S" --tree "$TMP/no-tree" --out "$B/x.png"
 printf 'PSPTREE 1.0\nwindow 0 0 1 1 0\n' >"$TMP/broken.psptree"

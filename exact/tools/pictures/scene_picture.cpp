@@ -76,8 +76,12 @@ std::vector<Shape> shapes(const Scene& scene, const Window& w, const ScenePictur
     faces.push_back(f);
   }
   const double z = to_double(w.z);
-  const std::vector<P3> window = {{to_double(w.x0), to_double(w.y0), z}, {to_double(w.x1), to_double(w.y0), z},
-                                  {to_double(w.x1), to_double(w.y1), z}, {to_double(w.x0), to_double(w.y1), z}};
+  std::vector<P3> window = {{to_double(w.x0), to_double(w.y0), z}, {to_double(w.x1), to_double(w.y0), z},
+                            {to_double(w.x1), to_double(w.y1), z}, {to_double(w.x0), to_double(w.y1), z}};
+  if (!o.source.empty()) {
+    window.clear();
+    for (const auto& p : o.source) window.push_back(point(p));
+  }
   // The field of view: the four corner rays from the eye up to the top of the scene.
   std::vector<P3> fov;
   P3 eye{};
@@ -93,6 +97,7 @@ std::vector<Shape> shapes(const Scene& scene, const Window& w, const ScenePictur
   }
   std::vector<P3> all = window;
   for (const auto& f : faces) all.insert(all.end(), f.begin(), f.end());
+  for (const auto& [p, q] : o.witnesses) all.push_back(point(p)), all.push_back(point(q));
   all.insert(all.end(), fov.begin(), fov.end());
   const Camera cam(all, o);
   auto projected = [&](const std::vector<P3>& pts) {
@@ -112,9 +117,17 @@ std::vector<Shape> shapes(const Scene& scene, const Window& w, const ScenePictur
     s.fill = polygon_colour(static_cast<int>(k));
     s.stroke = darkened(s.fill, 0.5);
     s.opacity = 0.9;
-    s.stroke_width = 1.2;
+    s.stroke_width = faces.size() > 2000 ? 0.3 : 1.2;
     s.cls = "polygon poly-" + std::to_string(k);
-    s.label = std::to_string(k);
+    if (faces.size() <= 60) s.label = std::to_string(k);  // labels would hide a mesh
+    if (k < o.answers.size() && o.answers[k] == 0) {
+      s.fill = {225, 225, 225};
+      s.stroke = {170, 170, 170};
+      s.opacity = 0.55;
+      s.cls += " hidden";
+    } else if (k < o.answers.size() && o.answers[k] == 1) {
+      s.cls += " visible";
+    }
     items.push_back({cam.depth(centroid(faces[k])), s});
   }
   Shape win;
@@ -124,11 +137,28 @@ std::vector<Shape> shapes(const Scene& scene, const Window& w, const ScenePictur
   win.opacity = 0.18;
   win.stroke_width = 1.8;
   win.dashed = true;
-  win.cls = "window";
+  win.cls = o.source.empty() ? "window" : "source";
   items.push_back({cam.depth(centroid(window)), win});
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
   std::vector<Shape> out;
   for (auto& i : items) out.push_back(std::move(i.shape));
+  for (const auto& [p, q] : o.witnesses) {  // on top: each witness p -> q, q marked
+    Shape l;
+    l.kind = Shape::Line;
+    l.pts = {cam.project(point(p)), cam.project(point(q))};
+    l.stroke = {200, 20, 20};
+    l.stroke_width = 1.2;
+    l.opacity = 0.85;
+    l.cls = "witness";
+    out.push_back(l);
+    Shape d;
+    d.kind = Shape::Disc;
+    d.pts = {l.pts[1]};
+    d.radius = 2.5;
+    d.fill = {200, 20, 20};
+    d.cls = "witness-end";
+    out.push_back(d);
+  }
   if (o.view) {  // on top: the field of view and the eye
     const P2 e = cam.project(eye);
     const Rgb ray{40, 40, 40};

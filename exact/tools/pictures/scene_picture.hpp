@@ -12,6 +12,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace psp {
 
@@ -19,6 +21,12 @@ struct ScenePictureOptions {
   int width = 640, height = 480;
   double azimuth_degrees = -60, elevation_degrees = 22;  // where the camera stands, seen from the scene
   std::optional<ViewOptions> view;  // draws the view point and its field of view
+  // From-region answers (psp render --what pvs|visible): the source polygon
+  // drawn instead of the window; per polygon 1 VISIBLE (its colour), 0
+  // HIDDEN (pale grey), -1 not asked (empty: no answers); witness segments.
+  std::vector<Point3> source;
+  std::vector<int> answers;
+  std::vector<std::pair<Point3, Point3>> witnesses;
 };
 
 std::string scene_svg(const Scene& scene, const Window& window, const ScenePictureOptions& o);
