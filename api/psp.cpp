@@ -3,6 +3,8 @@
 
 #include "checker/checker.hpp"
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/mesh_scene.hpp"
+#include "exact/core/query_hints.hpp"
 #include "exact/tree/tree_io.hpp"
 
 #include <chrono>
@@ -11,6 +13,14 @@
 namespace psp {
 
 Scene load_scene(const std::string& path) { return read_scene(path); }
+
+Scene load_scene(const std::string& path, const std::string& objects) {
+  MeshOptions o;
+  if (!objects.empty()) o.objects = parse_objects_option(objects);
+  Scene scene = read_mesh_scene(path, o);
+  if (objects.empty()) apply_objects_hint(scene);
+  return scene;
+}
 
 Scene scene_from_off(const std::string& off_text, const std::string& name) { return parse_off(off_text, name); }
 

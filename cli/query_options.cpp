@@ -70,15 +70,12 @@ Scene load_query_scene(const Args& args) {
   } else {
     scene = load_scene(args);
   }
-  if (scene.object_of_polygon.empty() && scene.objects_hint && !args.has("objects")) {
+  if (!args.has("objects")) {
     try {
-      scene.object_of_polygon = parse_objects_hint(*scene.objects_hint, static_cast<long>(scene.polygons.size()));
+      apply_objects_hint(scene);
     } catch (const std::invalid_argument& e) {
       usage(args, std::string("the scene's psp-objects comment: ") + e.what());
     }
-    int objects = 0;
-    for (const int o : scene.object_of_polygon) objects = std::max(objects, o + 1);
-    for (int o = 0; o < objects; ++o) scene.object_names.push_back("object " + std::to_string(o));
   }
   return scene;
 }

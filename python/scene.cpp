@@ -5,6 +5,7 @@
 #include "convert.hpp"
 
 #include <psp/psp.hpp>
+#include <pybind11/stl.h>
 
 namespace psp_python {
 
@@ -38,6 +39,23 @@ void bind_scene(py::module_& m) {
       .def_property_readonly(
           "window_hint", [](const psp::Scene& s) { return s.window_hint; },
           "The file's '# psp-window:' comment, or None.")
+      .def_property_readonly(
+          "source_hint", [](const psp::Scene& s) { return s.source_hint; },
+          "The file's '# psp-source:' comment (x,y,z;x,y,z;...), or None: psp.visible's default source.")
+      .def_property_readonly(
+          "target_hint", [](const psp::Scene& s) { return s.target_hint; },
+          "The file's '# psp-target:' comment, or None.")
+      .def_property_readonly(
+          "objects", [](const psp::Scene& s) { return psp::scene_objects(s); },
+          "The faces of each object (each face its own unless the scene was read with objects).")
+      .def_property_readonly(
+          "object_names",
+          [](const psp::Scene& s) {
+            std::vector<std::string> names;
+            for (size_t k = 0; k < psp::object_count(s); ++k) names.push_back(psp::object_name(s, k));
+            return names;
+          },
+          "Each object's name (OBJ groups by their names; 'face K' by default).")
       .def(
           "to_off", [](const psp::Scene& s, const psp::Window* w) { return psp::to_off(s, w); },
           py::arg("window") = nullptr, "OFF text (exact coordinates); a window is written as its comment.")
@@ -62,7 +80,8 @@ void bind_scene(py::module_& m) {
 
   m.def("default_window", &psp::default_window, py::arg("scene"),
         "The file's window comment, else SPEC §7's window below the scene's bounding box.");
-  m.def("_load_scene", &psp::load_scene, py::arg("path"), py::call_guard<py::gil_scoped_release>());
+  m.def("_load_scene", py::overload_cast<const std::string&, const std::string&>(&psp::load_scene), py::arg("path"),
+        py::arg("objects"), py::call_guard<py::gil_scoped_release>());
   m.def("_scene_from_off", &psp::scene_from_off, py::arg("text"), py::arg("name"),
         py::call_guard<py::gil_scoped_release>());
   m.def(

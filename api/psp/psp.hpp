@@ -42,6 +42,11 @@ inline std::string version() { return kVersion; }
 /// Reads an OFF or OBJ scene (by extension). Throws psp::InputError naming
 /// the file and line of any malformed, non-planar or non-convex face.
 Scene load_scene(const std::string& path);
+/// The same with the faces grouped into objects for from-region queries:
+/// "faces", "groups" (OBJ g/o), "components" or "ranges:A-B,C-D"
+/// (exact/core/mesh_objects.hpp); "" takes the file's "# psp-objects:"
+/// comment, else each face is its own object.
+Scene load_scene(const std::string& path, const std::string& objects);
 
 /// A scene from the text of an OFF file (`name` is used in error messages).
 Scene scene_from_off(const std::string& off_text, const std::string& name = "scene.off");

@@ -217,4 +217,14 @@ void check_file_hints(const std::string& name, const FileHints& h, long faces) {
 
 }  // namespace text
 
+void apply_objects_hint(Scene& scene) {
+  if (!scene.object_of_polygon.empty() || !scene.objects_hint) return;
+  std::vector<int> of = parse_objects_hint(*scene.objects_hint, static_cast<long>(scene.polygons.size()));
+  int objects = 0;
+  for (const int o : of) objects = std::max(objects, o + 1);
+  scene.object_names.clear();
+  for (int o = 0; o < objects; ++o) scene.object_names.push_back("object " + std::to_string(o));
+  scene.object_of_polygon = std::move(of);
+}
+
 }  // namespace psp

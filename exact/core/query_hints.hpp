@@ -61,6 +61,11 @@ std::vector<int> parse_objects_hint(const std::string& text, long faces);
 // the ids are not numbered in face order, one run each).
 std::string objects_hint(const std::vector<int>& object);
 
+// A scene's "# psp-objects:" comment as its objects (object_of_polygon,
+// names "object K"), when it has no objects yet; no comment, no change.
+// Throws std::invalid_argument when the counts do not cover the faces.
+void apply_objects_hint(Scene& scene);
+
 // The hints of a parsed scene against its faces: the target's face or
 // object exists, "object K" has objects, the objects cover every face.
 // Throws std::invalid_argument.

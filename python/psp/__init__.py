@@ -43,10 +43,13 @@ __all__ = [
 
 # ------------------------------------------------------------- scenes ---
 
-def load_scene(path):
-    """Reads an OFF or OBJ file (by extension). Raises InputError naming the
-    file and line of a malformed, non-planar or non-convex face."""
-    return _psp._load_scene(_os.fspath(path))
+def load_scene(path, objects=None):
+    """Reads an OFF, OBJ or PLY file (by extension). Raises InputError naming
+    the file and line of a malformed, non-planar or non-convex face.
+    objects: "faces", "groups", "components" or "ranges:A-B,C-D" groups the
+    faces into objects for visible()/pvs() (scene.objects); None takes the
+    file's "# psp-objects:" comment, else each face is its own object."""
+    return _psp._load_scene(_os.fspath(path), objects or "")
 
 
 def scene_from_off(text, name="scene.off"):
@@ -117,9 +120,12 @@ def visible(scene, target, window=None, source=None, early_exit=True):
     other closed polygon, checked exactly), .witness_face, .stats.
     source: a convex planar polygon as a list of (x, y, z) points (ints,
     Fractions or exact strings; the lines leave it along its right-hand
-    normal) or "x,y,z;x,y,z;..."; without it, the window: a Window,
+    normal) or "x,y,z;x,y,z;..."; without it, the file's '# psp-source:'
+    comment (scene.source_hint), else the window: a Window,
     "x0,y0,x1,y1,z", five numbers, or None for default_window(scene)."""
     faces = [int(target)] if isinstance(target, int) else [int(f) for f in target]
+    if source is None and window is None and scene.source_hint is not None:
+        source = scene.source_hint  # the file's '# psp-source:' comment
     if source is not None:
         if window is not None:
             raise ValueError("give a source or a window, not both")
@@ -143,6 +149,8 @@ def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None):
         lo, hi = cell
         rows = _psp._pvs_cell(scene, lo, hi, int(jobs), i, n)
     else:
+        if source is None and window is None and scene.source_hint is not None:
+            source = scene.source_hint  # the file's '# psp-source:' comment
         if source is None:
             w = _window(scene, window)
             source = [(w.x0, w.y0, w.z), (w.x1, w.y0, w.z), (w.x1, w.y1, w.z), (w.x0, w.y1, w.z)]

@@ -73,3 +73,18 @@ def test_pvs_of_a_source_and_of_a_view_cell():
         psp.pvs(scene, cell=((1, 1, 1), (9, 9, 1)))
     with pytest.raises(ValueError):
         psp.pvs(scene, source=under, shard=(2, 2))
+
+
+def test_the_query_comments_of_a_file(tmp_path):
+    # The wall and the square of hidden_square.off, with the query in comments:
+    # the source under the square, the two faces one object each.
+    text = (ROOT / "tests" / "data" / "hidden_square.off").read_text().replace(
+        "OFF\n", "OFF\n# psp-source: 0,0,0;10,0,0;10,10,0;0,10,0\n# psp-objects: 1 1\n", 1)
+    path = tmp_path / "query.off"
+    path.write_text(text)
+    scene = psp.load_scene(path)
+    assert scene.source_hint == "0,0,0;10,0,0;10,10,0;0,10,0"
+    assert scene.objects == [[0], [1]] and scene.object_names == ["object 0", "object 1"]
+    assert not psp.visible(scene, 1).visible  # from the file's source
+    assert [e.visible for e in psp.pvs(scene)] == [True, False]
+    assert psp.load_scene(path, objects="ranges:0-1").objects == [[0, 1]]
