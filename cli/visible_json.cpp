@@ -19,7 +19,7 @@ JsonObject stats_json(const VisibleStats& s) {
       .add("occluders_in_play", s.occluders_in_play).add("cells", s.cells).add("splits", s.splits)
       .add("blocked", s.blocked).add("empty", s.empty).add("free_cells", s.free_cells)
       .add("emptiness_tests", s.emptiness_tests).add("seconds", s.seconds).add("seconds_cull", s.seconds_cull)
-      .add("seconds_search", s.seconds_search);
+      .add("seconds_search", s.seconds_search).add("seconds_setup", s.seconds_setup);
   return st;
 }
 

@@ -26,6 +26,7 @@ py::dict stats(const psp::VisibleStats& s) {
   d["seconds"] = s.seconds;
   d["seconds_cull"] = s.seconds_cull;
   d["seconds_search"] = s.seconds_search;
+  d["seconds_setup"] = s.seconds_setup;
   return d;
 }
 

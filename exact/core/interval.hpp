@@ -136,6 +136,16 @@ inline Interval to_interval(const Int& x, long shift = 0) {
   return {Interval::down(d), Interval::up(d)};
 }
 
+// An interval enclosing the rational x. mpq_get_d truncates towards zero,
+// an error below one ulp (or below the least subnormal), which the outward
+// steps of down/up cover; a value beyond double's range gives the whole line.
+inline Interval to_interval(const Rat& x) {
+  const double d = mpq_get_d(x.get_mpq_t());
+  if (!std::isfinite(d))
+    return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  return {Interval::down(d), Interval::up(d)};
+}
+
 // The binary exponent of |x| (0 for x = 0): |x| < 2^bits(x).
 inline long bit_length(const Int& x) { return static_cast<long>(mpz_sizeinbase(x.get_mpz_t(), 2)); }
 

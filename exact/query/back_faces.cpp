@@ -1,9 +1,11 @@
 #include "exact/query/back_faces.hpp"
 
+#include "exact/core/interval.hpp"
 #include "exact/core/polygon_normal.hpp"
 #include "exact/core/vertex_ids.hpp"
 
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 namespace psp {
@@ -66,29 +68,44 @@ std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source,
     }
   }
   // Per closed component: its signed volume (6 V, by fans from the origin)
-  // gives the orientation; its box must hold the source strictly outside.
+  // gives the orientation -- in intervals, exactly only if they straddle
+  // zero; its box must hold the source strictly outside.
   struct Component {
-    Rat volume6 = 0;
+    Interval volume6{0, 0};
+    int sign = 0;
     Point3 lo, hi;
-    bool seen = false;
+    std::vector<int> faces;
   };
-  std::vector<Component> comp(n);
+  std::vector<int> index(n, -1);
+  std::vector<Component> comps;
+  const RoundToNearestScope nearest;
   for (size_t k = 0; k < n; ++k) {
     const int r = uf.find(static_cast<int>(k));
-    Component& c = comp[static_cast<size_t>(r)];
-    const auto& v = scene.polygons[k].vertices;
-    if (!c.seen) {
-      ++st.components;
-      c.lo = c.hi = v[0];
-      c.seen = true;
+    if (index[static_cast<size_t>(r)] < 0) {
+      index[static_cast<size_t>(r)] = static_cast<int>(comps.size());
+      comps.emplace_back();
+      comps.back().lo = comps.back().hi = scene.polygons[k].vertices[0];
     }
     if (open[static_cast<size_t>(r)]) continue;
-    for (size_t i = 1; i + 1 < v.size(); ++i) c.volume6 += det(v[0], v[i], v[i + 1]);
+    Component& c = comps[static_cast<size_t>(index[static_cast<size_t>(r)])];
+    c.faces.push_back(static_cast<int>(k));
+    const auto& v = scene.polygons[k].vertices;
+    for (size_t i = 1; i + 1 < v.size(); ++i) {
+      const Interval ax = to_interval(v[0].x), ay = to_interval(v[0].y), az = to_interval(v[0].z);
+      const Interval bx = to_interval(v[i].x), by = to_interval(v[i].y), bz = to_interval(v[i].z);
+      const Interval cx = to_interval(v[i + 1].x), cy = to_interval(v[i + 1].y), cz = to_interval(v[i + 1].z);
+      c.volume6 += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+    }
     for (const auto& p : v) {
-      c.lo = {std::min(c.lo.x, p.x), std::min(c.lo.y, p.y), std::min(c.lo.z, p.z)};
-      c.hi = {std::max(c.hi.x, p.x), std::max(c.hi.y, p.y), std::max(c.hi.z, p.z)};
+      if (p.x < c.lo.x) c.lo.x = p.x;
+      if (p.y < c.lo.y) c.lo.y = p.y;
+      if (p.z < c.lo.z) c.lo.z = p.z;
+      if (p.x > c.hi.x) c.hi.x = p.x;
+      if (p.y > c.hi.y) c.hi.y = p.y;
+      if (p.z > c.hi.z) c.hi.z = p.z;
     }
   }
+  st.components = static_cast<long>(comps.size());
   auto outside = [&](const Component& c) {
     auto all = [&](auto&& pred) {
       for (const auto& s : source.corners)
@@ -100,21 +117,54 @@ std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source,
            all([&](const Point3& s) { return s.z < c.lo.z; }) || all([&](const Point3& s) { return s.z > c.hi.z; });
   };
   std::vector<char> usable(n, 0);
-  for (size_t r = 0; r < n; ++r)
-    if (comp[r].seen && !open[r] && comp[r].volume6 != 0) {
-      ++st.closed;
-      usable[r] = outside(comp[r]) ? 1 : 0;
+  for (size_t r = 0; r < n; ++r) {
+    if (index[r] < 0 || open[r]) continue;
+    Component& c = comps[static_cast<size_t>(index[r])];
+    const FilterSign f = c.volume6.certain_sign();
+    if (decided(f)) {
+      c.sign = sign_of(f);
+    } else {
+      Rat volume6 = 0;
+      for (const int k : c.faces) {
+        const auto& v = scene.polygons[static_cast<size_t>(k)].vertices;
+        for (size_t i = 1; i + 1 < v.size(); ++i) volume6 += det(v[0], v[i], v[i + 1]);
+      }
+      c.sign = sgn(volume6);
     }
+    if (c.sign == 0) continue;
+    ++st.closed;
+    usable[r] = outside(c) ? 1 : 0;
+  }
   for (size_t k = 0; k < n; ++k) {
     const size_t r = static_cast<size_t>(uf.find(static_cast<int>(k)));
     if (!usable[r]) continue;
     const auto& v = scene.polygons[k].vertices;
-    const Normal3 nn = newell_normal(scene.polygons[k]);
-    const int sign = comp[r].volume6 > 0 ? 1 : -1;  // outward normals: +1
+    const int sign = comps[static_cast<size_t>(index[r])].sign;  // outward normals: +1
+    // Newell's normal and each corner's height over the face's plane, in
+    // intervals first; exactly only when an interval straddles zero.
+    Interval ix{0, 0}, iy{0, 0}, iz{0, 0};
+    for (size_t i = 0; i < v.size(); ++i) {
+      const Point3& a = v[i];
+      const Point3& b = v[(i + 1) % v.size()];
+      const Interval ax = to_interval(a.x), ay = to_interval(a.y), az = to_interval(a.z);
+      const Interval bx = to_interval(b.x), by = to_interval(b.y), bz = to_interval(b.z);
+      ix += (ay - by) * (az + bz);
+      iy += (az - bz) * (ax + bx);
+      iz += (ax - bx) * (ay + by);
+    }
+    const Interval v0x = to_interval(v[0].x), v0y = to_interval(v[0].y), v0z = to_interval(v[0].z);
+    std::optional<Normal3> exact;
     bool back = true;
     for (const auto& s : source.corners) {
-      const Rat h = nn.x * (s.x - v[0].x) + nn.y * (s.y - v[0].y) + nn.z * (s.z - v[0].z);
-      if ((sign > 0 && h > 0) || (sign < 0 && h < 0)) {
+      const Interval h = ix * (to_interval(s.x) - v0x) + iy * (to_interval(s.y) - v0y) + iz * (to_interval(s.z) - v0z);
+      int hs;
+      if (decided(h.certain_sign())) {
+        hs = sign_of(h.certain_sign());
+      } else {
+        if (!exact) exact = newell_normal(scene.polygons[k]);
+        hs = sgn(exact->x * (s.x - v[0].x) + exact->y * (s.y - v[0].y) + exact->z * (s.z - v[0].z));
+      }
+      if (hs * sign > 0) {
         back = false;
         break;
       }

@@ -11,18 +11,19 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// mpq_get_d truncates towards zero: a lower bound of a positive value and an
+// upper bound of a negative one; one step away from zero bounds the other
+// side (the truncation error is below one ulp).
 double down(const Rat& x) {
-  double d = x.get_d();  // truncates towards zero
+  const double d = mpq_get_d(x.get_mpq_t());
   if (!std::isfinite(d)) return -kInf;
-  if (Rat(d) > x) d = std::nextafter(d, -kInf);
-  return d;
+  return sgn(x) >= 0 ? d : std::nextafter(d, -kInf);
 }
 
 double up(const Rat& x) {
-  double d = x.get_d();
+  const double d = mpq_get_d(x.get_mpq_t());
   if (!std::isfinite(d)) return kInf;
-  if (Rat(d) < x) d = std::nextafter(d, kInf);
-  return d;
+  return sgn(x) <= 0 ? d : std::nextafter(d, kInf);
 }
 
 template <class Points>

@@ -3,6 +3,7 @@
 #include "exact/query/back_faces.hpp"
 
 #include "exact/certify/certify.hpp"
+#include "exact/core/interval.hpp"
 #include "exact/core/polygon_normal.hpp"
 #include "exact/core/vec3.hpp"
 #include "exact/polyhedra/cone.hpp"
@@ -269,22 +270,41 @@ class Search {
 
 VisibilityQuery::VisibilityQuery(const Scene& scene, const Source& source, const VisibleOptions& options)
     : scene_(scene), source_(source), options_(options) {
+  const auto start = Clock::now();
   std::vector<Box> boxes, all;
+  const Rat offset = dot(source_.normal, source_.corners[0]);  // height(x) = n . x - offset
+  // The sign of a height, filtered: intervals first, exact when they straddle 0.
+  const RoundToNearestScope nearest;
+  const Interval nx = to_interval(source_.normal.x), ny = to_interval(source_.normal.y),
+                 nz = to_interval(source_.normal.z), off = to_interval(offset);
+  auto height_sign = [&](const Point3& x) {
+    const Interval h = nx * to_interval(x.x) + ny * to_interval(x.y) + nz * to_interval(x.z) - off;
+    const FilterSign f = h.certain_sign();
+    return decided(f) ? sign_of(f) : sgn(dot(source_.normal, x) - offset);
+  };
   for (const auto& poly : scene.polygons) {
     all.push_back(outward_box(poly.vertices));
-    in_plane_.push_back(std::all_of(poly.vertices.begin(), poly.vertices.end(),
-                                    [&](const Point3& x) { return height_above(source_, x) == 0; }));
-    beyond_.push_back(beyond_source(source_, poly));
-    if (!beyond_.back()) {
+    bool above = false, below = false;
+    for (const auto& x : poly.vertices) {
+      const int s = height_sign(x);
+      above = above || s > 0;
+      below = below || s < 0;
+    }
+    in_plane_.push_back(!above && !below);
+    if (!above) {
+      beyond_.emplace_back();
       ++behind_;
       continue;
     }
+    // Wholly beyond: the polygon itself and its box; else its clipped part.
+    beyond_.push_back(below ? beyond_source(source_, poly) : poly);
     boxed_.push_back(static_cast<int>(beyond_.size() - 1));
-    boxes.push_back(outward_box(beyond_.back()->vertices));
+    boxes.push_back(below ? outward_box(beyond_.back()->vertices) : all.back());
   }
   boxes_ = BoxTree(std::move(boxes));
   all_boxes_ = BoxTree(std::move(all));
   if (options_.back_faces) back_face_ = droppable_back_faces(scene_, source_);
+  setup_seconds_ = since(start);
 }
 
 bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p, const Point3& q) const {
@@ -334,6 +354,7 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
   if (a.witness && !is_witness(target, a.witness->first, a.witness->second))
     throw std::logic_error("visible: the witness fails the exact segment test");  // belt and braces
   a.stats.seconds = since(start);
+  a.stats.seconds_setup = setup_seconds_;
   return a;
 }
 

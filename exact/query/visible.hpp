@@ -55,6 +55,9 @@ struct VisibleStats {
   long cells = 0, splits = 0, blocked = 0, empty = 0, free_cells = 0;
   long emptiness_tests = 0;
   double seconds = 0, seconds_cull = 0, seconds_search = 0;
+  // The VisibilityQuery's set-up (clipping, boxes, back faces), once per
+  // source: a single query costs seconds_setup + seconds; a PVS shares it.
+  double seconds_setup = 0;
 };
 
 struct VisibleAnswer {
@@ -94,6 +97,7 @@ class VisibilityQuery {
   std::vector<bool> in_plane_;  // polygons in the source's plane (never occluders)
   std::vector<bool> back_face_;  // back faces of closed meshes (options_.back_faces)
   long behind_ = 0;
+  double setup_seconds_ = 0;
 };
 
 VisibleAnswer visible_from(const Scene& scene, const Source& source, const std::vector<int>& target,
