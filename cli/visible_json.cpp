@@ -16,6 +16,7 @@ JsonObject stats_json(const VisibleStats& s) {
   JsonObject st;
   st.add("occluders", s.occluders).add("behind_source", s.behind_source).add("culled", s.culled).add("back_faces", s.back_faces)
       .add("back_face_retries", s.back_face_retries)
+      .add("target_pieces", s.target_pieces)
       .add("occluders_in_play", s.occluders_in_play).add("cells", s.cells).add("splits", s.splits)
       .add("blocked", s.blocked).add("empty", s.empty).add("free_cells", s.free_cells)
       .add("emptiness_tests", s.emptiness_tests).add("seconds", s.seconds).add("seconds_cull", s.seconds_cull)

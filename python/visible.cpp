@@ -16,6 +16,7 @@ py::dict stats(const psp::VisibleStats& s) {
   d["culled"] = s.culled;
   d["back_faces"] = s.back_faces;
   d["back_face_retries"] = s.back_face_retries;
+  d["target_pieces"] = s.target_pieces;
   d["occluders_in_play"] = s.occluders_in_play;
   d["cells"] = s.cells;
   d["splits"] = s.splits;

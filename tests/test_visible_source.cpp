@@ -303,3 +303,32 @@ TEST_CASE("shaft: the box tree finds every overlapping box, and culling is exact
   CHECK(slant.misses(poly({{0, 0, 3}, {1, 0, 3}, {0, 1, 3}})));
   CHECK_FALSE(slant.misses(poly({{3, 0, 3}, {4, 0, 3}, {3, 1, 3}})));
 }
+
+TEST_CASE("visible: an occluder crossing the target cuts it into pieces searched alone", "[visible][source][degenerate]") {
+  // A wall in the plane x = 5 pierces the target square at z = 10.
+  Scene s;
+  s.polygons.push_back(poly({{0, 0, 10}, {10, 0, 10}, {10, 10, 10}, {0, 10, 10}}));  // 0: the target
+  s.polygons.push_back(poly({{5, -1, 5}, {5, 11, 5}, {5, 11, 15}, {5, -1, 15}}));    // 1: the wall
+  const Source src = make_source({{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}});
+  const VisibleAnswer a = visible_from(s, src, {0});
+  REQUIRE(a.visible);
+  check_witness(s, src, {0}, a);
+  CHECK(a.stats.target_pieces >= 1);
+  // The wall is seen too; its answer needs no cut of the wall (it is the target there,
+  // and the square crosses it: the wall is cut instead).
+  const VisibleAnswer w = visible_from(s, src, {1});
+  REQUIRE(w.visible);
+  check_witness(s, src, {1}, w);
+  // A roof under everything but a slit over x in (6, 7) hides the target's
+  // x < 5 piece; lines through the slit reach the x > 5 piece: VISIBLE.
+  s.polygons.push_back(poly({{-20, -20, 2}, {6, -20, 2}, {6, 30, 2}, {-20, 30, 2}}));
+  s.polygons.push_back(poly({{7, -20, 2}, {30, -20, 2}, {30, 30, 2}, {7, 30, 2}}));
+  const VisibleAnswer slit = visible_from(s, src, {0});
+  REQUIRE(slit.visible);
+  check_witness(s, src, {0}, slit);
+  // Closing the slit: HIDDEN, both pieces blocked.
+  s.polygons.push_back(poly({{6, -20, 2}, {7, -20, 2}, {7, 30, 2}, {6, 30, 2}}));
+  const VisibleAnswer closed = visible_from(s, src, {0});
+  CHECK_FALSE(closed.visible);
+  CHECK(closed.stats.target_pieces >= 1);
+}

@@ -87,19 +87,24 @@ bool strictly_inside(const Source& s, const Point3& x) {
 }
 
 std::optional<Polygon> beyond_source(const Source& s, const Polygon& polygon) {
+  return clip_to_halfspace(polygon, s.normal, dot(s.normal, s.corners[0]));
+}
+
+std::optional<Polygon> clip_to_halfspace(const Polygon& polygon, const Vec3& n, const Rat& offset) {
   const auto& v = polygon.vertices;
   std::vector<Rat> h;
   bool above = false, below = false;
   for (const auto& p : v) {
-    h.push_back(height_above(s, p));
+    h.push_back(dot(n, p) - offset);
     above = above || h.back() > 0;
     below = below || h.back() < 0;
   }
   if (!above) return std::nullopt;
   if (!below) return polygon;
-  // Sutherland-Hodgman against one plane, exactly: keep vertices at height
-  // >= 0, add the crossing point of every edge that changes sign.
+  // Keep the vertices at height >= 0, add the crossing point of every edge
+  // that changes sign.
   Polygon out;
+  out.source_line = polygon.source_line;
   for (size_t i = 0; i < v.size(); ++i) {
     const size_t j = (i + 1) % v.size();
     if (h[i] >= 0) out.vertices.push_back(v[i]);

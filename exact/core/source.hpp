@@ -46,4 +46,9 @@ bool strictly_inside(const Source& source, const Point3& x);
 // only there); nullopt otherwise. The polygon itself when wholly above.
 std::optional<Polygon> beyond_source(const Source& source, const Polygon& polygon);
 
+// The part of a convex polygon where n . x >= offset, when some of it has
+// n . x > offset (exact Sutherland-Hodgman against one plane); nullopt
+// otherwise; the polygon itself when it is wholly there.
+std::optional<Polygon> clip_to_halfspace(const Polygon& polygon, const Vec3& n, const Rat& offset);
+
 }  // namespace psp

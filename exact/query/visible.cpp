@@ -120,6 +120,13 @@ bool in_target(const std::vector<int>& target, int k) {
   return std::find(target.begin(), target.end(), k) != target.end();
 }
 
+// An occluder crossing the target face: the search cannot order them, so
+// the face is cut by the occluder's plane and each piece searched alone.
+struct CrossingOccluder : std::invalid_argument {
+  int polygon;
+  CrossingOccluder(int k, const std::string& what) : std::invalid_argument(what), polygon(k) {}
+};
+
 // One occluder as the search sees it: its edge hyperplanes and the
 // separator that orders it against the target face.
 struct Occluder {
@@ -181,8 +188,8 @@ class Search {
     if (!o.before_target) {
       const auto plane = separating_plane(*o.shape, face_);
       if (!plane)
-        throw std::invalid_argument("polygons " + std::to_string(o.polygon) + " and " + std::to_string(face_index_) +
-                                    " have no separating plane beyond the source (they cross): not supported yet");
+        throw CrossingOccluder(o.polygon, "polygons " + std::to_string(o.polygon) + " and " +
+                                              std::to_string(face_index_) + " cross beyond the source");
       o.before_target.emplace(plane->normal);
     }
     const Side order = classify(c, *o.before_target);
@@ -373,49 +380,74 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
   for (const int face : target) {
     const auto& t = beyond_[static_cast<size_t>(face)];
     if (!t) continue;  // no part of the face beyond the source: no line reaches it
-    auto cull_start = Clock::now();
-    const long back_faces_before = st.back_faces;
-    Search s(source_, *t, face, options_, st);
-    candidates.clear();
-    long kept = 0;
-    if (options_.shaft_culling) {
-      const Shaft shaft(source_, *t);
-      boxes_.overlapping(shaft.box(), candidates);
-      for (int& c : candidates) c = boxed_[static_cast<size_t>(c)];
-      std::sort(candidates.begin(), candidates.end());  // file order, as without culling
-      for (const int k : candidates) {
-        if (k == face) continue;  // the target's other faces occlude too: the witness then sees this face first
-        const Polygon& o = *beyond_[static_cast<size_t>(k)];
-        if (shaft.misses(o)) continue;
-        if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
-          ++st.back_faces;
-          continue;
-        }
-        s.add(k, o);
-        ++kept;
-      }
-    } else {
-      for (const int k : boxed_) {
-        if (k == face) continue;
-        if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
-          ++st.back_faces;
-          continue;
-        }
-        s.add(k, *beyond_[static_cast<size_t>(k)]);
-        ++kept;
+    // The face, or the pieces an occluder crossing it cuts it into: lines
+    // through the cut are a null set, so the pieces' answers are the face's.
+    std::vector<Polygon> pieces = {*t};
+    while (!pieces.empty() && !(answer.visible && options_.early_exit)) {
+      const Polygon piece = std::move(pieces.back());
+      pieces.pop_back();
+      try {
+        search_piece(target, face, piece, drop_back_faces, candidates, answer);
+      } catch (const CrossingOccluder& c) {
+        if (answer.visible) break;  // a witness already: nothing to redo
+        const Polygon& o = *beyond_[static_cast<size_t>(c.polygon)];
+        const Normal3 nn = newell_normal(o);
+        const Vec3 n{nn.x, nn.y, nn.z}, m{-nn.x, -nn.y, -nn.z};
+        const Rat offset = dot(n, o.vertices[0]);
+        if (++st.target_pieces > 100000) throw std::invalid_argument("visible: too many occluders cross the target");
+        for (auto part : {clip_to_halfspace(piece, n, offset), clip_to_halfspace(piece, m, -offset)})
+          if (part) pieces.push_back(std::move(*part));
       }
     }
-    st.culled += static_cast<long>(boxed_.size()) - 1 - kept - st.back_faces + back_faces_before;
-    st.seconds_cull += since(cull_start);
-    const auto search_start = Clock::now();
-    for (const int sigma : {+1, -1})
-      if (s.run(sigma, answer)) answer.visible = true;
-    st.seconds_search += since(search_start);
     if (answer.visible && options_.early_exit) break;
   }
   if (answer.witness && options_.simple_witness)
     answer.witness = simpler(answer.witness_face, target, *answer.witness);
   return answer;
+}
+
+void VisibilityQuery::search_piece(const std::vector<int>& target, int face, const Polygon& piece,
+                                   bool drop_back_faces, std::vector<int>& candidates, VisibleAnswer& answer) const {
+  VisibleStats& st = answer.stats;
+  auto cull_start = Clock::now();
+  const long back_faces_before = st.back_faces;
+  Search s(source_, piece, face, options_, st);
+  candidates.clear();
+  long kept = 0;
+  if (options_.shaft_culling) {
+    const Shaft shaft(source_, piece);
+    boxes_.overlapping(shaft.box(), candidates);
+    for (int& c : candidates) c = boxed_[static_cast<size_t>(c)];
+    std::sort(candidates.begin(), candidates.end());  // file order, as without culling
+    for (const int k : candidates) {
+      if (k == face) continue;  // the target's other faces occlude too: the witness then sees this face first
+      const Polygon& o = *beyond_[static_cast<size_t>(k)];
+      if (shaft.misses(o)) continue;
+      if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
+        ++st.back_faces;
+        continue;
+      }
+      s.add(k, o);
+      ++kept;
+    }
+  } else {
+    for (const int k : boxed_) {
+      if (k == face) continue;
+      if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
+        ++st.back_faces;
+        continue;
+      }
+      s.add(k, *beyond_[static_cast<size_t>(k)]);
+      ++kept;
+    }
+  }
+  (void)target;
+  st.culled += static_cast<long>(boxed_.size()) - 1 - kept - st.back_faces + back_faces_before;
+  st.seconds_cull += since(cull_start);
+  const auto search_start = Clock::now();
+  for (const int sigma : {+1, -1})
+    if (s.run(sigma, answer)) answer.visible = true;
+  st.seconds_search += since(search_start);
 }
 
 VisibleAnswer visible_from(const Scene& scene, const Source& source, const std::vector<int>& target,

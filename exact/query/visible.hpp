@@ -51,6 +51,7 @@ struct VisibleStats {
   long culled = 0;             // ... outside every face's shaft (summed over faces)
   long back_faces = 0;         // ... in the shaft but back faces of a closed mesh (summed over faces)
   long back_face_retries = 0;  // 1 when a dropped back face blocked the witness and the search ran again
+  long target_pieces = 0;      // cuts of a target face by an occluder crossing it (each piece searched alone)
   long occluders_in_play = 0;  // ... that some line to the target can cross (at the root, summed over faces)
   long cells = 0, splits = 0, blocked = 0, empty = 0, free_cells = 0;
   long emptiness_tests = 0;
@@ -74,8 +75,9 @@ struct VisibleAnswer {
 class VisibilityQuery {
  public:
   VisibilityQuery(const Scene& scene, const Source& source, const VisibleOptions& options = {});
-  // Throws std::invalid_argument for a target outside the scene, an empty
-  // target, or an occluder that crosses a target face (not supported yet).
+  // Throws std::invalid_argument for a target outside the scene or an empty
+  // target. An occluder crossing a target face cuts it into pieces, each
+  // searched alone (VisibleStats::target_pieces).
   VisibleAnswer answer(const std::vector<int>& target) const;
   const Source& source() const { return source_; }
   // is_witness, with the polygons the segment's box can meet found by a
@@ -87,6 +89,9 @@ class VisibilityQuery {
 
  private:
   VisibleAnswer search(const std::vector<int>& target, bool drop_back_faces) const;
+  // One target face, or a piece of it, searched with its shaft's occluders.
+  void search_piece(const std::vector<int>& target, int face, const Polygon& piece, bool drop_back_faces,
+                    std::vector<int>& candidates, VisibleAnswer& answer) const;
   const Scene& scene_;
   Source source_;
   VisibleOptions options_;
