@@ -27,6 +27,7 @@ struct Verdict {
   bool verified = false;
   bool malformed = false;              // an input is not in its format (exit 2)
   std::string message;                 // the verdict line
+  std::string answer;                  // check --visible: VISIBLE or HIDDEN, once verified
   std::map<std::string, long> facts;   // facts checked, per kind
   long nodes = 0, leaves = 0, certified_empty_leaves = 0, certified_nonempty_leaves = 0;
   long degenerate_incidences = 0;      // certified empty cells touching the quadric

@@ -3,6 +3,7 @@
 #include "checker/checker.hpp"
 #include "checker/cone_check.hpp"
 #include "checker/input.hpp"
+#include "checker/visible_check.hpp"
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/json_write.hpp"
 #include "exact/core/version.hpp"
@@ -55,6 +56,27 @@ int exit_code(const Verdict& v) {
   return kExitRejected;
 }
 
+// docs/schemas/check-visible.schema.json.
+std::string visible_json(const Verdict& v) {
+  JsonObject facts;
+  for (const auto& [k, n] : v.facts) facts.add(k, n);
+  JsonObject j;
+  j.add("version", kVersion)
+      .add("command", "check --visible")
+      .add("verdict", v.verified ? "VERIFIED" : "REJECTED")
+      .add("verified", v.verified)
+      .add("message", v.message);
+  if (v.answer.empty()) j.raw("answer", "null");
+  else j.add("answer", v.answer);
+  j.add("nodes", v.nodes)
+      .add("leaves", v.leaves)
+      .add("work", static_cast<long long>(v.work))
+      .add("certificate_bytes", static_cast<long long>(v.certificate_bytes))
+      .add("facts", facts)
+      .add("seconds", v.seconds);
+  return j.str();
+}
+
 // docs/schemas/check.schema.json and check-cone.schema.json.
 std::string verdict_json(const Verdict& v, bool cone) {
   JsonObject facts;
@@ -80,10 +102,10 @@ std::string verdict_json(const Verdict& v, bool cone) {
 // Text: the verdict line on stdout. JSON: the document when there is a
 // verdict (exit 0 or 1); otherwise stdout stays empty and the reason goes
 // to stderr.
-int report(const Verdict& v, bool json, bool cone) {
+int report(const Verdict& v, bool json, bool cone, bool visible = false) {
   const int code = exit_code(v);
   if (!json) std::cout << v.message << '\n';
-  else if (code == kExitOk || code == kExitRejected) std::cout << verdict_json(v, cone) << '\n';
+  else if (code == kExitOk || code == kExitRejected) std::cout << (visible ? visible_json(v) : verdict_json(v, cone)) << '\n';
   else std::cerr << v.message << '\n';
   return code;
 }
@@ -96,10 +118,12 @@ Verdict unreadable(const std::string& message) {
 }
 
 const char* kHelp =
-    " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB]\n"
+    " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB]   |  --cone FILE  |  --visible DIR\n"
     "Re-derives the PSP tree of SCENE from the certificate CERT and checks that\n"
     "TREE (docs/tree-format.md) is it; or checks a cone file's claim\n"
     "(docs/cone-format.md). A file `-` is standard input (at most one).\n"
+    "--visible DIR checks the answer of `psp visible --certify DIR` (docs/visible-certificate-format.md):\n"
+    "DIR/scene.off, DIR/query.pspquery, DIR/certificate.pspvcert.\n"
     "--json prints one JSON object (docs/schemas/check.schema.json) instead of the verdict line.\n"
     "Exit (docs/exit-codes.md): 0 VERIFIED, 1 REJECTED (a claim refuted or not proven),\n"
     "2 a usage error or an input that is malformed or unreadable (FILE:LINE: reason),\n"
@@ -109,12 +133,13 @@ const char* kHelp =
 
 int main_with_args(const char* program, int argc, char** argv, int first) {
   std::vector<std::string> files;
-  bool json = false, cone = false;
+  bool json = false, cone = false, visible = false;
   double time_limit = 0;
   long max_memory = 0;
   for (int i = first; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;
     else if (!std::strcmp(argv[i], "--cone")) cone = true;
+    else if (!std::strcmp(argv[i], "--visible")) visible = true;
     else if (!std::strcmp(argv[i], "--time-limit") || !std::strcmp(argv[i], "--max-memory")) {
       const bool time = argv[i][2] == 't';
       char* end = nullptr;
@@ -144,6 +169,13 @@ int main_with_args(const char* program, int argc, char** argv, int first) {
   if (std::count(files.begin(), files.end(), "-") > 1) {
     std::cerr << program << ": standard input ('-') can be read only once\n";
     return kExitUsage;
+  }
+  if (visible) {
+    if (cone || files.size() != 1 || files[0] == "-") {
+      std::cerr << program << ": usage: " << program << " --visible DIR [--json] [--time-limit S]\n";
+      return kExitUsage;
+    }
+    return report(check_visible_dir(files[0], time_limit), json, false, true);
   }
   if (cone) {
     if (files.size() != 1) {

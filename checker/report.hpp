@@ -3,8 +3,8 @@
 
 namespace psp::check {
 
-// argv[first..] = SCENE TREE [CERT] [--json] or --cone FILE [--json]; `-`
-// is standard input. Prints the verdict line, or with --json one JSON
+// argv[first..] = SCENE TREE [CERT] [--json], --cone FILE [--json] or
+// --visible DIR [--json]; `-` is standard input. Prints the verdict line, or with --json one JSON
 // object (docs/schemas/check*.schema.json), on stdout; returns the exit
 // code of docs/exit-codes.md (0 only when verified).
 int main_with_args(const char* program, int argc, char** argv, int first);

@@ -5,6 +5,7 @@
 #include "exact/core/vec3.hpp"
 #include "exact/polyhedra/cone.hpp"
 #include "exact/polyhedra/grassmann.hpp"
+#include "exact/query/visible_record.hpp"
 #include "exact/tree/visibility.hpp"
 
 #include <algorithm>
@@ -131,8 +132,9 @@ struct Occluder {
 // The search over the lines from the source to one target face.
 class Search {
  public:
-  Search(const Source& source, const Polygon& face, int face_index, const VisibleOptions& o, VisibleStats& st)
-      : source_(source), face_(face), face_index_(face_index), o_(o), st_(st) {}
+  Search(const Source& source, const Polygon& face, int face_index, const VisibleOptions& o, VisibleStats& st,
+         VisibleRecorder* rec)
+      : source_(source), face_(face), face_index_(face_index), o_(o), st_(st), rec_(rec) {}
 
   // An occluder (its part beyond the source) that shaft culling kept.
   void add(int polygon, const Polygon& o) {
@@ -147,10 +149,13 @@ class Search {
   // The cells of lines crossing the face in direction sigma; true on a witness.
   bool run(int sigma, VisibleAnswer& answer) {
     Cone<Int> root = whole_space<Int>();
+    std::vector<Vec6<Int>> rows = source_header_normals(source_);
+    for (const auto& h : edge_normals(face_)) rows.push_back(sigma > 0 ? h : negated(h));
+    if (rec_) rec_->begin_tree(face_index_, sigma);
     try {
-      for (const auto& h : source_header_normals(source_)) add_halfspace(root, h);
-      for (const auto& h : edge_normals(face_)) add_halfspace(root, sigma > 0 ? h : negated(h));
+      for (const auto& h : rows) add_halfspace(root, h);
     } catch (const std::invalid_argument&) {
+      if (rec_) rec_->root_infeasible(rows);
       return false;  // no line crosses the source and the face this way
     }
     std::vector<int> all(occluders_.size());
@@ -197,6 +202,7 @@ class Search {
       const Verdict v = judge(c, occluders_[static_cast<size_t>(k)], cut);
       if (v == Verdict::Blocks) {
         ++st_.blocked;
+        if (rec_) record_blocked(c, occluders_[static_cast<size_t>(k)]);
         return false;
       }
       if (v == Verdict::Undecided) {
@@ -207,6 +213,7 @@ class Search {
     if (root) st_.occluders_in_play += static_cast<long>(still.size());
     if (still.empty()) return free_cell(c, answer);
     ++st_.splits;
+    if (rec_) rec_->split(split->normal);
     Cone<Int> pos, neg;
     const size_t mark = c.store->mark();
     split_cone(c, *split, pos, neg);
@@ -215,8 +222,10 @@ class Search {
       ++st_.cells;
       if (o_.emptiness_on_split) {
         ++st_.emptiness_tests;
-        if (decide_emptiness(*half).verdict == Emptiness::Empty) {
+        const EmptinessResult<Int> r = decide_emptiness(*half);
+        if (r.verdict == Emptiness::Empty) {
           ++st_.empty;
+          if (rec_) rec_->empty(*half, r);
           continue;
         }
       }
@@ -237,6 +246,7 @@ class Search {
     const EmptinessResult<Int> r = decide_emptiness(c);
     if (r.verdict != Emptiness::NonEmpty) {
       ++st_.empty;
+      if (rec_) rec_->empty(c, r);
       return false;
     }
     if (answer.witness) return true;  // counting every cell: keep the first witness
@@ -245,6 +255,13 @@ class Search {
     answer.witness = endpoints(line->first, line->second);
     answer.witness_face = face_index_;
     return true;
+  }
+
+  // The certificate's facts for a blocked cell (judge found them to hold).
+  void record_blocked(const Cone<Int>& c, const Occluder& o) const {
+    std::vector<Vec6<Int>> edges;
+    for (const auto& h : o.edges) edges.push_back(h.normal);
+    rec_->blocked(c, o.polygon, *o.shape, edges, o.before_target->normal);
   }
 
   // The line's points on the source's plane and on the face's plane.
@@ -260,6 +277,7 @@ class Search {
   int face_index_;
   const VisibleOptions& o_;
   VisibleStats& st_;
+  VisibleRecorder* rec_;  // nullptr unless certifying
   std::vector<Occluder> occluders_;
 };
 
@@ -330,11 +348,13 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
   long boxed_occluders = static_cast<long>(boxed_.size());
   for (const int f : target) boxed_occluders -= beyond_[static_cast<size_t>(f)] ? 1 : 0;
   std::vector<int> candidates;
+  std::optional<VisibleRecorder> recorder;
+  if (options_.certify) recorder.emplace();
   for (const int face : target) {
     const auto& t = beyond_[static_cast<size_t>(face)];
     if (!t) continue;  // no part of the face beyond the source: no line reaches it
     auto cull_start = Clock::now();
-    Search s(source_, *t, face, options_, st);
+    Search s(source_, *t, face, options_, st, recorder ? &*recorder : nullptr);
     candidates.clear();
     long kept = 0;
     if (options_.shaft_culling) {
@@ -363,6 +383,10 @@ VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
       if (s.run(sigma, answer)) answer.visible = true;
     st.seconds_search += since(search_start);
     if (answer.visible && options_.early_exit) break;
+  }
+  if (recorder && !answer.visible) {
+    answer.certificate = recorder->text();
+    answer.uncertified = recorder->uncertified();
   }
   if (answer.witness) {
     if (options_.simple_witness) answer.witness = simpler(answer.witness_face, target, *answer.witness);

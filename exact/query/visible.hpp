@@ -42,6 +42,9 @@ struct VisibleOptions {
   bool emptiness_on_split = true;  // close empty cells as soon as they appear
   bool simple_witness = true;      // round the witness to the coarsest dyadic grid that still passes
   bool shaft_culling = true;       // drop occluders outside the source-target hull before the search
+  // Record the proof of a HIDDEN answer (VisibleAnswer::certificate;
+  // visible_record.hpp). Off, the search records nothing.
+  bool certify = false;
 };
 
 struct VisibleStats {
@@ -61,6 +64,11 @@ struct VisibleAnswer {
   std::optional<std::pair<Point3, Point3>> witness;
   int witness_face = -1;
   VisibleStats stats;
+  // With VisibleOptions::certify and a HIDDEN answer: the partition trees
+  // (docs/visible-certificate-format.md), and how many of their facts could
+  // not be made (then the certificate is not complete). Empty otherwise.
+  std::string certificate;
+  long uncertified = 0;
 };
 
 // Queries against one scene and one source: the clipping and the box

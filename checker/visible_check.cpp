@@ -1,0 +1,319 @@
+#include "checker/visible_check.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <new>
+#include <optional>
+#include <stdexcept>
+
+#include "checker/input.hpp"
+#include "checker/lines.hpp"
+#include "checker/visible_geometry.hpp"
+#include "checker/visible_leaves.hpp"
+#include "exact/core/source.hpp"
+
+namespace psp::check {
+
+namespace {
+
+using visible::Rows;
+using visible::Tokens;
+using Clock = std::chrono::steady_clock;
+
+struct TimeLimit {};
+
+// What both files state: the query and its answer.
+struct Query {
+  Source source;
+  std::vector<int> target;
+  bool visible = false;
+};
+
+Query read_query(Lines& in, const Scene& scene) {
+  Query q;
+  Tokens tok;
+  in.expect(tok, "source", 2);
+  try {
+    q.source = parse_source(tok[1]);  // core: corners, n_S (SPEC §8)
+  } catch (const std::invalid_argument& e) {
+    in.malformed(std::string("the source: ") + e.what());
+  }
+  if (!in.next(tok) || tok[0] != "target" || tok.size() < 2) in.malformed("expected 'target k f1 .. fk'");
+  const long k = in.small(tok[1], 1, 100000000);
+  if (tok.size() != 2 + static_cast<size_t>(k)) in.malformed("'target' lists a wrong number of faces");
+  for (long i = 0; i < k; ++i)
+    q.target.push_back(
+        static_cast<int>(in.small(tok[2 + static_cast<size_t>(i)], 0, static_cast<long>(scene.polygons.size()) - 1)));
+  in.expect(tok, "answer", 2);
+  if (tok[1] != "VISIBLE" && tok[1] != "HIDDEN") in.malformed("the answer is VISIBLE or HIDDEN");
+  q.visible = tok[1] == "VISIBLE";
+  return q;
+}
+
+void version(Lines& in, const char* magic) {
+  Tokens tok;
+  in.expect(tok, magic, 2);
+  if (tok[1].rfind("1.", 0) != 0) in.malformed("unsupported " + std::string(magic) + " version '" + tok[1] + "' (1.x)");
+}
+
+void expect_end(Lines& in) {
+  Tokens tok;
+  if (!visible::next_fact(in, tok)) in.malformed("file ends; expected 'end'");
+  if (tok[0] != "end" || tok.size() != 1) in.fail("expected 'end', found '" + tok[0] + "'");
+  if (in.next(tok)) in.fail("unexpected '" + tok[0] + "' after 'end'");
+}
+
+bool in_list(const std::vector<int>& list, int k) { return std::find(list.begin(), list.end(), k) != list.end(); }
+
+// The certificate's body, checked against the scene and the query.
+class Body {
+ public:
+  Body(const Scene& scene, const Query& q, Lines& in, std::optional<Clock::time_point> deadline)
+      : scene_(scene), q_(q), in_(in), deadline_(deadline) {}
+
+  void hidden(Verdict& v) {
+    const std::vector<Vec6<Int>> header = source_header_normals(q_.source);
+    for (const int f : q_.target) {
+      const Polygon* face = beyond(f);
+      if (!face) continue;  // no line from the source reaches it: no tree
+      for (const int sigma : {1, -1}) {
+        const std::string name = std::to_string(f) + (sigma > 0 ? " +" : " -");
+        Tokens tok;
+        if (!visible::next_fact(in_, tok)) in_.malformed("file ends; expected 'tree " + name + "'");
+        if (tok[0] != "tree" || tok.size() != 3 || tok[1] != std::to_string(f) || tok[2] != (sigma > 0 ? "+" : "-"))
+          in_.fail("expected 'tree " + name + "' (each target face beyond the source, + then -), found '" + tok[0] +
+                   (tok.size() > 1 ? " " + tok[1] : std::string()) + "'");
+        Rows root = header;
+        for (const auto& h : visible::edge_hyperplanes(*face)) root.push_back(sigma > 0 ? h : rules_negated(h));
+        tree(root, *face, name);
+        ++facts_["tree"];
+      }
+    }
+    expect_end(in_);
+    finish(v);
+  }
+
+  void witness(Verdict& v) {
+    Tokens tok;
+    if (!visible::next_fact(in_, tok)) in_.malformed("file ends; expected 'witness'");
+    if (tok[0] != "witness")
+      in_.fail("expected 'witness f px py pz qx qy qz' for a VISIBLE answer, found '" + tok[0] + "'");
+    if (tok.size() != 8) in_.malformed("'witness' needs a face and two 3-D points");
+    const int f = static_cast<int>(in_.small(tok[1], 0, static_cast<long>(scene_.polygons.size()) - 1));
+    if (!in_list(q_.target, f)) in_.fail("witness: face " + tok[1] + " is not a target face");
+    const Point3 p{in_.rational(tok[2]), in_.rational(tok[3]), in_.rational(tok[4])};
+    const Point3 q{in_.rational(tok[5]), in_.rational(tok[6]), in_.rational(tok[7])};
+    if (!strictly_inside(q_.source, p)) in_.fail("witness: p is not strictly inside the source");
+    if (!(height_above(q_.source, q) > 0)) in_.fail("witness: q is not beyond the source's plane");
+    if (!strictly_inside_polygon(scene_.polygons[static_cast<size_t>(f)], q))
+      in_.fail("witness: q is not strictly inside face " + tok[1]);
+    for (size_t k = 0; k < scene_.polygons.size(); ++k) {
+      const Polygon& poly = scene_.polygons[k];
+      if (in_list(q_.target, static_cast<int>(k))) continue;
+      // In the source's plane: a line from the source meets it at p only,
+      // never beyond the source (the source face itself, say).
+      if (std::all_of(poly.vertices.begin(), poly.vertices.end(),
+                      [&](const Point3& x) { return height_above(q_.source, x) == 0; }))
+        continue;
+      if (segment_meets_polygon(poly, p, q)) in_.fail("witness: the segment p -> q meets polygon " + std::to_string(k));
+    }
+    ++facts_["witness"];
+    expect_end(in_);
+    finish(v);
+  }
+
+ private:
+  static Vec6<Int> rules_negated(Vec6<Int> h) {
+    for (auto& c : h) c = -c;
+    return h;
+  }
+
+  // P+ (core's clipping), nullptr when P has no point beyond the source.
+  const Polygon* beyond(int k) {
+    auto it = beyond_.find(k);
+    if (it == beyond_.end())
+      it = beyond_.emplace(k, beyond_source(q_.source, scene_.polygons[static_cast<size_t>(k)])).first;
+    return it->second ? &*it->second : nullptr;
+  }
+
+  // One tree in pre-order (positive child first), read with an explicit
+  // stack: `a` holds the root's rows, then the open splits' halfspaces.
+  static constexpr size_t kMaxDepth = 100000;
+  void tree(Rows a, const Polygon& face_plus, const std::string& name) {
+    const size_t base = a.size();
+    visible::Blocking b;
+    b.scene = &scene_;
+    b.target = &q_.target;
+    b.face = &face_plus;
+    b.beyond = [this](int k) { return beyond(k); };
+    std::vector<char> open;  // per open split: 0 while its positive child is read, 1 the negative
+    Tokens tok;
+    for (;;) {
+      check_deadline();
+      if (!visible::next_fact(in_, tok)) in_.malformed("file ends inside the tree of face " + name);
+      ++nodes_;
+      if (tok[0] == "split") {
+        if (tok.size() != 7) in_.malformed("'split' needs a 6-vector");
+        Vec6<Int> g;
+        bool zero = true;
+        for (int c = 0; c < 6; ++c) zero = (g[c] = in_.integer(tok[1 + static_cast<size_t>(c)])) == 0 && zero;
+        if (zero) in_.fail("split: the zero vector is no hyperplane");
+        if (open.size() >= kMaxDepth) in_.fail("the tree is nested deeper than " + std::to_string(kMaxDepth));
+        a.push_back(g);
+        open.push_back(0);
+        ++facts_["split"];
+        continue;
+      }
+      leaf(tok, a, b);
+      ++leaves_;
+      while (!open.empty() && open.back() == 1) {
+        open.pop_back();
+        a.pop_back();
+      }
+      if (open.empty()) break;
+      open.back() = 1;
+      a.back() = rules_negated(a.back());  // now the g . x < 0 child
+    }
+    if (a.size() != base) throw std::logic_error("visible tree: rows not restored");
+  }
+
+  void leaf(const Tokens& tok, const Rows& a, const visible::Blocking& b) {
+    if (tok[0] == "blocked") {
+      visible::blocked(in_, tok, a, b);
+      ++facts_["blocked"];
+    } else if (tok[0] == "empty") {
+      refill();
+      long splits = 0, regions = 0;
+      visible::empty(in_, tok, a, budget_, splits, regions);
+      ++facts_["empty"];
+      facts_["empty_split"] += splits;
+      facts_["empty_region"] += regions;
+    } else if (tok[0] == "infeasible") {
+      visible::infeasible(in_, tok, a);
+      ++facts_["infeasible"];
+    } else {
+      in_.fail("expected a node: 'split', 'blocked', 'empty' or 'infeasible', found '" + tok[0] + "'");
+    }
+  }
+
+  void check_deadline() const {
+    if (deadline_ && Clock::now() > *deadline_) throw TimeLimit{};
+  }
+  // As the tree checker's: 10^6 + 20 steps per certificate byte read.
+  static constexpr std::int64_t kBaseWork = 1000000, kWorkPerByte = 20;
+  void refill() {
+    const std::int64_t allowed = kBaseWork + kWorkPerByte * in_.bytes();
+    budget_.left += allowed - granted_;
+    granted_ = allowed;
+  }
+
+  void finish(Verdict& v) {
+    v.nodes = nodes_;
+    v.leaves = leaves_;
+    v.facts = facts_;
+    v.work = granted_ - budget_.left;
+    v.certificate_bytes = in_.bytes();
+  }
+
+  const Scene& scene_;
+  const Query& q_;
+  Lines& in_;
+  std::optional<Clock::time_point> deadline_;
+  std::map<int, std::optional<Polygon>> beyond_;
+  std::map<std::string, long> facts_;
+  long nodes_ = 0, leaves_ = 0;
+  WorkBudget budget_{0};
+  std::int64_t granted_ = 0;
+};
+
+bool same_corners(const Source& a, const Source& b) {
+  return a.corners.size() == b.corners.size() && std::equal(a.corners.begin(), a.corners.end(), b.corners.begin());
+}
+
+}  // namespace
+
+Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
+                      const std::string& certificate_name, double time_limit) {
+  const auto start = Clock::now();
+  Verdict v;
+  try {
+    Lines ql(query, query_name);
+    version(ql, "PSPQUERY");
+    const Query q = read_query(ql, scene);
+    expect_end(ql);
+    Lines cl(certificate, certificate_name);
+    version(cl, "PSPVCERT");
+    const Query c = read_query(cl, scene);
+    if (!same_corners(c.source, q.source)) cl.fail("the certificate's source is not the query's");
+    if (c.target != q.target) cl.fail("the certificate's target is not the query's");
+    if (c.visible != q.visible)
+      cl.fail(std::string("the certificate proves ") + (c.visible ? "VISIBLE" : "HIDDEN") + ", the query says " +
+              (q.visible ? "VISIBLE" : "HIDDEN"));
+    std::optional<Clock::time_point> deadline;
+    if (time_limit > 0)
+      deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit));
+    Body body(scene, q, cl, deadline);
+    v.answer = q.visible ? "VISIBLE" : "HIDDEN";
+    if (q.visible) {
+      body.witness(v);
+      v.message =
+          "VERIFIED: VISIBLE: the witness segment runs from the source's interior to a target face's, "
+          "meeting no other polygon";
+    } else {
+      body.hidden(v);
+      v.message = "VERIFIED: HIDDEN: " + std::to_string(v.facts["tree"]) + " trees of " + std::to_string(v.leaves) +
+                  " leaves (" + std::to_string(v.facts["blocked"]) + " blocked, " + std::to_string(v.facts["empty"]) +
+                  " empty, " + std::to_string(v.facts["infeasible"]) +
+                  " infeasible) cover every line from the source to the target";
+    }
+    v.verified = true;
+  } catch (const Reject& r) {
+    v.verified = false;
+    v.malformed = r.malformed;
+    v.message = "REJECTED: " + r.what;
+  } catch (const TimeLimit&) {
+    v.verified = false;
+    v.limit_exceeded = true;
+    v.message = "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached; nothing verified";
+  } catch (const WorkBudget::Spent&) {
+    v.verified = false;
+    v.message = "REJECTED: " + certificate_name +
+                ": the certificate asks for more work than its size allows (docs/trust-base.md)";
+  } catch (const std::bad_alloc&) {
+    v.verified = false;
+    v.limit_exceeded = true;
+    v.message = "STOPPED: out of memory while checking; nothing verified";
+  } catch (const std::exception& e) {
+    v.verified = false;
+    v.internal_error = true;
+    v.message = std::string("ERROR: an internal error of the checker: ") + e.what() + "; nothing verified";
+  }
+  if (!v.verified) v.answer.clear();
+  v.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return v;
+}
+
+Verdict check_visible_dir(const std::string& dir, double time_limit) {
+  auto unreadable = [](const std::string& what) {
+    Verdict v;
+    v.malformed = true;
+    v.message = "REJECTED: " + what;
+    return v;
+  };
+  const std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  Input s, q, c;
+  if (!s.open(base + kVisibleScene)) return unreadable(base + kVisibleScene + ": cannot open the scene");
+  Scene scene;
+  try {
+    scene = s.scene();
+  } catch (const std::exception& e) {
+    return unreadable(e.what());
+  }
+  if (!q.open(base + kVisibleQuery)) return unreadable(base + kVisibleQuery + ": cannot open the query");
+  if (!c.open(base + kVisibleCertificate))
+    return unreadable(base + kVisibleCertificate + ": cannot open the certificate");
+  return check_visible(scene, q.stream(), q.name(), c.stream(), c.name(), time_limit);
+}
+
+}  // namespace psp::check

@@ -1,0 +1,30 @@
+// Checking a from-region answer (SPEC §8, issue 12): `psp check --visible
+// DIR` reads DIR/scene.off, DIR/query.pspquery and DIR/certificate.pspvcert
+// (docs/visible-certificate-format.md) and verifies the answer from the
+// scene alone: a VISIBLE answer by its witness segment, a HIDDEN one by the
+// partition trees of every target face and crossing direction, leaf by
+// leaf (checker/visible_leaves.hpp). Independent of the solver: it shares
+// exact/core only (the source's header and the clipping beyond its plane).
+#pragma once
+
+#include <istream>
+#include <string>
+
+#include "checker/checker.hpp"
+
+namespace psp::check {
+
+// The files of a certificate directory, by name.
+constexpr const char* kVisibleScene = "scene.off";
+constexpr const char* kVisibleQuery = "query.pspquery";
+constexpr const char* kVisibleCertificate = "certificate.pspvcert";
+
+// Checks the query and its certificate against the scene. Never throws on
+// bad input: a malformed file is a rejection (Verdict::malformed).
+Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
+                      const std::string& certificate_name, double time_limit = 0);
+
+// The same from a directory (a missing or unreadable file: malformed).
+Verdict check_visible_dir(const std::string& dir, double time_limit = 0);
+
+}  // namespace psp::check

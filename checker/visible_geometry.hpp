@@ -1,0 +1,26 @@
+// The checker's own 3-D tests for from-region certificates (issue 12),
+// written without the solver's code (exact/query, exact/tree): a point
+// strictly inside a convex polygon, a closed segment meeting a closed
+// convex polygon (the witness of a VISIBLE answer), and a plane with one
+// polygon below and the other above (the separator of a blocked leaf).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "exact/core/scene.hpp"
+
+namespace psp::check {
+
+// Is x in the convex polygon's plane and strictly inside it?
+bool strictly_inside_polygon(const Polygon& polygon, const Point3& x);
+
+// Does the closed segment [p, q] meet the closed convex polygon?
+bool segment_meets_polygon(const Polygon& polygon, const Point3& p, const Point3& q);
+
+// Why the plane n . x = c does not have `first` below it (n . v <= c at
+// every vertex) and `second` above it (n . w >= c) with their relative
+// interiors strictly apart (not both inside the plane), or nullopt.
+std::optional<std::string> plane_defect(const Polygon& first, const Polygon& second, const Rat n[3], const Rat& c);
+
+}  // namespace psp::check

@@ -1,0 +1,56 @@
+// The proof of a HIDDEN answer, recorded while the search runs
+// (VisibleOptions::certify; docs/visible-certificate-format.md): for each
+// target face and crossing direction, the search's partition tree in
+// pre-order, each leaf with the facts that `psp check --visible` verifies
+// by exact integer arithmetic alone.
+//
+// A cell's constraints are numbered as the checker numbers them: the
+// source's header halfspaces, then sigma times the face's edge halfspaces
+// (the root, in the order run() adds them), then one per split on the path.
+// The search's cones tag their facets exactly so (cone.hpp's facet_tags),
+// so a Farkas combination over a cell's facets is one over its constraints.
+#pragma once
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "exact/certify/certify.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/polyhedra/cone.hpp"
+#include "exact/polyhedra/grassmann.hpp"
+
+namespace psp {
+
+class VisibleRecorder {
+ public:
+  // A tree begins: the lines from the source across face `face` (its part
+  // beyond the source) with sign sigma on the face's edges.
+  void begin_tree(int face, int sigma);
+  // The root cone has no interior: multipliers >= 0, not all zero, of its
+  // constraints (`rows`) that sum to zero.
+  void root_infeasible(const std::vector<Vec6<Int>>& rows);
+  // The cell is split by g . x = 0; the positive child's facts follow first.
+  void split(const Vec6<Int>& g);
+  // Every line of the cell crosses `polygon` (its part beyond the source,
+  // `shape`, with edge hyperplanes `edges`) before the face: the edges' one
+  // strict sign and the separator (n, 0, 0, 0) > 0 (occluder first), each
+  // by a Farkas combination of the cell's facets.
+  void blocked(const Cone<Int>& cell, int polygon, const Polygon& shape, const std::vector<Vec6<Int>>& edges,
+               const Vec6<Int>& separator);
+  // The open cell holds no real line (decide_emptiness said Empty).
+  void empty(const Cone<Int>& cell, const EmptinessResult<Int>& r);
+
+  // The trees so far (the certificate's body for a HIDDEN answer).
+  std::string text() const { return out_.str(); }
+  // Facts that could not be made (the checker would reject them).
+  long uncertified() const { return cells_.stats.uncertified; }
+  const CertificateStats& stats() const { return cells_.stats; }
+
+ private:
+  std::string farkas(const Cone<Int>& cell, const Vec6<Int>& target);
+  CellCertifier cells_;
+  std::ostringstream out_;
+};
+
+}  // namespace psp
