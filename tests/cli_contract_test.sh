@@ -79,6 +79,16 @@ exits $USAGE "visible: --source and --window" "$PSP" visible "$H" --source "$SQ"
 exits $USAGE "visible: a source file of two faces" "$PSP" visible "$H" --source "$H" --target-face 1
 exits $USAGE "visible: unknown object" "$PSP" visible "$H" --source "$SQ" --target-object chair
 exits $USAGE "visible: two targets" "$PSP" visible "$H" --target-face 1 --target-object 1
+# visible --certify DIR, check --visible DIR (docs/visible-certificate-format.md)
+exits $OK "visible --certify: HIDDEN" "$PSP" visible "$H" --source "$SQ" --target-face 1 --certify "$TMP/vh"
+check "visible --certify: the three files" test -s "$TMP/vh/scene.off" -a -s "$TMP/vh/query.pspquery" -a -s "$TMP/vh/certificate.pspvcert"
+exits $OK "visible --certify: VISIBLE" "$PSP" visible "$H" --source "$SQ" --target-face 0 --certify "$TMP/vv"
+exits $INTERNAL "visible --certify into a file" "$PSP" visible "$H" --source "$SQ" --target-face 1 --certify "$TMP/a-file/x"
+mkdir -p "$TMP/vbad" "$TMP/vtrunc" "$TMP/vhuge"
+cp "$TMP/vh/"* "$TMP/vbad/"; cp "$TMP/vh/"* "$TMP/vtrunc/"; cp "$TMP/vh/"* "$TMP/vhuge/"
+sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/vbad/query.pspquery"
+head -n 8 "$TMP/vh/certificate.pspvcert" >"$TMP/vtrunc/certificate.pspvcert"
+sed -i "s/^side 0 [0-9]*/side 0 $(printf '9%.0s' $(seq 1 20001))/" "$TMP/vhuge/certificate.pspvcert"
 # tables
 exits $OK "tables" "$PSP" tables
 exits $OK "tables --json" "$PSP" tables --json
@@ -106,6 +116,16 @@ for n in check psp-check; do
   exits $REJECTED "$n --cone: REJECTED" $c --cone "$TMP/refuted.pspcone"
   exits $USAGE "$n --cone: malformed" $c --cone "$TMP/malformed.pspcone"
   exits $USAGE "$n --cone: two files" $c --cone "$CONE" "$CONE"
+  exits $OK "$n --visible: HIDDEN VERIFIED" $c --visible "$TMP/vh"
+  check "$n --visible: says HIDDEN" grep -q '^VERIFIED: HIDDEN' "$TMP/out"
+  exits $OK "$n --visible: VISIBLE VERIFIED" $c --visible "$TMP/vv"
+  exits $REJECTED "$n --visible: answer changed" $c --visible "$TMP/vbad"
+  check "$n --visible: names the file, line and reason" grep -q 'certificate.pspvcert:5: the certificate proves HIDDEN, the query says VISIBLE' "$TMP/out"
+  exits $USAGE "$n --visible: truncated" $c --visible "$TMP/vtrunc"
+  exits $USAGE "$n --visible: a huge number" $c --visible "$TMP/vhuge"
+  exits $USAGE "$n --visible: missing DIR" $c --visible "$TMP/none"
+  exits $USAGE "$n --visible: two DIRs" $c --visible "$TMP/vh" "$TMP/vv"
+  exits $USAGE "$n --visible: no DIR" $c --visible
 done
 # audit
 exits $OK "audit: CORRECT" "$PSP" audit "$S" "$T"

@@ -34,6 +34,13 @@ run tables tables 0 tables --json
 run visible visible 0 visible --random 4 --seed 3 --size 64 --target-face 1 --json
 run visible_hidden visible 0 visible "$DATA/hidden_square.off" --target-face 1 --window 0,0,10,10,0 --json
 check "visible_hidden: says HIDDEN" grep -q '"answer": "HIDDEN"' "$TMP/visible_hidden.json"
+run visible_certify visible 0 visible "$DATA/hidden_square.off" --target-face 1 --window 0,0,10,10,0 --certify "$TMP/vc" --json
+check "visible_certify: says written" grep -q '"written": true' "$TMP/visible_certify.json"
+run check_visible check-visible 0 check --visible "$TMP/vc" --json
+check "check_visible: proves HIDDEN" grep -q '"answer": "HIDDEN"' "$TMP/check_visible.json"
+sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/vc/query.pspquery"
+run check_visible_rejected check-visible 1 check --visible "$TMP/vc" --json
+check "check_visible_rejected: verdict REJECTED" grep -q '"verdict": "REJECTED"' "$TMP/check_visible_rejected.json"
 "$PSP" build --random 3 --seed 2 --trim cgv --certify "$TMP/certv" --quiet >/dev/null
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet
