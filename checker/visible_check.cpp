@@ -34,6 +34,13 @@ Query read_query(Lines& in, const Scene& scene) {
   Query q;
   Tokens tok;
   in.expect(tok, "source", 2);
+  // Each coordinate is bounded like every number of the file.
+  size_t run = 0;
+  for (const char ch : tok[1]) {
+    run = ch == ',' || ch == ';' ? 0 : run + 1;
+    if (run > visible::kMaxNumberChars)
+      in.malformed("the source: a coordinate of more than " + std::to_string(visible::kMaxNumberChars) + " characters");
+  }
   try {
     q.source = parse_source(tok[1]);  // core: corners, n_S (SPEC §8)
   } catch (const std::invalid_argument& e) {

@@ -298,6 +298,11 @@ TEST_CASE("visible certificate: truncated, oversized and malformed files", "[vis
     w[2] = std::string(20000, '7');
     rejected(with_line(c.files, s, joined(w)), "a number of 20000 characters", true);
   }
+  SECTION("a huge coordinate of the source") {
+    auto f = c.files;
+    f.certificate = replaced(f.certificate, "source 0,", "source " + std::string(20000, '1') + "/" + std::string(20000, '3') + ",");
+    rejected(f, "the source: a coordinate of more than 10000 characters", true);
+  }
   SECTION("a huge count of terms") {
     const long s = find_line(lines, "side 0 ");
     auto w = words(lines[static_cast<size_t>(s)]);
