@@ -207,8 +207,11 @@ class Body {
   void check_deadline() const {
     if (deadline_ && Clock::now() > *deadline_) throw TimeLimit{};
   }
-  // As the tree checker's: 10^6 + 20 steps per certificate byte read.
-  static constexpr std::int64_t kBaseWork = 1000000, kWorkPerByte = 20;
+  // 10^6 + 100 steps per certificate byte read: five times the tree
+  // checker's rate, as a from-region cell has more facets (honest
+  // certificates spent at most 10.4 steps per byte, mesh-crack grids 8..24;
+  // docs/trust-base.md).
+  static constexpr std::int64_t kBaseWork = 1000000, kWorkPerByte = 100;
   void refill() {
     const std::int64_t allowed = kBaseWork + kWorkPerByte * in_.bytes();
     budget_.left += allowed - granted_;
