@@ -1,17 +1,18 @@
 #include "checker/visible_check.hpp"
 
+#include "checker/input.hpp"
+#include "checker/lines.hpp"
+#include "checker/rules.hpp"
+#include "checker/visible_geometry.hpp"
+#include "checker/visible_leaves.hpp"
+#include "exact/core/source.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <map>
 #include <new>
 #include <optional>
 #include <stdexcept>
-
-#include "checker/input.hpp"
-#include "checker/lines.hpp"
-#include "checker/visible_geometry.hpp"
-#include "checker/visible_leaves.hpp"
-#include "exact/core/source.hpp"
 
 namespace psp::check {
 
@@ -92,7 +93,7 @@ class Body {
           in_.fail("expected 'tree " + name + "' (each target face beyond the source, + then -), found '" + tok[0] +
                    (tok.size() > 1 ? " " + tok[1] : std::string()) + "'");
         Rows root = header;
-        for (const auto& h : visible::edge_hyperplanes(*face)) root.push_back(sigma > 0 ? h : rules_negated(h));
+        for (const auto& h : visible::edge_hyperplanes(*face)) root.push_back(sigma > 0 ? h : rules::negated(h));
         tree(root, *face, name);
         ++facts_["tree"];
       }
@@ -131,11 +132,6 @@ class Body {
   }
 
  private:
-  static Vec6<Int> rules_negated(Vec6<Int> h) {
-    for (auto& c : h) c = -c;
-    return h;
-  }
-
   // P+ (core's clipping), nullptr when P has no point beyond the source.
   const Polygon* beyond(int k) {
     auto it = beyond_.find(k);
@@ -162,10 +158,10 @@ class Body {
       ++nodes_;
       if (tok[0] == "split") {
         if (tok.size() != 7) in_.malformed("'split' needs a 6-vector");
-        Vec6<Int> g;
-        bool zero = true;
-        for (int c = 0; c < 6; ++c) zero = (g[c] = in_.integer(tok[1 + static_cast<size_t>(c)])) == 0 && zero;
-        if (zero) in_.fail("split: the zero vector is no hyperplane");
+        const Vec6<Int> g = rules::six_ints(in_, tok, 1);
+        // g = 0 would put the whole cell on the "null set" g . x = 0.
+        if (std::all_of(g.begin(), g.end(), [](const Int& x) { return x == 0; }))
+          in_.fail("split: the zero vector is no hyperplane");
         if (open.size() >= kMaxDepth) in_.fail("the tree is nested deeper than " + std::to_string(kMaxDepth));
         a.push_back(g);
         open.push_back(0);
@@ -180,7 +176,7 @@ class Body {
       }
       if (open.empty()) break;
       open.back() = 1;
-      a.back() = rules_negated(a.back());  // now the g . x < 0 child
+      a.back() = rules::negated(a.back());  // now the g . x < 0 child
     }
     if (a.size() != base) throw std::logic_error("visible tree: rows not restored");
   }

@@ -7,10 +7,10 @@
 // exact/core only (the source's header and the clipping beyond its plane).
 #pragma once
 
+#include "checker/checker.hpp"
+
 #include <istream>
 #include <string>
-
-#include "checker/checker.hpp"
 
 namespace psp::check {
 

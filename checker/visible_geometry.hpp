@@ -5,10 +5,10 @@
 // polygon below and the other above (the separator of a blocked leaf).
 #pragma once
 
+#include "exact/core/scene.hpp"
+
 #include <optional>
 #include <string>
-
-#include "exact/core/scene.hpp"
 
 namespace psp::check {
 

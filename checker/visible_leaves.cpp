@@ -1,11 +1,11 @@
 #include "checker/visible_leaves.hpp"
 
-#include <algorithm>
-#include <set>
-
 #include "checker/rules.hpp"
 #include "checker/separation.hpp"
 #include "checker/visible_geometry.hpp"
+
+#include <algorithm>
+#include <set>
 
 namespace psp::check::visible {
 

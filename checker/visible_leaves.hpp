@@ -6,14 +6,14 @@
 // through Lines (naming the certificate's line) when it does not hold.
 #pragma once
 
+#include "checker/linalg.hpp"
+#include "checker/lines.hpp"
+#include "exact/core/scene.hpp"
+
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include "checker/linalg.hpp"
-#include "checker/lines.hpp"
-#include "exact/core/scene.hpp"
 
 namespace psp::check::visible {
 

@@ -126,6 +126,7 @@ for n in check psp-check; do
   exits $USAGE "$n --visible: missing DIR" $c --visible "$TMP/none"
   exits $USAGE "$n --visible: two DIRs" $c --visible "$TMP/vh" "$TMP/vv"
   exits $USAGE "$n --visible: no DIR" $c --visible
+  exits $LIMIT "$n --visible: --time-limit" $c --visible "$TMP/vh" --time-limit 0.000001
 done
 # audit
 exits $OK "audit: CORRECT" "$PSP" audit "$S" "$T"

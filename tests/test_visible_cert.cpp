@@ -3,13 +3,14 @@
 // VERIFIED by the independent checker -- HIDDEN by its partition trees,
 // VISIBLE by its witness -- on every adversarial aperture in both poses and
 // on random scenes with a blocking square, with the skips on and off.
-#include <catch2/catch.hpp>
+#include "visible_cert_support.hpp"
 
 #include "exact/core/query_scenes.hpp"
 #include "exact/core/random_scene.hpp"
 #include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
-#include "visible_cert_support.hpp"
+
+#include <catch2/catch.hpp>
 
 using namespace psp;
 using namespace psp::test;

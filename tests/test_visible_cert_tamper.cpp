@@ -2,14 +2,15 @@
 // certificate proves is REJECTED by `psp check --visible`, each for its own
 // reason (the message names it); malformed, truncated and oversized files
 // are rejected as malformed; and the checker's work stays within its budget.
-#include <algorithm>
-#include <catch2/catch.hpp>
-#include <chrono>
+#include "visible_cert_support.hpp"
 
 #include "exact/core/random_scene.hpp"
 #include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
-#include "visible_cert_support.hpp"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
 
 using namespace psp;
 using namespace psp::test;

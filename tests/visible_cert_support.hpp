@@ -2,13 +2,13 @@
 // files as `psp check --visible` reads them, edit a file line by line.
 #pragma once
 
-#include <sstream>
-#include <string>
-#include <vector>
-
 #include "checker/visible_check.hpp"
 #include "exact/query/visible.hpp"
 #include "exact/query/visible_files.hpp"
+
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace psp::test {
 

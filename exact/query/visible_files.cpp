@@ -1,13 +1,12 @@
 #include "exact/query/visible_files.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
+#include "exact/core/atomic_file.hpp"
+#include "exact/core/version.hpp"
 
 #include <sstream>
 #include <stdexcept>
-
-#include "exact/core/atomic_file.hpp"
-#include "exact/core/version.hpp"
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace psp {
 

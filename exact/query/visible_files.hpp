@@ -7,12 +7,12 @@
 // `psp check --visible DIR` reads them with the independent checker.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "exact/core/scene.hpp"
 #include "exact/core/source.hpp"
 #include "exact/query/visible.hpp"
+
+#include <string>
+#include <vector>
 
 namespace psp {
 

@@ -11,14 +11,14 @@
 // so a Farkas combination over a cell's facets is one over its constraints.
 #pragma once
 
-#include <sstream>
-#include <string>
-#include <vector>
-
 #include "exact/certify/certify.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/polyhedra/cone.hpp"
 #include "exact/polyhedra/grassmann.hpp"
+
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace psp {
 
