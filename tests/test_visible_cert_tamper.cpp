@@ -355,3 +355,48 @@ TEST_CASE("visible certificate: a directory with a file missing is malformed", "
   CHECK(v.malformed);
   CHECK(v.message.find("cannot open the scene") != std::string::npos);
 }
+
+TEST_CASE("visible certificate: random edits never crash the checker nor prove a wrong answer",
+          "[visible-cert][tamper]") {
+  // The walls' face is HIDDEN: a VERIFIED edit may only prove HIDDEN again.
+  const Certified c = walls();
+  const auto lines = lines_of(c.files.certificate);
+  SplitMix64 rng(11);
+  const std::vector<std::string> tokens = {"0", "1", "-1", "2", "+", "-", "1000", "99999999999999999999", "1/2",
+                                           "split", "blocked", "empty", "infeasible", "leaf", "side", "before",
+                                           "tree", "end", "zero", "x", ""};
+  long verified = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    auto l = lines;
+    const size_t at = static_cast<size_t>(rng.uniform(0, static_cast<std::int64_t>(l.size()) - 1));
+    switch (rng.uniform(0, 3)) {
+      case 0: {  // one token replaced
+        auto w = words(l[at]);
+        if (w.empty()) continue;
+        w[static_cast<size_t>(rng.uniform(0, static_cast<std::int64_t>(w.size()) - 1))] =
+            tokens[static_cast<size_t>(rng.uniform(0, static_cast<std::int64_t>(tokens.size()) - 1))];
+        l[at] = joined(w);
+        break;
+      }
+      case 1:  // a line deleted
+        l.erase(l.begin() + static_cast<long>(at));
+        break;
+      case 2:  // a line repeated
+        l.insert(l.begin() + static_cast<long>(at), l[at]);
+        break;
+      default:  // two lines swapped
+        std::swap(l[at], l[static_cast<size_t>(rng.uniform(0, static_cast<std::int64_t>(l.size()) - 1))]);
+    }
+    auto f = c.files;
+    f.certificate = text_of(l);
+    const check::Verdict v = check_files(f);
+    INFO(f.certificate << v.message);
+    CHECK_FALSE(v.internal_error);
+    CHECK_FALSE(v.limit_exceeded);
+    if (v.verified) {
+      CHECK(v.answer == "HIDDEN");
+      ++verified;
+    }
+  }
+  CHECK(verified < 300);  // most edits break the proof
+}
