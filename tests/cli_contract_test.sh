@@ -95,6 +95,16 @@ exits $USAGE "pvs: flat --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,1"
 exits $USAGE "pvs: --json and --csv" "$PSP" pvs "$H" --source "$SQ" --json --csv
 exits $USAGE "pvs: malformed scene" "$PSP" pvs "$TMP/bad.off" --source "$SQ"
 full "pvs" "$PSP" pvs "$H" --source "$SQ" --json --quiet
+# visible --certify DIR, check --visible DIR (docs/visible-certificate-format.md)
+exits $OK "visible --certify: HIDDEN" "$PSP" visible "$H" --source "$SQ" --target-face 1 --certify "$TMP/vh"
+check "visible --certify: the three files" test -s "$TMP/vh/scene.off" -a -s "$TMP/vh/query.pspquery" -a -s "$TMP/vh/certificate.pspvcert"
+exits $OK "visible --certify: VISIBLE" "$PSP" visible "$H" --source "$SQ" --target-face 0 --certify "$TMP/vv"
+exits $INTERNAL "visible --certify into a file" "$PSP" visible "$H" --source "$SQ" --target-face 1 --certify "$TMP/a-file/x"
+mkdir -p "$TMP/vbad" "$TMP/vtrunc" "$TMP/vhuge"
+cp "$TMP/vh/"* "$TMP/vbad/"; cp "$TMP/vh/"* "$TMP/vtrunc/"; cp "$TMP/vh/"* "$TMP/vhuge/"
+sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/vbad/query.pspquery"
+head -n 8 "$TMP/vh/certificate.pspvcert" >"$TMP/vtrunc/certificate.pspvcert"
+sed -i "s/^side 0 [0-9]*/side 0 $(printf '9%.0s' $(seq 1 20001))/" "$TMP/vhuge/certificate.pspvcert"
 # tables
 exits $OK "tables" "$PSP" tables
 exits $OK "tables --json" "$PSP" tables --json
@@ -122,6 +132,17 @@ for n in check psp-check; do
   exits $REJECTED "$n --cone: REJECTED" $c --cone "$TMP/refuted.pspcone"
   exits $USAGE "$n --cone: malformed" $c --cone "$TMP/malformed.pspcone"
   exits $USAGE "$n --cone: two files" $c --cone "$CONE" "$CONE"
+  exits $OK "$n --visible: HIDDEN VERIFIED" $c --visible "$TMP/vh"
+  check "$n --visible: says HIDDEN" grep -q '^VERIFIED: HIDDEN' "$TMP/out"
+  exits $OK "$n --visible: VISIBLE VERIFIED" $c --visible "$TMP/vv"
+  exits $REJECTED "$n --visible: answer changed" $c --visible "$TMP/vbad"
+  check "$n --visible: names the file, line and reason" grep -q 'certificate.pspvcert:5: the certificate proves HIDDEN, the query says VISIBLE' "$TMP/out"
+  exits $USAGE "$n --visible: truncated" $c --visible "$TMP/vtrunc"
+  exits $USAGE "$n --visible: a huge number" $c --visible "$TMP/vhuge"
+  exits $USAGE "$n --visible: missing DIR" $c --visible "$TMP/none"
+  exits $USAGE "$n --visible: two DIRs" $c --visible "$TMP/vh" "$TMP/vv"
+  exits $USAGE "$n --visible: no DIR" $c --visible
+  exits $LIMIT "$n --visible: --time-limit" $c --visible "$TMP/vh" --time-limit 0.000001
 done
 # audit
 exits $OK "audit: CORRECT" "$PSP" audit "$S" "$T"

@@ -42,6 +42,13 @@ check "pvs: one line per face" test "$(wc -l <"$TMP/pvs.jsonl")" -eq 2
 check "pvs --cells: every line valid" valid_lines pvs-line "$TMP/pvs_cells.jsonl"
 check "pvs --cells: a line per cell and face" test "$(wc -l <"$TMP/pvs_cells.jsonl")" -eq 4
 run fuzz_query fuzz-query 0 fuzz --query --max-cases 16 --json
+run visible_certify visible 0 visible "$DATA/hidden_square.off" --target-face 1 --window 0,0,10,10,0 --certify "$TMP/vc" --json
+check "visible_certify: says written" grep -q '"written": true' "$TMP/visible_certify.json"
+run check_visible check-visible 0 check --visible "$TMP/vc" --json
+check "check_visible: proves HIDDEN" grep -q '"answer": "HIDDEN"' "$TMP/check_visible.json"
+sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/vc/query.pspquery"
+run check_visible_rejected check-visible 1 check --visible "$TMP/vc" --json
+check "check_visible_rejected: verdict REJECTED" grep -q '"verdict": "REJECTED"' "$TMP/check_visible_rejected.json"
 "$PSP" build --random 3 --seed 2 --trim cgv --certify "$TMP/certv" --quiet >/dev/null
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet

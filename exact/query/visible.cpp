@@ -8,6 +8,7 @@
 #include "exact/core/vec3.hpp"
 #include "exact/polyhedra/cone.hpp"
 #include "exact/polyhedra/grassmann.hpp"
+#include "exact/query/visible_record.hpp"
 #include "exact/tree/visibility.hpp"
 
 #include <algorithm>
@@ -141,8 +142,9 @@ struct Occluder {
 // The search over the lines from the source to one target face.
 class Search {
  public:
-  Search(const Source& source, const Polygon& face, int face_index, const VisibleOptions& o, VisibleStats& st)
-      : source_(source), face_(face), face_index_(face_index), o_(o), st_(st) {}
+  Search(const Source& source, const Polygon& face, int face_index, const VisibleOptions& o, VisibleStats& st,
+         VisibleRecorder* rec)
+      : source_(source), face_(face), face_index_(face_index), o_(o), st_(st), rec_(rec) {}
 
   // An occluder (its part beyond the source) that shaft culling kept.
   void add(int polygon, const Polygon& o) {
@@ -157,10 +159,13 @@ class Search {
   // The cells of lines crossing the face in direction sigma; true on a witness.
   bool run(int sigma, VisibleAnswer& answer) {
     Cone<Int> root = whole_space<Int>();
+    std::vector<Vec6<Int>> rows = source_header_normals(source_);
+    for (const auto& h : edge_normals(face_)) rows.push_back(sigma > 0 ? h : negated(h));
+    if (rec_) rec_->begin_tree(face_index_, sigma);
     try {
-      for (const auto& h : source_header_normals(source_)) add_halfspace(root, h);
-      for (const auto& h : edge_normals(face_)) add_halfspace(root, sigma > 0 ? h : negated(h));
+      for (const auto& h : rows) add_halfspace(root, h);
     } catch (const std::invalid_argument&) {
+      if (rec_) rec_->root_infeasible(rows);
       return false;  // no line crosses the source and the face this way
     }
     std::vector<int> all(occluders_.size());
@@ -207,6 +212,7 @@ class Search {
       const Verdict v = judge(c, occluders_[static_cast<size_t>(k)], cut);
       if (v == Verdict::Blocks) {
         ++st_.blocked;
+        if (rec_) record_blocked(c, occluders_[static_cast<size_t>(k)]);
         return false;
       }
       if (v == Verdict::Undecided) {
@@ -217,6 +223,7 @@ class Search {
     if (root) st_.occluders_in_play += static_cast<long>(still.size());
     if (still.empty()) return free_cell(c, answer);
     ++st_.splits;
+    if (rec_) rec_->split(split->normal);
     Cone<Int> pos, neg;
     const size_t mark = c.store->mark();
     split_cone(c, *split, pos, neg);
@@ -225,8 +232,10 @@ class Search {
       ++st_.cells;
       if (o_.emptiness_on_split) {
         ++st_.emptiness_tests;
-        if (decide_emptiness(*half).verdict == Emptiness::Empty) {
+        const EmptinessResult<Int> r = decide_emptiness(*half);
+        if (r.verdict == Emptiness::Empty) {
           ++st_.empty;
+          if (rec_) rec_->empty(*half, r);
           continue;
         }
       }
@@ -247,6 +256,7 @@ class Search {
     const EmptinessResult<Int> r = decide_emptiness(c);
     if (r.verdict != Emptiness::NonEmpty) {
       ++st_.empty;
+      if (rec_) rec_->empty(c, r);
       return false;
     }
     if (answer.witness) return true;  // counting every cell: keep the first witness
@@ -255,6 +265,13 @@ class Search {
     answer.witness = endpoints(line->first, line->second);
     answer.witness_face = face_index_;
     return true;
+  }
+
+  // The certificate's facts for a blocked cell (judge found them to hold).
+  void record_blocked(const Cone<Int>& c, const Occluder& o) const {
+    std::vector<Vec6<Int>> edges;
+    for (const auto& h : o.edges) edges.push_back(h.normal);
+    rec_->blocked(c, o.polygon, *o.shape, edges, o.before_target->normal);
   }
 
   // The line's points on the source's plane and on the face's plane.
@@ -270,6 +287,7 @@ class Search {
   int face_index_;
   const VisibleOptions& o_;
   VisibleStats& st_;
+  VisibleRecorder* rec_;  // nullptr unless certifying
   std::vector<Occluder> occluders_;
 };
 
@@ -377,6 +395,9 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
   st.behind_source = behind_;
   for (const int f : target) st.behind_source -= beyond_[static_cast<size_t>(f)] ? 0 : 1;
   std::vector<int> candidates;
+  std::optional<VisibleRecorder> recorder;
+  if (options_.certify) recorder.emplace();
+  long crossed = 0;
   for (const int face : target) {
     const auto& t = beyond_[static_cast<size_t>(face)];
     if (!t) continue;  // no part of the face beyond the source: no line reaches it
@@ -387,9 +408,10 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
       const Polygon piece = std::move(pieces.back());
       pieces.pop_back();
       try {
-        search_piece(target, face, piece, drop_back_faces, candidates, answer);
+        search_piece(target, face, piece, drop_back_faces, candidates, answer, recorder ? &*recorder : nullptr);
       } catch (const CrossingOccluder& c) {
         if (answer.visible) break;  // a witness already: nothing to redo
+        if (recorder) ++crossed;    // the recorded trees are for the whole face: no certificate
         const Polygon& o = *beyond_[static_cast<size_t>(c.polygon)];
         const Normal3 nn = newell_normal(o);
         const Vec3 n{nn.x, nn.y, nn.z}, m{-nn.x, -nn.y, -nn.z};
@@ -401,17 +423,22 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
     }
     if (answer.visible && options_.early_exit) break;
   }
+  if (recorder && !answer.visible) {
+    answer.certificate = recorder->text();
+    answer.uncertified = recorder->uncertified() + crossed;
+  }
   if (answer.witness && options_.simple_witness)
     answer.witness = simpler(answer.witness_face, target, *answer.witness);
   return answer;
 }
 
 void VisibilityQuery::search_piece(const std::vector<int>& target, int face, const Polygon& piece,
-                                   bool drop_back_faces, std::vector<int>& candidates, VisibleAnswer& answer) const {
+                                   bool drop_back_faces, std::vector<int>& candidates, VisibleAnswer& answer,
+                                   VisibleRecorder* recorder) const {
   VisibleStats& st = answer.stats;
   auto cull_start = Clock::now();
   const long back_faces_before = st.back_faces;
-  Search s(source_, piece, face, options_, st);
+  Search s(source_, piece, face, options_, st, recorder);
   candidates.clear();
   long kept = 0;
   if (options_.shaft_culling) {

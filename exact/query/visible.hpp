@@ -43,6 +43,9 @@ struct VisibleOptions {
   bool simple_witness = true;      // round the witness to the coarsest dyadic grid that still passes
   bool shaft_culling = true;       // drop occluders outside the source-target hull before the search
   bool back_faces = true;          // drop back faces of closed meshes as occluders (back_faces.hpp)
+  // Record the proof of a HIDDEN answer (VisibleAnswer::certificate;
+  // visible_record.hpp). Off, the search records nothing.
+  bool certify = false;
 };
 
 struct VisibleStats {
@@ -68,7 +71,14 @@ struct VisibleAnswer {
   std::optional<std::pair<Point3, Point3>> witness;
   int witness_face = -1;
   VisibleStats stats;
+  // With VisibleOptions::certify and a HIDDEN answer: the partition trees
+  // (docs/visible-certificate-format.md), and how many of their facts could
+  // not be made (then the certificate is not complete). Empty otherwise.
+  std::string certificate;
+  long uncertified = 0;
 };
+
+class VisibleRecorder;  // visible_record.hpp: the proof of a HIDDEN answer, while it is searched
 
 // Queries against one scene and one source: the clipping and the box
 // hierarchy are made once, for a PVS's many targets. The scene must outlive it.
@@ -91,7 +101,7 @@ class VisibilityQuery {
   VisibleAnswer search(const std::vector<int>& target, bool drop_back_faces) const;
   // One target face, or a piece of it, searched with its shaft's occluders.
   void search_piece(const std::vector<int>& target, int face, const Polygon& piece, bool drop_back_faces,
-                    std::vector<int>& candidates, VisibleAnswer& answer) const;
+                    std::vector<int>& candidates, VisibleAnswer& answer, VisibleRecorder* recorder) const;
   const Scene& scene_;
   Source source_;
   VisibleOptions options_;
