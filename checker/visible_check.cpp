@@ -94,7 +94,7 @@ class Body {
                    (tok.size() > 1 ? " " + tok[1] : std::string()) + "'");
         Rows root = header;
         for (const auto& h : visible::edge_hyperplanes(*face)) root.push_back(sigma > 0 ? h : rules::negated(h));
-        tree(root, *face, name);
+        tree(root, f, *face, name);
         ++facts_["tree"];
       }
     }
@@ -143,12 +143,13 @@ class Body {
   // One tree in pre-order (positive child first), read with an explicit
   // stack: `a` holds the root's rows, then the open splits' halfspaces.
   static constexpr size_t kMaxDepth = 100000;
-  void tree(Rows a, const Polygon& face_plus, const std::string& name) {
+  void tree(Rows a, int face_index, const Polygon& face_plus, const std::string& name) {
     const size_t base = a.size();
     visible::Blocking b;
     b.scene = &scene_;
     b.target = &q_.target;
     b.face = &face_plus;
+    b.face_index = face_index;
     b.beyond = [this](int k) { return beyond(k); };
     std::vector<char> open;  // per open split: 0 while its positive child is read, 1 the negative
     Tokens tok;

@@ -65,7 +65,9 @@ void blocked(Lines& in, const Tokens& tok, const Rows& a, const Blocking& b) {
   if (tok.size() != 7) in.malformed("'blocked O s n0 n1 n2 c' needs 6 values");
   const long o = in.small(tok[1], 0, static_cast<long>(b.scene->polygons.size()) - 1);
   const std::string who = "blocked by polygon " + tok[1];
-  if (in_list(*b.target, o)) in.fail(who + ": it is a target face");
+  // Another target face may block F's lines: they then meet it first, and
+  // its own tree blocks them before it (proofs-notes/visible-certificates.md).
+  if (o == b.face_index) in.fail(who + ": it is the tree's own face");
   if (tok[2] != "+" && tok[2] != "-") in.malformed("blocked: the sign is + or -");
   const int s = tok[2] == "+" ? 1 : -1;
   const Polygon* plus = b.beyond(static_cast<int>(o));

@@ -40,6 +40,7 @@ struct Blocking {
   const Scene* scene = nullptr;
   const std::vector<int>* target = nullptr;
   const Polygon* face = nullptr;              // F+, the tree's face beyond the source
+  int face_index = -1;                        // F in the scene
   std::function<const Polygon*(int)> beyond;  // P+ of a polygon, nullptr when none
 };
 

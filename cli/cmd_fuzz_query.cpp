@@ -19,6 +19,7 @@ int cmd_fuzz_query(int argc, char** argv) {
       {"seed", true, "the campaign's seed (default 1)"},
       {"max-cases", true, "stop after this many cases (default 200; 0: only --seconds)"},
       {"samples", true, "sampled segments per HIDDEN target (default 200)"},
+      {"no-certify", false, "do not certify and check each answer (faster)"},
       {"json", false, "one JSON object on stdout (docs/schemas/fuzz-query.schema.json)"},
       {"quiet", false, "no progress on stderr"},
       {"help", false, "this help"},
@@ -39,6 +40,7 @@ int cmd_fuzz_query(int argc, char** argv) {
   o.seed = static_cast<std::uint64_t>(args.get_int("seed", 1, 0, INT64_MAX));
   o.max_cases = args.get_int("max-cases", 200, 0, 100000000);
   o.samples = static_cast<int>(args.get_int("samples", 200, 0, 1000000));
+  o.certify = !args.has("no-certify");
   Progress progress("fuzz --query", !args.has("quiet") && !args.has("json"));
   const fuzz::QueryFuzzReport r = fuzz::query_fuzz(o, [&](long done, long total) {
     progress.update(total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0,
@@ -56,12 +58,14 @@ int cmd_fuzz_query(int argc, char** argv) {
     findings += "]";
     j.add("seed", static_cast<long>(o.seed)).add("cases", r.cases).add("targets", r.targets)
         .add("visible", r.visible).add("hidden", r.hidden).add("known", r.known).add("samples", r.samples)
-        .add("free_samples", r.free_samples).add("visible_sampled", r.visible_sampled).add("seconds", r.seconds).raw("findings", findings);
+        .add("free_samples", r.free_samples).add("visible_sampled", r.visible_sampled)
+        .add("certificates", r.certificates).add("certificate_bytes", r.certificate_bytes).add("seconds", r.seconds).raw("findings", findings);
     std::cout << j.str() << '\n';
   } else {
     std::cout << "fuzz --query: " << r.cases << " cases, " << r.targets << " targets (" << r.visible << " VISIBLE, "
                << r.hidden << " HIDDEN, " << r.known << " known by construction), " << r.samples
-              << " sampled segments (confirming " << r.visible_sampled << " VISIBLE), " << r.findings.size() << " findings, " << r.seconds << " s\n";
+              << " sampled segments (confirming " << r.visible_sampled << " VISIBLE), " << r.certificates
+              << " certificates checked, " << r.findings.size() << " findings, " << r.seconds << " s\n";
     for (const auto& f : r.findings) std::cout << "finding (" << f.kind << "): " << f.what << '\n';
   }
   return r.findings.empty() ? kExitOk : kExitRejected;

@@ -6,11 +6,14 @@
 #include "exact/core/source.hpp"
 #include "exact/query/pvs.hpp"
 #include "exact/query/visible.hpp"
+#include "checker/visible_check.hpp"
+#include "exact/query/visible_files.hpp"
 #include "exact/tools/ray_shoot.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 namespace psp::fuzz {
@@ -127,7 +130,9 @@ class Runner {
   Runner(const QueryFuzzOptions& o, QueryFuzzReport& r) : o_(o), r_(r) {}
 
   void run(const Case& c, SplitMix64& g) {
-    const VisibilityQuery query(c.scene, c.source);
+    VisibleOptions certified;
+    certified.certify = o_.certify;
+    const VisibilityQuery query(c.scene, c.source, certified);
     VisibleOptions uncut;
     uncut.shaft_culling = false;
     const VisibilityQuery plain(c.scene, c.source, uncut);
@@ -153,6 +158,7 @@ class Runner {
       }
       ++r_.targets;
       (a.visible ? r_.visible : r_.hidden) += 1;
+      if (o_.certify) check_certificate(c, target, a, where);
       if (t == 0 && c.expected != Expected::Unknown) {
         ++r_.known;
         if (a.visible != (c.expected == Expected::Visible))
@@ -204,6 +210,26 @@ class Runner {
       }
     }
     return false;
+  }
+
+  // The answer's certificate, written as psp visible --certify writes it
+  // and read back by the independent checker from the texts alone.
+  void check_certificate(const Case& c, const std::vector<int>& target, const VisibleAnswer& a,
+                         const std::string& where) {
+    if (a.uncertified > 0) {
+      finding("certificate", where + ": " + std::to_string(a.uncertified) + " facts could not be made");
+      return;
+    }
+    const VisibleCertificateFiles f = visible_certificate_files(c.scene, c.source, target, a);
+    const Scene scene = parse_off(f.scene, "scene.off");
+    std::istringstream query(f.query), cert(f.certificate);
+    const check::Verdict v = check::check_visible(scene, query, "query.pspquery", cert, "certificate.pspvcert");
+    ++r_.certificates;
+    r_.certificate_bytes += static_cast<long>(f.certificate.size());
+    if (!v.verified)
+      finding("certificate", where + ": the checker rejects the certificate: " + v.message);
+    else if (v.answer != (a.visible ? "VISIBLE" : "HIDDEN"))
+      finding("certificate", where + ": the checker proves " + v.answer);
   }
 
   void finding(const std::string& kind, const std::string& what) { r_.findings.push_back({kind, what}); }

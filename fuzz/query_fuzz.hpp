@@ -9,7 +9,9 @@
 //     just past occluder edges): one that exact ray shooting finds clear
 //     proves VISIBLE (its open neighbourhood of lines is free), so a HIDDEN
 //     answer with such a sample is wrong;
-//   * the same answer with shaft culling, early exit and back faces off.
+//   * the same answer with shaft culling, early exit and back faces off;
+//   * every answer's certificate (psp visible --certify's texts), verified
+//     by the independent checker (checker/visible_check.hpp) from the texts.
 // Any disagreement is a finding; the campaign's exit code is 1 then.
 #pragma once
 
@@ -25,16 +27,18 @@ struct QueryFuzzOptions {
   long max_cases = 200;   // cases (0: until the time runs out)
   double seconds = 60;    // at most this long
   int samples = 200;      // sampled segments per target
+  bool certify = true;    // certify every answer and check it with the independent checker
 };
 
 struct QueryFinding {
-  std::string kind;  // "answer", "witness", "sample", "switch", "error"
+  std::string kind;  // "answer", "witness", "sample", "switch", "certificate", "error"
   std::string what;  // the case and what disagreed, for people
 };
 
 struct QueryFuzzReport {
   long cases = 0, targets = 0, visible = 0, hidden = 0, known = 0, samples = 0, free_samples = 0;
   long visible_sampled = 0;  // VISIBLE answers a clear sampled segment confirms (the sampler's power)
+  long certificates = 0, certificate_bytes = 0;  // checked by the independent checker
   std::vector<QueryFinding> findings;
   double seconds = 0;
 };

@@ -108,9 +108,9 @@ TEST_CASE("visible certificate: tampered side, leaf, occluder and separator fact
     w[1] = w[1] == "0" ? "1" : "0";
     rejected(with_line(c.files, b, joined(w)), "blocked by polygon " + w[1]);
   }
-  SECTION("a target face named") {
+  SECTION("the tree's own face named") {
     w[1] = "2";
-    rejected(with_line(c.files, b, joined(w)), "blocked by polygon 2: it is a target face");
+    rejected(with_line(c.files, b, joined(w)), "blocked by polygon 2: it is the tree's own face");
   }
   SECTION("a polygon that does not exist") {
     w[1] = "3";
