@@ -1,7 +1,9 @@
 // psp_bench: prints measured numbers (it never fails on a slow machine).
 //
 //   psp_bench [--sections lp,tree,cut,dd,...] [--min-n 1] [--max-n 10] [--seeds 3]
-//             [--first-seed 1] [--backends simplex,cgal]
+//             [--first-seed 1] [--backends simplex,cgal] [--out DIR]
+//             [--meshes DIR] [--repeats K] [--budget S] [--max-triangles N] ...
+//             (the visible/pvs flags: query_options_usage() in bench/query_bench.cpp)
 //
 //   lp    issue 2: median build time, leaves and LP solves per LP backend
 //         (the LP cut test, no leaf analysis).
@@ -19,12 +21,21 @@
 //         float build's error (decisions and trees that differ, audit).
 //   error issue 5: the float build's error against the size 2^-k of a
 //         perturbation of degenerate scenes, for several tolerances.
+//   visible  issue 12: from-region queries (SPEC §8) on real meshes
+//         (--meshes DIR: libcgal-demo's; bench/query_bench.sh sets it up) and
+//         on cities of 100, 1,000 and 10,000 boxes: answer, median time,
+//         occluders after culling, cells, splits (bench/query_bench.hpp).
+//   pvs   issue 12: the PVS of a city view cell (100, 1,000 boxes) and of
+//         the 200-triangle terrain: time, peak memory, jobs=1 and jobs=2.
+//   visible and pvs run only when named; both print the issue's goals.
 //   With --out DIR the modes and error tables go to CSV files there and are
-//   plotted (scripts/plot_bench.py).
+//   plotted (scripts/plot_bench.py); so do the visible and pvs tables
+//   (scripts/plot_query_bench.py).
 #include <unistd.h>
 
 #include "exact/core/atomic_file.hpp"
 #include "bench/bench_util.hpp"
+#include "bench/query_bench.hpp"
 #include "checker/checker.hpp"
 #include "exact/tree/builder.hpp"
 #include "exact/tools/audit.hpp"
@@ -64,7 +75,8 @@ struct Options {
   int first_seed = 1;  // the per-n sections use seeds first_seed .. last_seed()
   std::vector<std::string> backends = {"simplex", "cgal"};
   std::set<std::string> sections = {"lp", "tree", "cut", "dd", "certify", "modes", "error"};
-  std::string out;  // CSV and plots of modes/error
+  std::string out;  // CSV and plots of modes/error (and visible/pvs)
+  QueryBenchOptions query;  // the visible and pvs sections' flags
   int last_seed() const { return first_seed + seeds - 1; }
 };
 
@@ -96,13 +108,15 @@ Options parse(int argc, char** argv) {
     else if (a == "--sections") {
       auto v = split_list(value());
       o.sections = std::set<std::string>(v.begin(), v.end());
-    } else {
+    } else if (!parse_query_option(a, value, o.query)) {
       std::fprintf(stderr,
-                   "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error] [--min-n N] [--max-n N] "
-                   "[--seeds K] [--first-seed K] [--backends simplex,cgal] [--out DIR]\n");
+                   "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error,visible,pvs] [--min-n N] "
+                   "[--max-n N] [--seeds K] [--first-seed K] [--backends simplex,cgal] [--out DIR] %s\n",
+                   query_options_usage());
       std::exit(2);
     }
   }
+  o.query.out = o.out;
   return o;
 }
 
@@ -524,6 +538,9 @@ int main(int argc, char** argv) {
   if (o.sections.count("certify")) certify_section(o);
   if (o.sections.count("modes")) modes_section(o);
   if (o.sections.count("error")) error_section(o);
+  if (o.sections.count("visible")) visible_section(o.query);
+  if (o.sections.count("pvs")) pvs_section(o.query);
+  if (o.sections.count("visible") || o.sections.count("pvs")) query_bench_finish(o.query);
   if (!o.out.empty() && (o.sections.count("modes") || o.sections.count("error"))) {
     const std::string cmd = "/usr/bin/python3 '" PSP_SOURCE_DIR "/scripts/plot_bench.py' '" + o.out + "'";
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "psp_bench: plotting failed: %s\n", cmd.c_str());
