@@ -24,6 +24,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 
 namespace psp::bench {
@@ -237,6 +238,24 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
   res.cells = s.cells;
   res.splits = s.splits;
   return res;
+}
+
+// How many cores `threads` busy threads get right now (their CPU time over
+// the wall time of 0.5 s): on a shared machine, what jobs=2 can gain at most.
+double cores_available(int threads) {
+  rusage u0{}, u1{};
+  getrusage(RUSAGE_SELF, &u0);
+  const Stopwatch wall;
+  std::vector<std::thread> busy;
+  for (int t = 0; t < threads; ++t)
+    busy.emplace_back([&wall] {
+      volatile unsigned long x = 0;
+      while (wall.seconds() < 0.5) x = x + 1;
+    });
+  for (auto& t : busy) t.join();
+  getrusage(RUSAGE_SELF, &u1);
+  auto secs = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return (secs(u1.ru_utime) - secs(u0.ru_utime) + secs(u1.ru_stime) - secs(u0.ru_stime)) / wall.seconds();
 }
 
 // ---- output --------------------------------------------------------------
@@ -626,6 +645,8 @@ void pvs_section(const QueryBenchOptions& o) {
               "# user + system time over all threads (cpu_s / seconds near 2 when jobs=2 ran in parallel)\n",
               o.pvs_budget);
   print_load();
+  std::printf("# a control: 1 busy thread got %.2f cores, 2 busy threads %.2f cores just now\n", cores_available(1),
+              cores_available(2));
   std::FILE* csv = open_csv(o.out, "pvs.csv",
                             "scene,polygons,objects,source,jobs,status,seconds,cpu_seconds,peak_rss_mb,base_rss_mb,visible,"
                             "hidden,cells");

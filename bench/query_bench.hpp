@@ -30,7 +30,7 @@ struct QueryBenchOptions {
   std::vector<std::string> mesh_names = {"elephant", "cow", "ChineseDragon-10kv", "armadillo", "bunny00"};
   long max_triangles = 100000;  // meshes with more triangles are skipped (said so)
   int repeats = 3;              // per query: the median of this many runs (fewer when slow)
-  double budget = 60;           // seconds: a query (all its repeats) is stopped past this
+  double budget = 10;           // seconds: a query (all its repeats) is stopped past this
   double pvs_budget = 300;      // seconds: one PVS run is stopped past this
   std::vector<int> city_sizes = {100, 1000, 10000};
   int city_cells = 3;                           // view cells (queries) per city in the visible section
