@@ -6,8 +6,10 @@
 #include "exact/core/query_scenes.hpp"
 #include "exact/core/source.hpp"
 #include "exact/query/pvs.hpp"
+#include "exact/query/shaft.hpp"
 #include "exact/query/visible.hpp"
 
+#include <malloc.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -89,6 +91,8 @@ Record error_record(const char* what) {
 template <class Body>
 Bounded run_bounded(double budget, const Body& body) {
   Bounded b;
+  // Freed heap the parent still holds would count in the child's peak: give it back first.
+  ::malloc_trim(0);
   b.base_rss_mb = rss_now_mb();
   std::fflush(stdout);
   std::fflush(stderr);
@@ -166,9 +170,30 @@ struct QueryResult {
   std::string error;
   int repeats = 0;
   double ms = 0, setup_ms = 0, answer_ms = 0, cull_ms = 0, search_ms = 0;  // medians
+  // -1: not known (a query stopped at the budget knows only what culling keeps).
   long occluders = 0, after_cull = 0, in_play = 0, cells = 0, splits = 0;
   double rss_mb = 0;
+  bool answered() const { return answer == "VISIBLE" || answer == "HIDDEN"; }
 };
+
+// What shaft culling keeps for every target face with a part beyond the
+// source (shaft.hpp's public tests, as visible.cpp applies them), summed:
+// for a query stopped at the budget, which has no statistics.
+long culling_survivors(const Scene& scene, const Source& source, const std::vector<int>& target) {
+  long kept = 0;
+  for (const int f : target) {
+    const auto face = beyond_source(source, scene.polygons[static_cast<size_t>(f)]);
+    if (!face) continue;
+    const Shaft shaft(source, *face);
+    for (size_t k = 0; k < scene.polygons.size(); ++k) {
+      if (std::find(target.begin(), target.end(), static_cast<int>(k)) != target.end()) continue;
+      if (!overlap(outward_box(scene.polygons[k].vertices), shaft.box())) continue;
+      const auto part = beyond_source(source, scene.polygons[k]);
+      if (part && !shaft.misses(*part)) ++kept;
+    }
+  }
+  return kept;
+}
 
 // The target faces whose shafts the search walks (visible.cpp's loop): the
 // faces with a part beyond the source, up to the witness's face when early
@@ -224,6 +249,10 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
     res.answer = b.timed_out ? "TIMEOUT" : "ERROR";
     if (b.crashed) res.error = "the query's process died";
     res.ms = 1e3 * b.wall;
+    res.setup_ms = res.answer_ms = res.cull_ms = res.search_ms = -1;
+    res.in_play = res.cells = res.splits = -1;
+    res.occluders = static_cast<long>(scene.polygons.size() - target.size());
+    res.after_cull = b.timed_out ? culling_survivors(scene, source, target) : -1;
     return res;
   }
   const Record& first = b.records.front();
@@ -284,6 +313,17 @@ std::vector<Goal>& goals() {
   return g;
 }
 
+// goals_SECTION.csv: each section's own, so that a section run alone keeps the other's.
+void write_goals(const std::string& out, const std::string& section) {
+  std::FILE* csv = open_csv(out, "goals_" + section + ".csv", "goal,measured,verdict,detail");
+  if (!csv) return;
+  for (const Goal& g : goals())
+    std::fprintf(csv, "\"%s\",\"%s\",%s,\"%s\"\n", g.goal.c_str(), g.measured.c_str(), g.verdict.c_str(),
+                 g.detail.c_str());
+  std::fclose(csv);
+  goals().clear();
+}
+
 std::string fmt(const char* f, double x) {
   char b[64];
   std::snprintf(b, sizeof b, f, x);
@@ -297,7 +337,7 @@ void add_goal(const std::string& goal, const std::string& measured, bool met, co
 }
 
 constexpr const char* kVisibleHeader =
-    "%-8s %-20s %7s %-14s %-8s %3s %10s %9s %9s %8s %8s %8s %8s %7s %9s %9s\n";
+    "%-8s %-20s %7s %-14s %-8s %3s %10s %9s %9s %8s %9s %8s %8s %7s %9s %9s\n";
 constexpr const char* kVisibleCsv =
     "kind,scene,triangles,pose,target,answer,repeats,ms,setup_ms,answer_ms,occluders,after_cull,in_play,cells,"
     "splits,cull_ms,search_ms,rss_mb";
@@ -307,16 +347,29 @@ void print_visible_header() {
               "occl", "culled_to", "in_play", "cells", "splits", "cull_ms", "search_ms");
 }
 
+// A number for the table ("-" when not known) and for the CSV (empty then).
+std::string num(long x, bool csv) { return x < 0 ? (csv ? "" : "-") : std::to_string(x); }
+std::string num(double x, bool csv) {
+  if (x < 0) return csv ? "" : "-";
+  char b[32];
+  std::snprintf(b, sizeof b, csv ? "%g" : "%.2f", x);
+  return b;
+}
+
 void print_visible(std::FILE* csv, const std::string& kind, const std::string& scene, long polys,
                    const std::string& pose, const std::string& target, const QueryResult& r) {
-  std::printf("%-8s %-20s %7ld %-14s %-8s %3d %10.2f %9.2f %9.2f %8ld %9ld %8ld %8ld %7ld %9.2f %9.2f%s%s\n",
-              kind.c_str(), scene.c_str(), polys, pose.c_str(), r.answer.c_str(), r.repeats, r.ms, r.setup_ms,
-              r.answer_ms, r.occluders, r.after_cull, r.in_play, r.cells, r.splits, r.cull_ms, r.search_ms,
+  auto t = [](auto x) { return num(x, false); };
+  std::printf("%-8s %-20s %7ld %-14s %-8s %3d %10.2f %9s %9s %8s %9s %8s %8s %7s %9s %9s%s%s\n", kind.c_str(),
+              scene.c_str(), polys, pose.c_str(), r.answer.c_str(), r.repeats, r.ms, t(r.setup_ms).c_str(),
+              t(r.answer_ms).c_str(), t(r.occluders).c_str(), t(r.after_cull).c_str(), t(r.in_play).c_str(),
+              t(r.cells).c_str(), t(r.splits).c_str(), t(r.cull_ms).c_str(), t(r.search_ms).c_str(),
               r.error.empty() ? "" : "  ", r.error.c_str());
+  auto c = [](auto x) { return num(x, true); };
   if (csv)
-    std::fprintf(csv, "%s,%s,%ld,%s,%s,%s,%d,%g,%g,%g,%ld,%ld,%ld,%ld,%ld,%g,%g,%g\n", kind.c_str(), scene.c_str(),
-                 polys, pose.c_str(), target.c_str(), r.answer.c_str(), r.repeats, r.ms, r.setup_ms, r.answer_ms,
-                 r.occluders, r.after_cull, r.in_play, r.cells, r.splits, r.cull_ms, r.search_ms, r.rss_mb);
+    std::fprintf(csv, "%s,%s,%ld,%s,%s,%s,%d,%g,%s,%s,%s,%s,%s,%s,%s,%s,%s,%g\n", kind.c_str(), scene.c_str(),
+                 polys, pose.c_str(), target.c_str(), r.answer.c_str(), r.repeats, r.ms, c(r.setup_ms).c_str(),
+                 c(r.answer_ms).c_str(), c(r.occluders).c_str(), c(r.after_cull).c_str(), c(r.in_play).c_str(),
+                 c(r.cells).c_str(), c(r.splits).c_str(), c(r.cull_ms).c_str(), c(r.search_ms).c_str(), r.rss_mb);
   std::fflush(stdout);
   if (csv) std::fflush(csv);
 }
@@ -634,9 +687,13 @@ void visible_section(const QueryBenchOptions& o) {
   if (csv) std::fclose(csv);
   std::printf("\n# Goals (issue 12) against the measured medians\n");
   if (!found.empty()) time_goal("visible <= 10 ms per query, meshes <= 50k triangles", small_meshes, 10);
-  else std::printf("  goal visible <= 10 ms per query on meshes: not measured (no meshes)\n");
+  else {
+    goals().push_back({"visible <= 10 ms per query, meshes <= 50k triangles", "-", "not run", "no meshes"});
+    std::printf("  goal visible <= 10 ms per query on meshes: not measured (no meshes)\n");
+  }
   if (std::find(o.city_sizes.begin(), o.city_sizes.end(), 10000) != o.city_sizes.end())
     time_goal("visible <= 100 ms per query, 10,000-box city", big_city, 100);
+  write_goals(o.out, "visible");
 }
 
 void pvs_section(const QueryBenchOptions& o) {
@@ -722,17 +779,12 @@ void pvs_section(const QueryBenchOptions& o) {
       add_goal("every face of the 200-triangle terrain < 30 s" + jobs, t, ok && r.seconds < 30, "");
     }
   }
+  write_goals(o.out, "pvs");
 }
 
 void query_bench_finish(const QueryBenchOptions& o) {
   if (o.out.empty()) return;
-  std::FILE* csv = open_csv(o.out, "goals.csv", "goal,measured,verdict,detail");
-  if (csv) {
-    for (const Goal& g : goals())
-      std::fprintf(csv, "\"%s\",\"%s\",%s,\"%s\"\n", g.goal.c_str(), g.measured.c_str(), g.verdict.c_str(),
-                   g.detail.c_str());
-    std::fclose(csv);
-  }
+  std::fflush(stdout);
   const std::string cmd = "/usr/bin/python3 '" PSP_SOURCE_DIR "/scripts/plot_query_bench.py' '" + o.out + "'";
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "psp_bench: plotting failed: %s\n", cmd.c_str());
 }

@@ -15,7 +15,8 @@
 // missed); they never fail. Each query runs in a child process (fork) so
 // that a per-query time budget can stop it and its peak resident memory is
 // its own (wait4); a query over the budget is reported as TIMEOUT.
-// With --out DIR: visible.csv, pvs.csv, goals.csv, then
+// With --out DIR: visible.csv, pvs.csv, goals_visible.csv, goals_pvs.csv
+// (a section run alone leaves the other's files), then
 // scripts/plot_query_bench.py writes the plots and results.md there.
 #pragma once
 
@@ -49,7 +50,7 @@ const char* query_options_usage();
 
 void visible_section(const QueryBenchOptions& options);
 void pvs_section(const QueryBenchOptions& options);
-// goals.csv (from the sections that ran) and scripts/plot_query_bench.py.
+// scripts/plot_query_bench.py on --out DIR (nothing without --out).
 void query_bench_finish(const QueryBenchOptions& options);
 
 }  // namespace psp::bench

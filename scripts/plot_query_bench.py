@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Plots and tables of psp_bench --sections visible,pvs --out DIR (issue 12):
-from visible.csv, pvs.csv and goals.csv in DIR it writes
+from visible.csv, pvs.csv, goals_visible.csv and goals_pvs.csv in DIR it
+writes
 
   visible_time_vs_triangles.png  per query: time against the scene's polygons
   visible_time_vs_culled.png     per query: time against the occluders left
@@ -36,14 +37,15 @@ def rows(path):
 def scatter(ax, r, x_key, y_key, x_offset=0.0):
     """One point per query: colour by answer, marker by scene kind."""
     seen = set()
+    r = [x for x in r if x.get(x_key, "") != "" and x.get(y_key, "") != ""]  # "": not known
     for kind in MARKERS:
         for answer, colour in COLOURS.items():
             sub = [x for x in r if x["kind"] == kind and x["answer"] == answer]
             if not sub:
                 continue
             xs = [float(x[x_key]) + x_offset for x in sub]
-            ys = [max(float(x[y_key]), 1e-3) for x in sub]
-            label = f"{kind}: {answer}"
+            ys = [max(float(x[y_key]), 1e-2) for x in sub]
+            label = f"{kind}: {answer}" + (" (stopped at the budget)" if answer == "TIMEOUT" else "")
             ax.scatter(xs, ys, c=colour, marker=MARKERS[kind], s=30, alpha=0.75,
                        edgecolors="black" if kind == "city" else "none", linewidths=0.5,
                        label=label if label not in seen else None)
@@ -62,16 +64,19 @@ def visible_plots(out, r, written):
     answered = [x for x in r if x["answer"] != "ERROR"]
     if not answered:
         return
-    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6), sharey=True)
+    # Targets with no part beyond the source are answered without a search
+    # (0 cells): left out of the answer-only panel and of the next plot.
+    searched = [x for x in answered if x["answer"] != "TIMEOUT" and int(x["cells"]) > 0]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.8), sharey=True)
     scatter(a, answered, "triangles", "ms")
     a.set_title("From scratch (setup + answer)")
-    scatter(b, [x for x in answered if x["answer"] != "TIMEOUT"], "triangles", "answer_ms")
-    b.set_title("Query prepared (answer only)")
+    scatter(b, searched, "triangles", "answer_ms")
+    b.set_title("Query prepared (answer only; searched targets)")
     for ax in (a, b):
         goal_lines(ax)
         ax.set_xlabel("scene polygons (triangles for meshes, quads for cities)")
     a.set_ylabel("median time per query (ms)")
-    b.legend(fontsize=7, loc="upper left")
+    a.legend(fontsize=7, loc="lower right")
     fig.suptitle("psp visible: time against scene size (2 shared cores)")
     fig.tight_layout()
     path = os.path.join(out, "visible_time_vs_triangles.png")
@@ -79,17 +84,19 @@ def visible_plots(out, r, written):
     plt.close(fig)
     written.append(path)
 
-    done = [x for x in answered if x["answer"] != "TIMEOUT"]
+    # Queries stopped at the budget: their time so far (at least the budget),
+    # against what culling keeps (the benchmark counts it for them).
+    done = searched + [dict(x, answer_ms=x["ms"]) for x in answered if x["answer"] == "TIMEOUT"]
     if not done:
         return
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6))
-    scatter(a, done, "after_cull", "answer_ms", x_offset=1)
-    a.set_xlabel("occluders after shaft culling + 1 (summed over target faces searched)")
-    a.set_ylabel("median answer time (ms, query prepared)")
+    scatter(a, done, "after_cull", "answer_ms")
+    a.set_xlabel("occluders after shaft culling (summed over target faces searched)")
+    a.set_ylabel("median answer time (ms, query prepared; TIMEOUT: the budget)")
     a.set_title("Answer time against occluders after culling")
     a.legend(fontsize=7, loc="upper left")
-    scatter(b, done, "after_cull", "cells", x_offset=1)
-    b.set_xlabel("occluders after shaft culling + 1")
+    scatter(b, searched, "after_cull", "cells")
+    b.set_xlabel("occluders after shaft culling")
     b.set_ylabel("cells of the search")
     b.set_title("Search cells against occluders after culling")
     fig.tight_layout()
@@ -107,20 +114,22 @@ def pvs_plot(out, r, written):
     width = 0.8 / max(1, len(jobs))
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
     for j, job in enumerate(jobs):
-        xs, ts, ms = [], [], []
+        xs, ts, ms, cpu = [], [], [], []
         for i, s in enumerate(scenes):
             hit = [x for x in r if x["scene"] == s and int(x["jobs"]) == job]
             if hit:
                 xs.append(i + (j - (len(jobs) - 1) / 2) * width)
                 ts.append(max(float(hit[0]["seconds"]), 1e-3))
                 ms.append(float(hit[0]["peak_rss_mb"]))
+                cpu.append(max(float(hit[0].get("cpu_seconds", 0) or 0), 1e-3))
         a.bar(xs, ts, width, label=f"jobs={job}")
+        a.scatter(xs, cpu, marker="_", s=400, c="black", zorder=3, label="CPU seconds (all threads)" if j == 0 else None)
         b.bar(xs, ms, width, label=f"jobs={job}")
     a.set_yscale("log")
     a.axhline(10, color="tab:blue", ls="--", lw=1, label="goal: 10 s (1,000-box city)")
     a.axhline(30, color="tab:purple", ls=":", lw=1, label="goal: 30 s (terrain)")
     a.set_ylabel("seconds")
-    a.set_title("PVS time")
+    a.set_title("PVS wall time (bars) and CPU time")
     b.set_ylabel("peak resident memory (MiB)")
     b.set_title("PVS peak memory (goal: < 1 GiB)")
     for ax in (a, b):
@@ -139,11 +148,13 @@ def table(r, columns):
     """A markdown table of the given (key, heading) columns."""
     lines = ["| " + " | ".join(h for _, h in columns) + " |", "|" + "---|" * len(columns)]
     for x in r:
-        lines.append("| " + " | ".join(x.get(k, "") for k, _ in columns) + " |")
+        lines.append("| " + " | ".join(x.get(k, "") or "-" for k, _ in columns) + " |")
     return "\n".join(lines)
 
 
 def short(v):
+    if v == "":
+        return v
     try:
         f = float(v)
     except ValueError:
@@ -191,7 +202,7 @@ def main(out):
     written = []
     visible = rows(os.path.join(out, "visible.csv"))
     pvs = rows(os.path.join(out, "pvs.csv"))
-    goals = rows(os.path.join(out, "goals.csv"))
+    goals = rows(os.path.join(out, "goals_visible.csv")) + rows(os.path.join(out, "goals_pvs.csv"))
     visible_plots(out, visible, written)
     pvs_plot(out, pvs, written)
     markdown(out, visible, pvs, goals, written)
