@@ -699,16 +699,18 @@ void visible_section(const QueryBenchOptions& o) {
 void pvs_section(const QueryBenchOptions& o) {
   std::printf("\n# Potentially visible sets (issue 12): every object's answer; one run each, stopped after %g s;\n"
               "# peak = the run's process (a fork of the benchmark: base of it was there before); cpu_s = its\n"
-              "# user + system time over all threads (cpu_s / seconds near 2 when jobs=2 ran in parallel)\n",
+              "# user + system time over all threads (cpu_s / seconds near 2 when jobs=2 ran in parallel);\n"
+              "# cores = what two busy threads got right after the run (the machine is shared)\n",
               o.pvs_budget);
   print_load();
   std::printf("# a control: 1 busy thread got %.2f cores, 2 busy threads %.2f cores just now\n", cores_available(1),
               cores_available(2));
   std::FILE* csv = open_csv(o.out, "pvs.csv",
-                            "scene,polygons,objects,source,jobs,status,seconds,cpu_seconds,peak_rss_mb,base_rss_mb,visible,"
-                            "hidden,cells");
-  std::printf("%-12s %7s %7s %-10s %4s %-8s %9s %9s %9s %9s %7s %7s %9s\n", "scene", "polys", "objects", "source",
-              "jobs", "status", "seconds", "cpu_s", "peak_MiB", "base_MiB", "VISIBLE", "HIDDEN", "cells");
+                            "scene,polygons,objects,source,jobs,status,seconds,cpu_seconds,cores_after,peak_rss_mb,"
+                            "base_rss_mb,visible,hidden,cells");
+  std::printf("%-12s %7s %7s %-10s %4s %-8s %9s %9s %6s %9s %9s %7s %7s %9s\n", "scene", "polys", "objects",
+              "source", "jobs", "status", "seconds", "cpu_s", "cores", "peak_MiB", "base_MiB", "VISIBLE", "HIDDEN",
+              "cells");
   struct Run {
     std::string scene;
     int jobs;
@@ -742,14 +744,16 @@ void pvs_section(const QueryBenchOptions& o) {
       } else {
         rec = b.records.front();
       }
-      std::printf("%-12s %7zu %7zu %-10s %4d %-8s %9.2f %9.2f %9.1f %9.1f %7ld %7ld %9ld%s%s\n",
-                  scene_name.c_str(), q.scene.polygons.size(), objects.size(), view_cell ? "view cell" : "source",
-                  jobs, status.c_str(), rec.pvs_seconds, b.cpu, b.peak_rss_mb, b.base_rss_mb, rec.pvs_visible, rec.pvs_hidden, rec.pvs_cells,
-                  what.empty() ? "" : "  ", what.c_str());
+      const double cores = cores_available(2);
+      const char* from = view_cell ? "view cell" : "source";
+      std::printf("%-12s %7zu %7zu %-10s %4d %-8s %9.2f %9.2f %6.2f %9.1f %9.1f %7ld %7ld %9ld%s%s\n",
+                  scene_name.c_str(), q.scene.polygons.size(), objects.size(), from, jobs, status.c_str(),
+                  rec.pvs_seconds, b.cpu, cores, b.peak_rss_mb, b.base_rss_mb, rec.pvs_visible, rec.pvs_hidden,
+                  rec.pvs_cells, what.empty() ? "" : "  ", what.c_str());
       if (csv) {
-        std::fprintf(csv, "%s,%zu,%zu,%s,%d,%s,%g,%g,%g,%g,%ld,%ld,%ld\n", scene_name.c_str(),
-                     q.scene.polygons.size(), objects.size(), view_cell ? "view cell" : "source", jobs,
-                     status.c_str(), rec.pvs_seconds, b.cpu, b.peak_rss_mb, b.base_rss_mb, rec.pvs_visible, rec.pvs_hidden, rec.pvs_cells);
+        std::fprintf(csv, "%s,%zu,%zu,%s,%d,%s,%g,%g,%g,%g,%g,%ld,%ld,%ld\n", scene_name.c_str(),
+                     q.scene.polygons.size(), objects.size(), from, jobs, status.c_str(), rec.pvs_seconds, b.cpu,
+                     cores, b.peak_rss_mb, b.base_rss_mb, rec.pvs_visible, rec.pvs_hidden, rec.pvs_cells);
         std::fflush(csv);
       }
       std::fflush(stdout);

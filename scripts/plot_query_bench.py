@@ -92,8 +92,8 @@ def visible_plots(out, r, written):
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6))
     scatter(a, done, "after_cull", "answer_ms")
     a.set_xlabel("occluders after shaft culling (summed over target faces searched)")
-    a.set_ylabel("median answer time (ms, query prepared; TIMEOUT: the budget)")
-    a.set_title("Answer time against occluders after culling")
+    a.set_ylabel("answer time (ms; TIMEOUT: the budget)")
+    a.set_title("Median answer time (query prepared) against culling")
     a.legend(fontsize=7, loc="upper left")
     scatter(b, searched, "after_cull", "cells")
     b.set_xlabel("occluders after shaft culling")
@@ -183,14 +183,15 @@ def markdown(out, visible, pvs, goals, written):
                             ("after_cull", "after cull"), ("in_play", "in play"), ("cells", "cells"),
                             ("splits", "splits"), ("cull_ms", "cull ms"), ("search_ms", "search ms")]), ""]
     if pvs:
-        p = [dict(x, **{k: short(x[k]) for k in ("seconds", "cpu_seconds", "peak_rss_mb", "base_rss_mb")
+        p = [dict(x, **{k: short(x[k]) for k in ("seconds", "cpu_seconds", "cores_after", "peak_rss_mb", "base_rss_mb")
                         if k in x}) for x in pvs]
         parts += ["## Potentially visible sets (`pvs`)", "",
                   "peak MiB: the run's process (a fork of the benchmark, base MiB of it there before); "
-                  "cpu s: user + system time of all its threads.", "",
+                  "cpu s: user + system time of all its threads; cores: what two busy threads got right after "
+                  "the run (the machine is shared: jobs=2 gains only when that is near 2).", "",
                   table(p, [("scene", "scene"), ("polygons", "polygons"), ("objects", "objects"),
                             ("source", "from"), ("jobs", "jobs"), ("status", "status"), ("seconds", "seconds"),
-                            ("cpu_seconds", "cpu s"), ("peak_rss_mb", "peak MiB"), ("base_rss_mb", "base MiB"),
+                            ("cpu_seconds", "cpu s"), ("cores_after", "cores"), ("peak_rss_mb", "peak MiB"), ("base_rss_mb", "base MiB"),
                             ("visible", "VISIBLE"), ("hidden", "HIDDEN"), ("cells", "cells")]), ""]
     path = os.path.join(out, "results.md")
     with open(path, "w") as f:

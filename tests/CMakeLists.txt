@@ -117,3 +117,13 @@ add_test(NAME cli_mesh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_mesh_test.sh $<TA
 # Optional: real meshes from libcgal-demo's archive; skipped when it is absent.
 add_test(NAME mesh_demo_meshes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_demo_test.sh $<TARGET_FILE:psp>)
 set_tests_properties(mesh_demo_meshes PROPERTIES SKIP_RETURN_CODE 77)
+
+# psp_bench's from-region sections (issue 12) end to end on small settings:
+# no meshes, the 100-box city, the terrain, jobs 1 and 2 (about 15 s). They
+# never fail on a slow machine; a query that errs or runs out of its generous
+# budget fails this test.
+add_test(NAME bench_query_sections
+  COMMAND psp_bench --sections visible,pvs --city-sizes 100 --city-cells 2 --pvs-cities 100 --jobs 1,2
+          --repeats 1 --budget 60 --pvs-budget 120)
+set_tests_properties(bench_query_sections PROPERTIES
+  FAIL_REGULAR_EXPRESSION "(ERROR|TIMEOUT) +[0-9-]|plotting failed")
