@@ -115,12 +115,10 @@ int cmd_pvs(int argc, char** argv) {
       {"shard", true, "i/N: answer every N-th object, from the i-th (for batch schedulers)"},
       {"jobs", true, "J threads (default 1)"},
       {"quiet", false, "no progress on stderr"},
-      {"all-cells", false, "no early exit: visit every cell (the answers are the same)"},
-      {"no-split-emptiness", false, "test emptiness only at free cells (the answers are the same)"},
-      {"no-shaft-culling", false, "give the search every occluder beyond the source (the answers are the same)"},
-      {"no-back-faces", false, "keep the back faces of closed meshes as occluders (the answers are the same)"},
-      {"help", false, "this help"},
   });
+  const auto skips = skip_options();
+  specs.insert(specs.end(), skips.begin(), skips.end());
+  specs.push_back({"help", false, "this help"});
   Args args("pvs", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp pvs SCENE [--source POLY | --source-face K | --cells LO;HI[;NX,NY,NZ]] [--objects BY]\n"

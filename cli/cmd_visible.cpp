@@ -22,13 +22,11 @@ int cmd_visible(int argc, char** argv) {
   for (auto list : {source_options(), target_options()}) specs.insert(specs.end(), list.begin(), list.end());
   specs.insert(specs.end(), {
       {"json", false, "one JSON object on stdout"},
-      {"all-cells", false, "no early exit: visit every cell (the answer is the same)"},
-      {"no-split-emptiness", false, "test emptiness only at free cells (the answer is the same)"},
-      {"no-shaft-culling", false, "give the search every occluder beyond the source (the answer is the same)"},
-      {"no-back-faces", false, "keep the back faces of closed meshes as occluders (the answer is the same)"},
       {"certify", true, "DIR: write the scene, the query and the answer's proof there (psp check --visible DIR)"},
-      {"help", false, "this help"},
   });
+  const auto skips = skip_options();
+  specs.insert(specs.end(), skips.begin(), skips.end());
+  specs.push_back({"help", false, "this help"});
   Args args("visible", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp visible SCENE [--source x,y,z;x,y,z;... | --source-face K | --window x0,y0,x1,y1,z]\n"

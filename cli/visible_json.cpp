@@ -35,6 +35,15 @@ void add_answer(JsonObject& j, const VisibleAnswer& a) {
   }
 }
 
+std::vector<OptionSpec> skip_options() {
+  return {
+      {"all-cells", false, "no early exit: visit every cell (the answers are the same)"},
+      {"no-split-emptiness", false, "test emptiness only at free cells (the answers are the same)"},
+      {"no-shaft-culling", false, "give the search every occluder beyond the source (the answers are the same)"},
+      {"no-back-faces", false, "keep the back faces of closed meshes as occluders (the answers are the same)"},
+  };
+}
+
 VisibleOptions visible_options_of(const Args& args) {
   VisibleOptions o;
   o.early_exit = !args.has("all-cells");

@@ -16,7 +16,9 @@ std::string int_list(const std::vector<int>& v);
 JsonObject stats_json(const VisibleStats& s);
 // "answer" and "witness" ({"p", "q", "face"} or null).
 void add_answer(JsonObject& j, const VisibleAnswer& a);
-// --all-cells, --no-split-emptiness, --no-shaft-culling.
+// The skips' off-switches (--all-cells, --no-split-emptiness,
+// --no-shaft-culling, --no-back-faces), and the options they give.
+std::vector<OptionSpec> skip_options();
 VisibleOptions visible_options_of(const Args& args);
 
 }  // namespace psp::cli

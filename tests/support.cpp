@@ -2,8 +2,10 @@
 
 #include "exact/core/json_read.hpp"
 #include "exact/core/plucker.hpp"
+#include "exact/tools/pipeline.hpp"
 #include "exact/polyhedra/vector_store.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -82,6 +84,24 @@ FilteredGram filtered_gram(const Generators<Int>& gens) {
     bits.push_back(b);
   }
   return FilteredGram(gens, approx, bits);
+}
+
+Polygon polygon_of(const std::vector<Point3>& vertices) {
+  Polygon p;
+  p.vertices = vertices;
+  return p;
+}
+
+std::vector<int> cgv_visible_faces(const Scene& scene, const Window& window) {
+  PipelineOptions o;
+  o.leaves.emptiness = true;
+  const PspTree cgv = timed_trim(build_tree(scene, window, o).tree, Trim::CGV).tree;
+  std::vector<int> seen;
+  for (const auto& n : cgv.nodes)
+    if (n.is_leaf() && n.visible >= 0 && n.emptiness == Emptiness::NonEmpty) seen.push_back(n.visible);
+  std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+  return seen;
 }
 
 }  // namespace psp::test

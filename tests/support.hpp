@@ -56,4 +56,11 @@ std::optional<int> locate_leaf(const PspTree& tree, const Vec6<Int>& line);
 // bit lengths the vector store would give it.
 FilteredGram filtered_gram(const Generators<Int>& gens);
 
+// A polygon of the given vertices (owned), for scenes built in a test.
+Polygon polygon_of(const std::vector<Point3>& vertices);
+
+// The faces some non-empty leaf of the CGV tree of the window sees: the
+// full visibility map's answer to SPEC §8's question for that window.
+std::vector<int> cgv_visible_faces(const Scene& scene, const Window& window);
+
 }  // namespace psp::test

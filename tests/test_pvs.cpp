@@ -2,6 +2,8 @@
 // PVS agrees with the full CGV visibility map of the same scene turned so
 // that its source is SPEC §2's window; shards partition the objects;
 // threads change no answer; a view cell sees out only through a hole.
+#include "support.hpp"
+
 #include "exact/core/query_scenes.hpp"
 #include "exact/core/source.hpp"
 #include "exact/query/pvs.hpp"
@@ -16,23 +18,14 @@ using namespace psp;
 
 namespace {
 
-Polygon poly(const std::vector<Point3>& v) {
-  Polygon p;
-  p.vertices = v;
-  return p;
-}
+Polygon poly(const std::vector<Point3>& v) { return test::polygon_of(v); }
 
 // (x, y, z) -> (y, z, x): a rotation taking +x to +z.
 Point3 turned(const Point3& p) { return {p.y, p.z, p.x}; }
 
 std::set<int> cgv_visible(const Scene& scene, const Window& w) {
-  PipelineOptions o;
-  o.leaves.emptiness = true;
-  const PspTree cgv = timed_trim(build_tree(scene, w, o).tree, Trim::CGV).tree;
-  std::set<int> seen;
-  for (const auto& n : cgv.nodes)
-    if (n.is_leaf() && n.visible >= 0 && n.emptiness == Emptiness::NonEmpty) seen.insert(n.visible);
-  return seen;
+  const std::vector<int> v = test::cgv_visible_faces(scene, w);
+  return {v.begin(), v.end()};
 }
 
 std::vector<bool> answers(const PvsResult& r) {

@@ -18,15 +18,9 @@ using namespace psp;
 
 namespace {
 
-// The faces some non-empty leaf of the CGV tree sees.
 std::set<int> cgv_visible(const Scene& scene, const Window& w) {
-  PipelineOptions o;
-  o.leaves.emptiness = true;
-  const PspTree cgv = timed_trim(build_tree(scene, w, o).tree, Trim::CGV).tree;
-  std::set<int> seen;
-  for (const auto& n : cgv.nodes)
-    if (n.is_leaf() && n.visible >= 0 && n.emptiness == Emptiness::NonEmpty) seen.insert(n.visible);
-  return seen;
+  const std::vector<int> v = test::cgv_visible_faces(scene, w);
+  return {v.begin(), v.end()};
 }
 
 void check_witness(const Scene& scene, const Window& w, int face, const VisibleAnswer& a) {

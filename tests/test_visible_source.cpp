@@ -4,6 +4,8 @@
 // adversarial aperture in every pose, including sources that share an edge
 // with an occluder and occluders crossing the source's plane; shaft
 // culling, which must never change an answer.
+#include "support.hpp"
+
 #include "exact/core/query_scenes.hpp"
 #include "exact/core/random_scene.hpp"
 #include "exact/core/source.hpp"
@@ -16,11 +18,7 @@ using namespace psp;
 
 namespace {
 
-Polygon poly(const std::vector<Point3>& v) {
-  Polygon p;
-  p.vertices = v;
-  return p;
-}
+Polygon poly(const std::vector<Point3>& v) { return test::polygon_of(v); }
 
 // A point with positive weights on every corner: strictly inside.
 Point3 inside(const Source& s, SplitMix64& g) {

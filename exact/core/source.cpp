@@ -75,15 +75,29 @@ std::vector<Vec6<Int>> source_header_normals(const Source& s) {
 
 Rat height_above(const Source& s, const Point3& x) { return dot(s.normal, x - s.corners[0]); }
 
-bool strictly_inside(const Source& s, const Point3& x) {
-  if (height_above(s, x) != 0) return false;
-  const size_t k = s.corners.size();
+namespace {
+
+// In the plane through corners[0] with normal n, strictly left of every
+// edge about n (the corners turn counter-clockwise about n).
+template <class Corners>
+bool strictly_inside_about(const Corners& corners, const Vec3& n, const Point3& x) {
+  if (dot(n, x - corners[0]) != 0) return false;
+  const size_t k = corners.size();
   for (size_t i = 0; i < k; ++i) {
-    const Point3& a = s.corners[i];
-    const Point3& b = s.corners[(i + 1) % k];
-    if (dot(cross(s.normal, b - a), x - a) <= 0) return false;
+    const Point3& a = corners[i];
+    const Point3& b = corners[(i + 1) % k];
+    if (dot(cross(n, b - a), x - a) <= 0) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool strictly_inside(const Source& s, const Point3& x) { return strictly_inside_about(s.corners, s.normal, x); }
+
+bool strictly_inside(const Polygon& polygon, const Point3& x) {
+  const Normal3 n = newell_normal(polygon);
+  return strictly_inside_about(polygon.vertices, Vec3{n.x, n.y, n.z}, x);
 }
 
 std::optional<Polygon> beyond_source(const Source& s, const Polygon& polygon) {

@@ -40,6 +40,8 @@ Rat height_above(const Source& source, const Point3& x);
 
 // Is x in the source's plane and strictly inside it?
 bool strictly_inside(const Source& source, const Point3& x);
+// The same for any convex planar polygon (a target face: the witness's q).
+bool strictly_inside(const Polygon& polygon, const Point3& x);
 
 // The part of a polygon at height >= 0 above the source's plane, when some
 // of it is at height > 0 (a line from the source meets a polygon beyond it

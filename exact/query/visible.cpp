@@ -61,19 +61,6 @@ Point3 along(const Point3& p, const Point3& q, const Rat& t) {
   return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z)};
 }
 
-// Is q strictly inside the convex polygon (in its plane)?
-bool strictly_inside(const Polygon& poly, const Point3& q) {
-  const Vec3 n = normal_vec(poly);
-  if (dot(n, (q - poly.vertices[0])) != 0) return false;
-  const size_t m = poly.vertices.size();
-  for (size_t i = 0; i < m; ++i) {
-    const Point3& a = poly.vertices[i];
-    const Point3& b = poly.vertices[(i + 1) % m];
-    if (dot(cross(n, (b - a)), (q - a)) <= 0) return false;
-  }
-  return true;
-}
-
 std::vector<Vec6<Int>> edge_normals(const Polygon& poly) {
   std::vector<Vec6<Int>> out;
   const size_t m = poly.vertices.size();
@@ -494,22 +481,7 @@ std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Source& sour
 
 bool is_witness(const Scene& scene, const Source& source, const std::vector<int>& target, const Point3& p,
                 const Point3& q) {
-  if (!strictly_inside(source, p) || !(height_above(source, q) > 0)) return false;
-  int face = -1;
-  for (const int f : target)
-    if (f >= 0 && static_cast<size_t>(f) < scene.polygons.size() &&
-        strictly_inside(scene.polygons[static_cast<size_t>(f)], q))
-      face = f;
-  if (face < 0) return false;
-  // A polygon in the source's plane (the source face itself, say) meets a
-  // line from the source only at p, never beyond it: not an occluder.
-  std::vector<int> except = {face};
-  for (size_t k = 0; k < scene.polygons.size(); ++k) {
-    const auto& v = scene.polygons[k].vertices;
-    if (std::all_of(v.begin(), v.end(), [&](const Point3& x) { return height_above(source, x) == 0; }))
-      except.push_back(static_cast<int>(k));
-  }
-  return !segment_meets_other(scene, p, q, except);
+  return VisibilityQuery(scene, source).is_witness(target, p, q);
 }
 
 bool segment_meets_other(const Scene& scene, const Point3& p, const Point3& q, const std::vector<int>& except) {
