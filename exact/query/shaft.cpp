@@ -109,6 +109,7 @@ void BoxTree::overlapping(const Box& query, std::vector<int>& out) const {
 }
 
 Shaft::Shaft(const Source& source, const Polygon& face) {
+  const RoundToNearestScope nearest;
   std::vector<Point3> points = source.corners;
   const std::vector<Point3> f = face.vertices;
   points.insert(points.end(), f.begin(), f.end());
@@ -132,7 +133,8 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
     }
     if (pos && neg) return;
     const Vec3 m = neg ? Vec3{-n.x, -n.y, -n.z} : n;
-    planes_.push_back({m, dot(m, a)});
+    const Rat offset = dot(m, a);
+    planes_.push_back({m, offset, to_interval(m.x), to_interval(m.y), to_interval(m.z), to_interval(offset)});
   };
   auto edges_with = [&](const std::vector<Point3>& e, const std::vector<Point3>& v) {
     for (size_t i = 0; i < e.size(); ++i)
@@ -147,12 +149,31 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
 bool Shaft::misses(const Polygon& polygon) const {
   const auto& v = polygon.vertices;
   auto all = [&](auto&& pred) { return std::all_of(v.begin(), v.end(), pred); };
+  // Strictly outside the hull's exact box (measured: first is fastest, as
+  // the box hierarchy's candidates are many on the cities' streets).
   if (all([&](const Point3& p) { return p.x < lo_.x; }) || all([&](const Point3& p) { return p.x > hi_.x; }) ||
       all([&](const Point3& p) { return p.y < lo_.y; }) || all([&](const Point3& p) { return p.y > hi_.y; }) ||
       all([&](const Point3& p) { return p.z < lo_.z; }) || all([&](const Point3& p) { return p.z > hi_.z; }))
     return true;
-  for (const auto& h : planes_)
-    if (all([&](const Point3& p) { return dot(h.n, p) < h.c; })) return true;
+  // Each plane: in intervals first -- a vertex certainly on the hull's side
+  // rules the plane out, all certainly beyond culls -- exactly otherwise.
+  const RoundToNearestScope nearest;
+  std::vector<std::array<Interval, 3>> iv;
+  iv.reserve(v.size());
+  for (const Point3& p : v) iv.push_back({to_interval(p.x), to_interval(p.y), to_interval(p.z)});
+  for (const auto& h : planes_) {
+    bool beyond = true, unsure = false;
+    for (const auto& x : iv) {
+      const FilterSign f = (h.nx * x[0] + h.ny * x[1] + h.nz * x[2] - h.ic).certain_sign();
+      if (f == FilterSign::Positive) {
+        beyond = false;
+        break;
+      }
+      if (f == FilterSign::Uncertain) unsure = true;
+    }
+    if (!beyond) continue;
+    if (!unsure || all([&](const Point3& p) { return dot(h.n, p) < h.c; })) return true;
+  }
   return false;
 }
 

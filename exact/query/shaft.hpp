@@ -7,6 +7,7 @@
 // the hull on one closed side and the occluder strictly on the other.
 #pragma once
 
+#include "exact/core/interval.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/core/source.hpp"
 
@@ -60,6 +61,7 @@ class Shaft {
   struct Plane {
     Vec3 n;  // the hull lies where n . x >= c
     Rat c;
+    Interval nx, ny, nz, ic;  // the same in intervals: the filter before the exact test
   };
   std::vector<Plane> planes_;
   Point3 lo_, hi_;
