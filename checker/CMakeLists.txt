@@ -3,6 +3,8 @@
 add_library(psp_checker checker.cpp cone_check.cpp linalg.cpp report.cpp rules.cpp separation.cpp structure.cpp)
 # psp check --visible DIR: from-region answers (issue 12).
 target_sources(psp_checker PRIVATE visible_check.cpp visible_geometry.cpp visible_leaves.cpp)
+# psp check --pvs DIR: a certified PVS, object by object.
+target_sources(psp_checker PRIVATE pvs_check.cpp)
 target_link_libraries(psp_checker PUBLIC psp_core)
 add_executable(psp-check main.cpp)
 target_link_libraries(psp-check PRIVATE psp_checker)

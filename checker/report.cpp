@@ -3,6 +3,7 @@
 #include "checker/checker.hpp"
 #include "checker/cone_check.hpp"
 #include "checker/input.hpp"
+#include "checker/pvs_check.hpp"
 #include "checker/visible_check.hpp"
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/json_write.hpp"
@@ -110,6 +111,49 @@ int report(const Verdict& v, bool json, bool cone, bool visible = false) {
   return code;
 }
 
+// docs/schemas/check-pvs.schema.json.
+std::string pvs_json(const PvsVerdict& v) {
+  std::string rejected = "[";
+  for (size_t i = 0; i < v.rejected.size(); ++i) {
+    JsonObject r;
+    r.add("file", v.rejected[i].file).add("message", v.rejected[i].message);
+    rejected += (i ? ", " : "") + r.str();
+  }
+  rejected += "]";
+  JsonObject j;
+  j.add("version", kVersion)
+      .add("command", "check --pvs")
+      .add("verdict", v.verified ? "VERIFIED" : "REJECTED")
+      .add("verified", v.verified)
+      .add("message", v.message)
+      .add("objects", v.visible + v.hidden + static_cast<long>(v.rejected.size()))
+      .add("visible", v.visible)
+      .add("hidden", v.hidden)
+      .raw("rejected", rejected)
+      .add("work", static_cast<long long>(v.work))
+      .add("certificate_bytes", static_cast<long long>(v.certificate_bytes))
+      .add("seconds", v.seconds);
+  return j.str();
+}
+
+// check --pvs: each rejected object's line (text), then the summary line.
+int report_pvs(const PvsVerdict& v, bool json) {
+  const int code = v.verified                       ? kExitOk
+                   : v.limit_exceeded               ? kExitLimit
+                   : v.malformed                    ? kExitUsage
+                   : v.internal_error               ? kExitInternal
+                                                    : kExitRejected;
+  if (!json) {
+    for (const auto& r : v.rejected) std::cout << r.file << ": " << r.message << '\n';
+    std::cout << v.message << '\n';
+  } else if (code == kExitOk || code == kExitRejected) {
+    std::cout << pvs_json(v) << '\n';
+  } else {
+    std::cerr << v.message << '\n';
+  }
+  return code;
+}
+
 Verdict unreadable(const std::string& message) {
   Verdict v;
   v.malformed = true;
@@ -118,12 +162,15 @@ Verdict unreadable(const std::string& message) {
 }
 
 const char* kHelp =
-    " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB]   |  --cone FILE  |  --visible DIR\n"
+    " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB]   |  --cone FILE  |  --visible DIR  |  --pvs DIR\n"
     "Re-derives the PSP tree of SCENE from the certificate CERT and checks that\n"
     "TREE (docs/tree-format.md) is it; or checks a cone file's claim\n"
     "(docs/cone-format.md). A file `-` is standard input (at most one).\n"
     "--visible DIR checks the answer of `psp visible --certify DIR` (docs/visible-certificate-format.md):\n"
     "DIR/scene.off, DIR/query.pspquery, DIR/certificate.pspvcert.\n"
+    "--pvs DIR checks every object's answer of `psp pvs --certify DIR`: DIR/scene.off, read once, and each\n"
+    "DIR/objects/K.pspquery with K.pspvcert; VERIFIED when each one is (at least one), else a line per\n"
+    "rejected object and REJECTED, with the counts of VISIBLE, HIDDEN and rejected.\n"
     "--json prints one JSON object (docs/schemas/check.schema.json) instead of the verdict line.\n"
     "Exit (docs/exit-codes.md): 0 VERIFIED, 1 REJECTED (a claim refuted or not proven),\n"
     "2 a usage error or an input that is malformed or unreadable (FILE:LINE: reason),\n"
@@ -133,13 +180,14 @@ const char* kHelp =
 
 int main_with_args(const char* program, int argc, char** argv, int first) {
   std::vector<std::string> files;
-  bool json = false, cone = false, visible = false;
+  bool json = false, cone = false, visible = false, pvs = false;
   double time_limit = 0;
   long max_memory = 0;
   for (int i = first; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;
     else if (!std::strcmp(argv[i], "--cone")) cone = true;
     else if (!std::strcmp(argv[i], "--visible")) visible = true;
+    else if (!std::strcmp(argv[i], "--pvs")) pvs = true;
     else if (!std::strcmp(argv[i], "--time-limit") || !std::strcmp(argv[i], "--max-memory")) {
       const bool time = argv[i][2] == 't';
       char* end = nullptr;
@@ -169,6 +217,13 @@ int main_with_args(const char* program, int argc, char** argv, int first) {
   if (std::count(files.begin(), files.end(), "-") > 1) {
     std::cerr << program << ": standard input ('-') can be read only once\n";
     return kExitUsage;
+  }
+  if (pvs) {
+    if (cone || visible || files.size() != 1 || files[0] == "-") {
+      std::cerr << program << ": usage: " << program << " --pvs DIR [--json] [--time-limit S]\n";
+      return kExitUsage;
+    }
+    return report_pvs(check_pvs_dir(files[0], time_limit), json);
   }
   if (visible) {
     if (cone || files.size() != 1 || files[0] == "-") {

@@ -1,7 +1,9 @@
 // psp pvs SCENE [--source POLY | --source-face K | --cells LO;HI[;NX,NY,NZ]]
-//   [--objects faces|groups|components|ranges:...] [--json | --csv] [--shard i/N] [--jobs J]:
+//   [--objects faces|groups|components|ranges:...] [--json | --csv] [--shard i/N] [--jobs J]
+//   [--certify DIR]:
 // every object's answer from the source (SPEC §8's PVS), or from each view
-// cell of a grid, with its witness.
+// cell of a grid, with its witness; --certify DIR writes each object's proof
+// for `psp check --pvs DIR` (source mode only).
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
@@ -13,8 +15,11 @@
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/query_hints.hpp"
 #include "exact/query/pvs.hpp"
+#include "exact/query/visible_files.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 namespace psp::cli {
@@ -114,6 +119,8 @@ int cmd_pvs(int argc, char** argv) {
       {"csv", false, "CSV with a header line"},
       {"shard", true, "i/N: answer every N-th object, from the i-th (for batch schedulers)"},
       {"jobs", true, "J threads (default 1)"},
+      {"certify", true,
+       "DIR: write DIR/scene.off and each object's proof DIR/objects/K.pspquery, K.pspvcert (psp check --pvs DIR)"},
       {"quiet", false, "no progress on stderr"},
       {"all-cells", false, "no early exit: visit every cell (the answers are the same)"},
       {"no-split-emptiness", false, "test emptiness only at free cells (the answers are the same)"},
@@ -129,6 +136,10 @@ int cmd_pvs(int argc, char** argv) {
                  "source (SPEC §8: the potentially visible set); with --cells, from each view cell of the\n"
                  "grid (an object is VISIBLE from a cell iff from one of its six faces, each facing out).\n"
                  "A summary goes to stderr. Exit 0 whatever the answers.\n"
+                 "--certify DIR (not with --cells) writes DIR/scene.off once and, per answered object K,\n"
+                 "DIR/objects/K.pspquery and K.pspvcert (docs/visible-certificate-format.md), each atomically,\n"
+                 "as it is answered; shards may share one DIR. An object whose proof has a fact that could\n"
+                 "not be made gets no files (exit 1, naming it).\n"
               << Args::usage(specs) << kExitCodesHelp;
     return kExitOk;
   }
@@ -147,11 +158,34 @@ int cmd_pvs(int argc, char** argv) {
   if (args.has("cells")) {
     if (args.has("source") || args.has("source-face") || args.has("window"))
       throw UsageError("psp pvs: give --cells or a source, not both");
+    if (args.has("certify"))
+      throw UsageError("psp pvs: --certify takes a source (--source, --source-face, --window), not --cells");
     cells = parse_cells(args.get("cells"));
   } else {
     source = choose_source(args, scene);
   }
   const auto objects = scene_objects(scene);
+  // --certify: each proof is written as soon as it is answered, and dropped.
+  const std::string cert_dir = args.get("certify");
+  std::mutex cert_lock;
+  std::vector<int> uncertified;  // objects whose proof misses a fact: no files
+  long written = 0;
+  if (!cert_dir.empty()) {
+    o.visible.certify = true;
+    write_pvs_scene(cert_dir, visible_certificate_scene(scene));
+    o.answered = [&](PvsEntry& e) {
+      if (e.answer.uncertified == 0) {
+        write_pvs_object(cert_dir, e.object, visible_query_files(*source, e.faces, e.answer));
+        std::lock_guard<std::mutex> g(cert_lock);
+        ++written;
+      } else {
+        remove_pvs_object(cert_dir, e.object);
+        std::lock_guard<std::mutex> g(cert_lock);
+        uncertified.push_back(e.object);
+      }
+      std::string().swap(e.answer.certificate);
+    };
+  }
   Writer out(args, scene);
   Progress progress("pvs", !args.has("quiet"));
   const size_t runs = source ? 1 : cells.size();
@@ -176,6 +210,18 @@ int cmd_pvs(int argc, char** argv) {
               << " answers (" << objects.size() << " objects" << (runs > 1 ? ", " + std::to_string(runs) + " cells" : "")
               << (o.shards > 1 ? ", shard " + std::to_string(o.shard + 1) + "/" + std::to_string(o.shards) : "")
               << ") in " << seconds << " s\n";
+  if (!cert_dir.empty()) {
+    if (!args.has("quiet"))
+      std::cerr << "psp pvs: certify " << cert_dir << "/: " << written << " object(s) written\n";
+    if (!uncertified.empty()) {
+      std::sort(uncertified.begin(), uncertified.end());
+      std::cout.flush();
+      std::cerr << "psp pvs: " << uncertified.size() << " object(s) with a fact that could not be certified, no files:";
+      for (const int k : uncertified) std::cerr << ' ' << k << " (" << object_name(scene, static_cast<size_t>(k)) << ')';
+      std::cerr << '\n';
+      return kExitRejected;
+    }
+  }
   return kExitOk;
 }
 

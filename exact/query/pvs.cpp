@@ -23,7 +23,8 @@ std::vector<int> shard_objects(size_t objects, const PvsOptions& o) {
 
 // Answers entry i of `entries` with `answer_one(i)` on `jobs` threads.
 template <class Answer>
-void answer_all(std::vector<PvsEntry>& entries, int jobs, const PvsProgress& progress, const Answer& answer_one) {
+void answer_all(std::vector<PvsEntry>& entries, int jobs, const PvsProgress& progress,
+                const std::function<void(PvsEntry&)>& answered, const Answer& answer_one) {
   std::atomic<size_t> next{0};
   std::mutex lock;
   size_t done = 0;
@@ -32,6 +33,7 @@ void answer_all(std::vector<PvsEntry>& entries, int jobs, const PvsProgress& pro
     for (size_t i; (i = next++) < entries.size();) {
       try {
         answer_one(entries[i]);
+        if (answered) answered(entries[i]);
       } catch (...) {
         std::lock_guard<std::mutex> g(lock);
         if (!failure) failure = std::current_exception();
@@ -89,7 +91,7 @@ PvsResult pvs(const Scene& scene, const Source& source, const std::vector<std::v
   const auto start = std::chrono::steady_clock::now();
   std::vector<PvsEntry> entries = entries_of(objects, options);
   const VisibilityQuery query(scene, source, options.visible);
-  answer_all(entries, options.jobs, progress, [&](PvsEntry& e) { e.answer = query.answer(e.faces); });
+  answer_all(entries, options.jobs, progress, options.answered, [&](PvsEntry& e) { e.answer = query.answer(e.faces); });
   return finish(std::move(entries), start);
 }
 
@@ -99,7 +101,7 @@ PvsResult pvs(const Scene& scene, const ViewCell& cell, const std::vector<std::v
   std::vector<PvsEntry> entries = entries_of(objects, options);
   std::vector<VisibilityQuery> faces;
   for (const auto& f : view_cell_faces(cell)) faces.emplace_back(scene, make_source(f), options.visible);
-  answer_all(entries, options.jobs, progress, [&](PvsEntry& e) {
+  answer_all(entries, options.jobs, progress, options.answered, [&](PvsEntry& e) {
     VisibleStats total;
     for (size_t i = 0; i < faces.size(); ++i) {
       VisibleAnswer a = faces[i].answer(e.faces);

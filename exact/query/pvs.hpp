@@ -13,10 +13,18 @@
 
 namespace psp {
 
+struct PvsEntry;
+
 struct PvsOptions {
   VisibleOptions visible;
   int shard = 0, shards = 1;  // answer the objects k with k % shards == shard
   int jobs = 1;               // threads (each object's query is independent)
+  // Called right after each entry is answered, on the thread that answered
+  // it (so concurrently when jobs > 1), before the progress callback. It may
+  // take what it needs and release the rest -- `psp pvs --certify` writes
+  // the proof and clears answer.certificate, so a big PVS never holds every
+  // proof at once. An exception from it stops the run and is rethrown.
+  std::function<void(PvsEntry&)> answered;
 };
 
 struct PvsEntry {

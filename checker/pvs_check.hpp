@@ -1,0 +1,36 @@
+// Checking a certified potentially visible set (SPEC §8): `psp check --pvs
+// DIR` reads DIR/scene.off once, then verifies every DIR/objects/K.pspquery
+// with its DIR/objects/K.pspvcert (written by `psp pvs --certify DIR`;
+// docs/visible-certificate-format.md, "The PVS directory") by check_visible,
+// one object at a time. Every query must be from one source.
+#pragma once
+
+#include "checker/checker.hpp"
+
+#include <string>
+#include <vector>
+
+namespace psp::check {
+
+constexpr const char* kPvsObjects = "objects";
+
+struct PvsVerdict {
+  bool verified = false;        // every object verified, and there is one at least
+  bool malformed = false;       // DIR, its scene.off or objects/ missing or unreadable, no query (exit 2)
+  bool limit_exceeded = false;  // --time-limit or out of memory (exit 3)
+  bool internal_error = false;  // exit 4
+  std::string message;          // the summary line
+  long visible = 0, hidden = 0;  // verified answers
+  struct Rejection {
+    std::string file;     // objects/K.pspquery (or an orphan objects/K.pspvcert)
+    std::string message;  // check_visible's verdict line (REJECTED: FILE:LINE: reason)
+  };
+  std::vector<Rejection> rejected;
+  std::int64_t work = 0, certificate_bytes = 0;
+  double seconds = 0;
+};
+
+// Never throws on bad input.
+PvsVerdict check_pvs_dir(const std::string& dir, double time_limit = 0);
+
+}  // namespace psp::check
