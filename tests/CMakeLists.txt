@@ -52,6 +52,10 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # Failure paths of issue 10: uncertified facts, concurrent writers, signals,
 # write errors, experiment parameters and lock, query input limits, limits.
+# A certified PVS (psp pvs --certify DIR, psp check --pvs DIR): a terrain and a
+# city verified, tampered objects named, shards into one DIR.
+add_test(NAME cli_pvs_certificate
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_pvs_cert_test.sh $<TARGET_FILE:psp>)
 add_test(NAME cli_faults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 

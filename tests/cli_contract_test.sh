@@ -89,6 +89,23 @@ exits $OK "pvs --shard 2/2" "$PSP" pvs "$H" --source "$SQ" --shard 2/2 --json --
 check "pvs --shard 2/2: face 1 only" grep -q '"object": 1,' "$TMP/out"
 check "pvs --shard 2/2: one line" test "$(wc -l <"$TMP/out")" -eq 1
 exits $OK "pvs --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,4" --quiet
+# pvs --certify DIR and check --pvs DIR
+exits $OK "pvs --certify" "$PSP" pvs "$H" --source "$SQ" --certify "$TMP/pc" --quiet
+exits $USAGE "pvs --certify with --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,4" --certify "$TMP/pc2" --quiet
+exits $USAGE "pvs --certify: a DIR of another scene" "$PSP" pvs "$S" --source "$SQ" --certify "$TMP/pc" --quiet
+exits $INTERNAL "pvs --certify into a file" "$PSP" pvs "$H" --source "$SQ" --certify "$TMP/a-file" --quiet
+exits $OK "check --pvs: VERIFIED" "$PSP" check --pvs "$TMP/pc"
+check "check --pvs: the counts" grep -q '^VERIFIED: 2 objects (1 VISIBLE, 1 HIDDEN, 0 rejected)' "$TMP/out"
+exits $OK "psp-check --pvs" "$PSP_CHECK" --pvs "$TMP/pc"
+cp -r "$TMP/pc" "$TMP/pc-bad" && sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/pc-bad/objects/1.pspvcert"
+exits $REJECTED "check --pvs: a tampered object" "$PSP" check --pvs "$TMP/pc-bad"
+check "check --pvs: names it" grep -q '^objects/1.pspquery: REJECTED' "$TMP/out"
+exits $USAGE "check --pvs: a missing DIR" "$PSP" check --pvs "$TMP/none"
+exits $USAGE "check --pvs: not one DIR" "$PSP" check --pvs
+exits $USAGE "check --pvs and --visible" "$PSP" check --pvs --visible "$TMP/pc"
+mkdir -p "$TMP/pc-empty/objects" && cp "$H" "$TMP/pc-empty/scene.off"
+exits $USAGE "check --pvs: no object" "$PSP" check --pvs "$TMP/pc-empty"
+full "check --pvs" "$PSP" check --pvs "$TMP/pc" --json
 exits $USAGE "pvs: bad shard" "$PSP" pvs "$H" --source "$SQ" --shard 3/2
 exits $USAGE "pvs: --cells and --source" "$PSP" pvs "$H" --source "$SQ" --cells "1,1,1;9,9,4"
 exits $USAGE "pvs: flat --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,1"

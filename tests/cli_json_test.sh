@@ -49,6 +49,12 @@ check "check_visible: proves HIDDEN" grep -q '"answer": "HIDDEN"' "$TMP/check_vi
 sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/vc/query.pspquery"
 run check_visible_rejected check-visible 1 check --visible "$TMP/vc" --json
 check "check_visible_rejected: verdict REJECTED" grep -q '"verdict": "REJECTED"' "$TMP/check_visible_rejected.json"
+"$PSP" pvs "$DATA/hidden_square.off" --window 0,0,10,10,0 --certify "$TMP/pc" --quiet >/dev/null
+run check_pvs check-pvs 0 check --pvs "$TMP/pc" --json
+check "check_pvs: counts both objects" grep -q '"objects": 2' "$TMP/check_pvs.json"
+sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/pc/objects/1.pspquery"
+run check_pvs_rejected check-pvs 1 check --pvs "$TMP/pc" --json
+check "check_pvs_rejected: names the object" grep -q '"file": "objects/1.pspquery"' "$TMP/check_pvs_rejected.json"
 "$PSP" build --random 3 --seed 2 --trim cgv --certify "$TMP/certv" --quiet >/dev/null
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet

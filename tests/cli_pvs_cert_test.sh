@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# A certified PVS end to end: `psp pvs --certify DIR` of a terrain and of a
+# small city, `psp check --pvs DIR` verifies every object; a tampered object
+# (its answer flipped, a leaf line deleted) is rejected by name; two shards
+# written into one DIR verify together; DIR's scene is the one of every
+# shard (docs/visible-certificate-format.md, "The PVS directory").
+set -u
+PSP="$1"
+. "$(dirname "$0")/cli_lib.sh"
+# rc WANT NAME COMMAND...: exit code WANT, stdout in $TMP/out.
+rc() {
+  local want="$1" name="$2"; shift 2
+  "$@" >"$TMP/out" 2>"$TMP/err" </dev/null; local got=$?
+  check "$name: exit $want (got $got)" test "$got" -eq "$want"
+}
+
+"$PSP" gen --terrain 3 -o "$TMP/terrain.off"
+"$PSP" gen --city 4 -o "$TMP/city.off"
+
+for scene in terrain city; do
+  D="$TMP/$scene"
+  rc 0 "$scene: pvs --certify" "$PSP" pvs "$TMP/$scene.off" --certify "$D" --json --quiet
+  n=$(wc -l <"$TMP/out")
+  visible=$(grep -c '"answer": "VISIBLE"' "$TMP/out")
+  check "$scene: a query and a certificate per object" \
+    test "$(ls "$D/objects" | grep -c '\.pspquery$')" -eq "$n" -a "$(ls "$D/objects" | grep -c '\.pspvcert$')" -eq "$n"
+  check "$scene: no temporaries left" test -z "$(ls "$D" "$D/objects" | grep '\.tmp\.')"
+  check "$scene: scene.off without query comments" sh -c '! grep -q "^# psp-" "$0"' "$D/scene.off"
+  rc 0 "$scene: check --pvs" "$PSP" check --pvs "$D"
+  check "$scene: the counts" grep -q "^VERIFIED: $n objects ($visible VISIBLE, $((n - visible)) HIDDEN, 0 rejected)" "$TMP/out"
+  # The same texts as psp visible writes for the object's faces.
+  rc 0 "$scene: visible --certify of object 0" "$PSP" visible "$TMP/$scene.off" \
+    --target-face "$(sed -n 's/^target [0-9]* //p' "$D/objects/0.pspquery" | tr ' ' ,)" --certify "$TMP/v0"
+  check "$scene: object 0 as psp visible writes it" sh -c 'cmp -s "$0/query.pspquery" "$1/objects/0.pspquery" &&
+    cmp -s "$0/certificate.pspvcert" "$1/objects/0.pspvcert" && cmp -s "$0/scene.off" "$1/scene.off"' "$TMP/v0" "$D"
+  rm -rf "$TMP/v0"
+done
+
+# Tampering (the terrain: HIDDEN objects with partition trees, VISIBLE ones with witnesses).
+D="$TMP/terrain"
+hidden=$(grep -l '^answer HIDDEN' "$D"/objects/*.pspvcert | xargs grep -l '^empty\|^blocked\|^infeasible' | head -1)
+visible=$(grep -l '^answer VISIBLE' "$D"/objects/*.pspvcert | head -1)
+hk=$(basename "$hidden" .pspvcert) vk=$(basename "$visible" .pspvcert)
+tamper() {  # tamper NAME OBJECT SED-SCRIPT FILES...: edit a copy of DIR, expect exit 1 naming the object
+  local name="$1" k="$2" script="$3"; shift 3
+  rm -rf "$TMP/t" && cp -r "$D" "$TMP/t"
+  for f in "$@"; do sed -i "$script" "$TMP/t/objects/$k.$f"; done
+  rc 1 "tamper: $name" "$PSP" check --pvs "$TMP/t"
+  check "tamper: $name: names objects/$k" grep -q "^objects/$k\.psp[a-z]*: REJECTED" "$TMP/out"
+  check "tamper: $name: one rejected" grep -q "^REJECTED: 1 of .*, 1 rejected)" "$TMP/out"
+}
+tamper "HIDDEN flipped in the certificate" "$hk" 's/^answer HIDDEN/answer VISIBLE/' pspvcert
+tamper "HIDDEN flipped in both files" "$hk" 's/^answer HIDDEN/answer VISIBLE/' pspvcert pspquery
+tamper "VISIBLE flipped in both files" "$vk" 's/^answer VISIBLE/answer HIDDEN/' pspvcert pspquery
+tamper "a leaf line deleted" "$hk" '0,/^\(empty\|blocked\|infeasible\) /{/^\(empty\|blocked\|infeasible\) /d}' pspvcert
+tamper "the witness moved" "$vk" 's/^witness \([0-9]*\) .*/witness \1 0 0 0 0 0 0/' pspvcert
+tamper "from another source" "$vk" 's/^source .*/source 0,0,0;1,0,0;1,1,0/' pspvcert pspquery
+rm -rf "$TMP/t" && cp -r "$D" "$TMP/t" && rm "$TMP/t/objects/$hk.pspvcert"
+rc 1 "a query without its certificate" "$PSP" check --pvs "$TMP/t"
+check "a query without its certificate: named" grep -q "^objects/$hk\.pspquery: REJECTED" "$TMP/out"
+rm -rf "$TMP/t" && cp -r "$D" "$TMP/t" && rm "$TMP/t/objects/$hk.pspquery"
+rc 1 "a certificate without its query" "$PSP" check --pvs "$TMP/t"
+rc 1 "tampered, --json" "$PSP" check --pvs "$TMP/t" --json
+check "tampered, --json: REJECTED" grep -q '"verdict": "REJECTED"' "$TMP/out"
+
+# Shards 1/2 and 2/2 (one with two threads) into one DIR: the whole PVS.
+S="$TMP/shards"
+rc 0 "shard 1/2" "$PSP" pvs "$TMP/city.off" --certify "$S" --shard 1/2 --quiet
+rc 0 "shard 2/2" "$PSP" pvs "$TMP/city.off" --certify "$S" --shard 2/2 --jobs 2 --quiet
+check "shards: every object" test "$(ls "$S/objects" | grep -c '\.pspquery$')" -eq "$(ls "$TMP/city/objects" | grep -c '\.pspquery$')"
+check "shards: the same files as one run" diff -r "$S" "$TMP/city"
+rc 0 "shards: check --pvs" "$PSP" check --pvs "$S"
+rc 2 "shards: another scene into the DIR" "$PSP" pvs "$TMP/terrain.off" --certify "$S" --quiet
+check "another scene: said" grep -q "holds another scene" "$TMP/err"
+check "another scene: nothing added" diff -r "$S" "$TMP/city"
+rc 0 "a rerun over the DIR" "$PSP" pvs "$TMP/city.off" --certify "$S" --quiet
+check "a rerun: the same files" diff -r "$S" "$TMP/city"
+
+# Usage and malformed directories.
+rc 2 "pvs: --certify with --cells" "$PSP" pvs "$TMP/city.off" --cells "0,0,0;1,1,1" --certify "$TMP/x"
+check "--certify with --cells: nothing written" test ! -e "$TMP/x"
+rc 2 "check --pvs: a missing DIR" "$PSP" check --pvs "$TMP/none"
+mkdir -p "$TMP/empty/objects" && cp "$TMP/city.off" "$TMP/empty/scene.off"
+rc 2 "check --pvs: no object" "$PSP" check --pvs "$TMP/empty"
+rm -rf "$TMP/t" && cp -r "$D" "$TMP/t" && echo junk >"$TMP/t/scene.off"
+rc 2 "check --pvs: a malformed scene" "$PSP" check --pvs "$TMP/t"
+rc 2 "check --pvs: two DIRs" "$PSP" check --pvs "$D" "$S"
+finish
