@@ -23,7 +23,7 @@ const char* kUsage =
     "  gen      write a random scene of SPEC §7 as OFF\n"
     "  build    build the exact PSP tree of a scene and print its statistics\n"
     "  experiment  the paper's Section 4 experiments: CSV, fits, plots\n"
-    "  check    verify a tree and its certificate (or, --visible DIR, a visible answer) independently\n"
+    "  check    verify a tree and its certificate (or, --visible DIR, a visible answer; --pvs DIR, a PVS) independently\n"
     "  audit    report every wrong node of a tree that has no certificate\n"
     "  query    the oracle: leaf, stabbed polygons and the visible one of a line\n"
     "  render   pictures: the view from a point of the window, the scene, exports\n"
