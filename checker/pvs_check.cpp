@@ -128,7 +128,10 @@ PvsVerdict check_pvs_dir(const std::string& dir, double time_limit) {
       if (one.limit_exceeded || one.internal_error) {
         v.limit_exceeded = one.limit_exceeded;
         v.internal_error = one.internal_error;
-        v.message = one.message + " (at " + qname + ")";
+        const bool time = one.limit_exceeded && one.message.rfind("STOPPED: the time limit", 0) == 0;
+        v.message = time ? "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached at " + qname +
+                               " (" + std::to_string(v.visible + v.hidden) + " objects verified before it); the PVS is not verified"
+                         : one.message + " (at " + qname + ")";
         return finish(v);
       }
       if (one.verified) (one.answer == "VISIBLE" ? v.visible : v.hidden) += 1;

@@ -87,6 +87,14 @@ check "uncertified objects: the stale files removed" test ! -e "$X/objects/0.psp
 check "uncertified objects: the others written" test -e "$X/objects/2.pspquery" -a -e "$X/objects/4.pspvcert"
 rc 0 "uncertified objects: the rest verifies" "$PSP" check --pvs "$X"
 
+# A bigger PVS (every face of a 100-box city) verifies; --time-limit counts over all objects.
+"$PSP" gen --city 100 -o "$TMP/city100.off"
+rc 0 "city 100: pvs --certify" "$PSP" pvs "$TMP/city100.off" --objects faces --certify "$TMP/c100" --jobs 2 --quiet
+rc 0 "city 100: check --pvs" "$PSP" check --pvs "$TMP/c100"
+check "city 100: every face" grep -q '^VERIFIED: 501 objects' "$TMP/out"
+rc 3 "city 100: --time-limit" "$PSP" check --pvs "$TMP/c100" --time-limit 0.000001
+check "city 100: --time-limit: says so" grep -q '^STOPPED: the time limit of 0.000001 s was reached at objects/' "$TMP/out"
+
 # Usage and malformed directories.
 rc 2 "pvs: --certify with --cells" "$PSP" pvs "$TMP/city.off" --cells "0,0,0;1,1,1" --certify "$TMP/x"
 check "--certify with --cells: nothing written" test ! -e "$TMP/x"
