@@ -32,6 +32,8 @@ add_executable(psp_tests
 )
 # Certified from-region answers (issue 12): psp visible --certify, psp check --visible.
 target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.cpp)
+# psp pvs --certify DIR, psp check --pvs DIR.
+target_sources(psp_tests PRIVATE test_pvs_cert.cpp)
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.
 target_sources(psp_tests PRIVATE mesh_files.cpp test_mesh_input.cpp test_mesh_scene.cpp)
 find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks
@@ -52,6 +54,10 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # Failure paths of issue 10: uncertified facts, concurrent writers, signals,
 # write errors, experiment parameters and lock, query input limits, limits.
+# A certified PVS (psp pvs --certify DIR, psp check --pvs DIR): a terrain and a
+# city verified, tampered objects named, shards into one DIR.
+add_test(NAME cli_pvs_certificate
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_pvs_cert_test.sh $<TARGET_FILE:psp>)
 add_test(NAME cli_faults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
