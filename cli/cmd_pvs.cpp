@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/json.hpp"
+#include "cli/limits.hpp"
 #include "cli/progress.hpp"
 #include "cli/query_options.hpp"
 #include "cli/scene_source.hpp"
@@ -123,8 +124,9 @@ int cmd_pvs(int argc, char** argv) {
        "DIR: write DIR/scene.off and each object's proof DIR/objects/K.pspquery, K.pspvcert (psp check --pvs DIR)"},
       {"quiet", false, "no progress on stderr"},
   });
-  const auto skips = skip_options();
+  const auto skips = skip_options(), limits = query_limit_options();
   specs.insert(specs.end(), skips.begin(), skips.end());
+  specs.insert(specs.end(), limits.begin(), limits.end());
   specs.push_back({"help", false, "this help"});
   Args args("pvs", argc, argv, 2, specs);
   if (args.has("help")) {
@@ -142,6 +144,8 @@ int cmd_pvs(int argc, char** argv) {
     return kExitOk;
   }
   if (args.has("json") && args.has("csv")) throw UsageError("psp pvs: give --json or --csv, not both");
+  Watchdog watchdog;
+  arm_query_limits(args, watchdog);
   Scene scene = load_query_scene(args);
   PvsOptions o;
   o.visible = visible_options_of(args);

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/json.hpp"
+#include "cli/limits.hpp"
 #include "cli/query_options.hpp"
 #include "cli/scene_source.hpp"
 #include "cli/visible_json.hpp"
@@ -24,8 +25,9 @@ int cmd_visible(int argc, char** argv) {
       {"json", false, "one JSON object on stdout"},
       {"certify", true, "DIR: write the scene, the query and the answer's proof there (psp check --visible DIR)"},
   });
-  const auto skips = skip_options();
+  const auto skips = skip_options(), limits = query_limit_options();
   specs.insert(specs.end(), skips.begin(), skips.end());
+  specs.insert(specs.end(), limits.begin(), limits.end());
   specs.push_back({"help", false, "this help"});
   Args args("visible", argc, argv, 2, specs);
   if (args.has("help")) {
@@ -41,6 +43,8 @@ int cmd_visible(int argc, char** argv) {
               << Args::usage(specs) << kExitCodesHelp;
     return kExitOk;
   }
+  Watchdog watchdog;
+  arm_query_limits(args, watchdog);
   Scene scene = load_query_scene(args);
   const Source source = choose_source(args, scene);
   const std::vector<int> target = choose_target(args, scene);
@@ -48,6 +52,7 @@ int cmd_visible(int argc, char** argv) {
   const std::string cert_dir = args.get("certify");
   o.certify = !cert_dir.empty();
   const VisibleAnswer a = visible_from(scene, source, target, o);
+  watchdog.disarm();  // answered: from here on only the output is written
   const VisibleStats& s = a.stats;
   // Like build --certify: a proof with a missing fact is no proof, and is not written.
   const bool written = o.certify && a.uncertified == 0;

@@ -1,5 +1,7 @@
 #include "cli/visible_json.hpp"
 
+#include "cli/limits.hpp"
+
 namespace psp::cli {
 
 std::string point_json(const Point3& p) {
@@ -42,6 +44,20 @@ std::vector<OptionSpec> skip_options() {
       {"no-shaft-culling", false, "give the search every occluder beyond the source (the answers are the same)"},
       {"no-back-faces", false, "keep the back faces of closed meshes as occluders (the answers are the same)"},
   };
+}
+
+std::vector<OptionSpec> query_limit_options() {
+  return {
+      {"time-limit", true, "stop (exit 3) after SECONDS: nothing half-written"},
+      {"max-memory", true, "cap the address space at MB megabytes; out of memory exits 3"},
+  };
+}
+
+void arm_query_limits(const Args& args, Watchdog& watchdog) {
+  const Limits limits = apply_limits(args);
+  if (limits.seconds > 0)
+    watchdog.arm(limits.budget.deadline, "psp " + args.command() + ": stopped at --time-limit " +
+                                             args.get("time-limit") + " s\n");
 }
 
 VisibleOptions visible_options_of(const Args& args) {

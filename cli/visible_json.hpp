@@ -4,6 +4,7 @@
 
 #include "cli/args.hpp"
 #include "cli/json.hpp"
+#include "cli/limits.hpp"
 #include "exact/query/visible.hpp"
 
 #include <string>
@@ -19,6 +20,13 @@ void add_answer(JsonObject& j, const VisibleAnswer& a);
 // The skips' off-switches (--all-cells, --no-split-emptiness,
 // --no-shaft-culling, --no-back-faces), and the options they give.
 std::vector<OptionSpec> skip_options();
+
+// --time-limit SECONDS and --max-memory MB of a query command: the memory
+// cap at once, the time limit by a watchdog (cli/limits.hpp) that stops the
+// run with exit 3 and removes its temporaries. Armed until the returned
+// watchdog is disarmed or destroyed.
+std::vector<OptionSpec> query_limit_options();
+void arm_query_limits(const Args& args, Watchdog& watchdog);
 VisibleOptions visible_options_of(const Args& args);
 
 }  // namespace psp::cli

@@ -109,6 +109,11 @@ exits $USAGE "check --pvs and --visible" "$PSP" check --pvs --visible "$TMP/pc"
 mkdir -p "$TMP/pc-empty/objects" && cp "$H" "$TMP/pc-empty/scene.off"
 exits $USAGE "check --pvs: no object" "$PSP" check --pvs "$TMP/pc-empty"
 full "check --pvs" "$PSP" check --pvs "$TMP/pc" --json
+"$PSP" gen --terrain 30 -o "$TMP/terrain30.off"
+exits $LIMIT "pvs: --time-limit" "$PSP" pvs "$TMP/terrain30.off" --time-limit 0.2 --json --quiet
+check "pvs: --time-limit: nothing on stdout" test ! -s "$TMP/out"
+exits $USAGE "pvs: bad --time-limit" "$PSP" pvs "$H" --source "$SQ" --time-limit 0
+exits $OK "visible: --time-limit not reached" "$PSP" visible "$H" --source "$SQ" --target-face 1 --time-limit 60
 exits $USAGE "pvs: bad shard" "$PSP" pvs "$H" --source "$SQ" --shard 3/2
 exits $USAGE "pvs: --cells and --source" "$PSP" pvs "$H" --source "$SQ" --cells "1,1,1;9,9,4"
 exits $USAGE "pvs: flat --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,1"
