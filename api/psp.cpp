@@ -2,6 +2,7 @@
 #include "psp/psp.hpp"
 
 #include "checker/checker.hpp"
+#include "checker/visible_check.hpp"
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/mesh_scene.hpp"
 #include "exact/core/query_hints.hpp"
@@ -172,6 +173,27 @@ CheckResult check_tree(const Scene& scene, const std::string& tree_text, const s
 }
 
 CheckResult check_tree(const Tree& tree) { return check_tree(tree.scene(), tree.text(), tree.certificate()); }
+
+VisibleCheck check_visible(const std::string& scene_off, const std::string& query_text,
+                           const std::string& certificate_text) {
+  VisibleCheck r;
+  Scene scene;
+  try {
+    scene = parse_off(scene_off, "scene.off");
+  } catch (const std::exception& e) {
+    r.malformed = true;
+    r.message = std::string("REJECTED: scene.off: ") + e.what();
+    return r;
+  }
+  std::istringstream query(query_text), cert(certificate_text);
+  const check::Verdict v = check::check_visible(scene, query, "query.pspquery", cert, "certificate.pspvcert");
+  r.verified = v.verified;
+  r.malformed = v.malformed;
+  r.message = v.message;
+  r.answer = v.answer;
+  r.seconds = v.seconds;
+  return r;
+}
 
 AuditReport audit(const Scene& scene, const std::string& tree_text) {
   std::istringstream in(tree_text);

@@ -40,9 +40,10 @@ psp::VisibleAnswer visible(const psp::Scene& scene, const psp::Window& window, c
 }
 
 psp::VisibleAnswer visible_source(const psp::Scene& scene, const std::string& source, const std::vector<int>& target,
-                                  bool early_exit) {
+                                  bool early_exit, bool certify) {
   psp::VisibleOptions o;
   o.early_exit = early_exit;
+  o.certify = certify;
   const psp::Source s = psp::parse_source(source);  // std::invalid_argument becomes ValueError
   py::gil_scoped_release release;
   return psp::visible(scene, s, target, o);
@@ -114,8 +115,31 @@ void bind_visible(py::module_& m) {
         py::arg("shards"));
   m.def("_pvs_cell", &pvs_cell, py::arg("scene"), py::arg("lo"), py::arg("hi"), py::arg("jobs"), py::arg("shard"),
         py::arg("shards"));
+  m.def(
+      "_certificate_files",
+      [](const psp::Scene& scene, const std::string& source, const std::vector<int>& target,
+         const psp::VisibleAnswer& a) {
+        const psp::VisibleCertificateFiles f =
+            psp::visible_certificate_files(scene, psp::parse_source(source), target, a);
+        py::dict d;
+        d["scene.off"] = f.scene;
+        d["query.pspquery"] = f.query;
+        d["certificate.pspvcert"] = f.certificate;
+        return d;
+      },
+      py::arg("scene"), py::arg("source"), py::arg("target"), py::arg("answer"));
+  py::class_<psp::VisibleCheck>(m, "VisibleCheck", "The independent checker's verdict on a from-region answer.")
+      .def_readonly("verified", &psp::VisibleCheck::verified)
+      .def_readonly("malformed", &psp::VisibleCheck::malformed)
+      .def_readonly("message", &psp::VisibleCheck::message)
+      .def_readonly("answer", &psp::VisibleCheck::answer, "VISIBLE or HIDDEN, once verified")
+      .def_readonly("seconds", &psp::VisibleCheck::seconds)
+      .def("__bool__", [](const psp::VisibleCheck& r) { return r.verified; })
+      .def("__repr__", [](const psp::VisibleCheck& r) { return "<psp.VisibleCheck " + r.message + ">"; });
+  m.def("_check_visible", &psp::check_visible, py::arg("scene_off"), py::arg("query"), py::arg("certificate"),
+        py::call_guard<py::gil_scoped_release>());
   m.def("_visible_source", &visible_source, py::arg("scene"), py::arg("source"), py::arg("target"),
-        py::arg("early_exit"));
+        py::arg("early_exit"), py::arg("certify") = false);
 }
 
 }  // namespace psp_python

@@ -22,6 +22,7 @@
 #include "exact/tools/pipeline.hpp"
 #include "exact/query/pvs.hpp"
 #include "exact/query/visible.hpp"
+#include "exact/query/visible_files.hpp"
 #include "exact/tools/pictures/render.hpp"
 #include "exact/tree/query.hpp"
 #include "exact/tree/tree.hpp"
@@ -171,6 +172,19 @@ struct CheckResult {
 CheckResult check_tree(const Scene& scene, const std::string& tree_text, const std::string& certificate_text = "");
 /// Checks a built tree with its own certificate (built with `certify`).
 CheckResult check_tree(const Tree& tree);
+
+/// Checks a from-region answer (SPEC §8) with the independent checker: the
+/// texts psp visible --certify writes (visible_certificate_files(scene,
+/// source, target, answer) of an answer found with VisibleOptions::certify:
+/// scene OFF, query, certificate). `message` is the verdict; `answer` the
+/// proven "VISIBLE" or "HIDDEN" once verified.
+struct VisibleCheck {
+  bool verified = false, malformed = false;
+  std::string message, answer;
+  double seconds = 0;
+};
+VisibleCheck check_visible(const std::string& scene_off, const std::string& query_text,
+                           const std::string& certificate_text);
 
 /// Audits a tree that comes without a certificate (e.g. from a float
 /// implementation) against the exact tree: every wrong node, with the exact

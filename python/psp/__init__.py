@@ -28,6 +28,7 @@ from ._psp import (  # noqa: F401  (re-exported)
     Tree,
     View,
     VisibleAnswer,
+    VisibleCheck,
     Window,
     default_window,
 )
@@ -36,7 +37,7 @@ __version__ = _psp.version()
 
 __all__ = [
     "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryResult", "Scene", "Tree",
-    "PvsEntry", "View", "VisibleAnswer", "Window", "audit", "build", "check", "default_window", "load_scene", "pvs", "render", "visible", "scene_from_arrays",
+    "PvsEntry", "View", "VisibleAnswer", "VisibleCheck", "Window", "audit", "build", "check", "check_visible", "default_window", "load_scene", "pvs", "render", "visible", "scene_from_arrays",
     "scene_from_off", "scene_from_polygons", "__version__",
 ]
 
@@ -112,7 +113,7 @@ def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, m
                        int(max_nodes), float(time_limit))
 
 
-def visible(scene, target, window=None, source=None, early_exit=True):
+def visible(scene, target, window=None, source=None, early_exit=True, certify=False):
     """Is `target` (a face index, or a list of them: an object) VISIBLE from
     the source (SPEC §8)? Returns a VisibleAnswer: .visible, .answer
     ("VISIBLE" / "HIDDEN"), .witness ((p, q) of Fractions: p strictly inside
@@ -122,15 +123,58 @@ def visible(scene, target, window=None, source=None, early_exit=True):
     Fractions or exact strings; the lines leave it along its right-hand
     normal) or "x,y,z;x,y,z;..."; without it, the file's '# psp-source:'
     comment (scene.source_hint), else the window: a Window,
-    "x0,y0,x1,y1,z", five numbers, or None for default_window(scene)."""
+    "x0,y0,x1,y1,z", five numbers, or None for default_window(scene).
+    certify: the answer also carries .files, the texts of psp visible
+    --certify (the proof of HIDDEN, or the witness), which check_visible()
+    verifies with the independent checker."""
     faces = [int(target)] if isinstance(target, int) else [int(f) for f in target]
     if source is None and window is None and scene.source_hint is not None:
         source = scene.source_hint  # the file's '# psp-source:' comment
+    if certify and source is None:
+        w = _window(scene, window)
+        source, window = [(w.x0, w.y0, w.z), (w.x1, w.y0, w.z), (w.x1, w.y1, w.z), (w.x0, w.y1, w.z)], None
     if source is not None:
         if window is not None:
             raise ValueError("give a source or a window, not both")
-        return _psp._visible_source(scene, _source_text(source), faces, bool(early_exit))
+        text = _source_text(source)
+        answer = _psp._visible_source(scene, text, faces, bool(early_exit), bool(certify))
+        if certify:
+            # The three texts psp visible --certify writes; check_visible() verifies them.
+            answer_files = _psp._certificate_files(scene, text, faces, answer)
+            return _Certified(answer, answer_files)
+        return answer
     return _psp._visible(scene, _window(scene, window), faces, bool(early_exit))
+
+
+class _Certified:
+    """A VisibleAnswer with its certificate: .files maps "scene.off",
+    "query.pspquery" and "certificate.pspvcert" to their texts (write them
+    into a folder for `psp check --visible DIR`, or give them to
+    check_visible()). Every attribute of the answer is here too."""
+
+    def __init__(self, answer, files):
+        self._answer, self.files = answer, files
+
+    def __getattr__(self, name):
+        return getattr(self._answer, name)
+
+    def __repr__(self):
+        return "<psp.VisibleAnswer %s, certified>" % self._answer.answer
+
+
+def check_visible(files_or_dir):
+    """The independent checker's verdict (a VisibleCheck: .verified, .answer,
+    .message) on a certified from-region answer: the .files of
+    visible(..., certify=True), or a folder written by psp visible --certify."""
+    if isinstance(files_or_dir, (str, _os.PathLike)):
+        d = _os.fspath(files_or_dir)
+        files = {}
+        for name in ("scene.off", "query.pspquery", "certificate.pspvcert"):
+            with open(_os.path.join(d, name)) as f:
+                files[name] = f.read()
+    else:
+        files = getattr(files_or_dir, "files", files_or_dir)
+    return _psp._check_visible(files["scene.off"], files["query.pspquery"], files["certificate.pspvcert"])
 
 
 def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None):

@@ -88,3 +88,21 @@ def test_the_query_comments_of_a_file(tmp_path):
     assert not psp.visible(scene, 1).visible  # from the file's source
     assert [e.visible for e in psp.pvs(scene)] == [True, False]
     assert psp.load_scene(path, objects="ranges:0-1").objects == [[0, 1]]
+
+
+def test_certified_answers_and_the_independent_checker(tmp_path):
+    scene = psp.load_scene(ROOT / "tests" / "data" / "hidden_square.off")
+    under = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    hidden = psp.visible(scene, 1, source=under, certify=True)
+    assert not hidden.visible and set(hidden.files) == {"scene.off", "query.pspquery", "certificate.pspvcert"}
+    verdict = psp.check_visible(hidden)
+    assert verdict and verdict.answer == "HIDDEN", verdict.message
+    seen = psp.visible(scene, 0, source=under, certify=True)
+    assert seen.visible and psp.check_visible(seen.files).answer == "VISIBLE"
+    # From a folder, as psp visible --certify writes it; a changed answer is refused.
+    for name, text in hidden.files.items():
+        (tmp_path / name).write_text(text)
+    assert psp.check_visible(tmp_path).verified
+    (tmp_path / "query.pspquery").write_text(hidden.files["query.pspquery"].replace("HIDDEN", "VISIBLE"))
+    refused = psp.check_visible(tmp_path)
+    assert not refused.verified and "REJECTED" in refused.message
