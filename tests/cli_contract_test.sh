@@ -97,9 +97,9 @@ exits $INTERNAL "pvs --certify into a file" "$PSP" pvs "$H" --source "$SQ" --cer
 exits $OK "check --pvs: VERIFIED" "$PSP" check --pvs "$TMP/pc"
 check "check --pvs: the counts" grep -q '^VERIFIED: 2 objects (1 VISIBLE, 1 HIDDEN, 0 rejected)' "$TMP/out"
 exits $OK "psp-check --pvs" "$PSP_CHECK" --pvs "$TMP/pc"
-exits $REJECTED "pvs --certify: proofs that could not be made" "$PSP" pvs "$DATA/crossing_target.off" --window 0,0,10,10,0 --certify "$TMP/px" --quiet
-check "pvs --certify: names the uncertified objects" grep -q '2 object(s) with a fact that could not be certified, no files: 0 (face 0) 1 (face 1)' "$TMP/err"
-check "pvs --certify: no files for them" test ! -e "$TMP/px/objects/0.pspquery" -a ! -e "$TMP/px/objects/1.pspvcert" -a -e "$TMP/px/objects/2.pspvcert"
+exits $REJECTED "pvs --certify: proofs that could not be made" "$PSP" pvs "$DATA/crossing_target.off" --window 20,0,30,10,0 --certify "$TMP/px" --quiet
+check "pvs --certify: names the uncertified objects" grep -q '1 object(s) with a fact that could not be certified, no files: 0 (face 0)$' "$TMP/err"
+check "pvs --certify: no files for them" test ! -e "$TMP/px/objects/0.pspquery" -a ! -e "$TMP/px/objects/0.pspvcert" -a -e "$TMP/px/objects/2.pspvcert"
 cp -r "$TMP/pc" "$TMP/pc-bad" && sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/pc-bad/objects/1.pspvcert"
 exits $REJECTED "check --pvs: a tampered object" "$PSP" check --pvs "$TMP/pc-bad"
 check "check --pvs: names it" grep -q '^objects/1.pspquery: REJECTED' "$TMP/out"

@@ -80,11 +80,11 @@ check "a rerun: the same files" diff -r "$S" "$TMP/city"
 # an earlier run's removed, exit 1 naming it; the others are written.
 X="$TMP/crossing"
 mkdir -p "$X/objects" && echo stale >"$X/objects/0.pspquery" && echo stale >"$X/objects/0.pspvcert"
-printf 'OFF\n20 5 0\n0 0 10\n10 0 10\n10 10 10\n0 10 10\n5 -1 5\n5 11 5\n5 11 15\n5 -1 15\n-20 -20 2\n6 -20 2\n6 30 2\n-20 30 2\n7 -20 2\n30 -20 2\n30 30 2\n7 30 2\n6 -20 2\n7 -20 2\n7 30 2\n6 30 2\n4 0 1 2 3\n4 4 5 6 7\n4 8 9 10 11\n4 12 13 14 15\n4 16 17 18 19\n' >"$TMP/crossing.off"
-rc 1 "uncertified objects" "$PSP" pvs "$TMP/crossing.off" --window 0,0,10,10,0 --certify "$X" --quiet
-check "uncertified objects: named" grep -q "could not be certified, no files: 0 (face 0) 1 (face 1)" "$TMP/err"
+cp "$(dirname "$0")/data/crossing_target.off" "$TMP/crossing.off"
+rc 1 "uncertified objects" "$PSP" pvs "$TMP/crossing.off" --window 20,0,30,10,0 --certify "$X" --quiet
+check "uncertified objects: named" grep -q "could not be certified, no files: 0 (face 0)$" "$TMP/err"
 check "uncertified objects: the stale files removed" test ! -e "$X/objects/0.pspquery" -a ! -e "$X/objects/0.pspvcert"
-check "uncertified objects: the others written" test -e "$X/objects/2.pspquery" -a -e "$X/objects/4.pspvcert"
+check "uncertified objects: the others written" test -e "$X/objects/1.pspquery" -a -e "$X/objects/2.pspvcert"
 rc 0 "uncertified objects: the rest verifies" "$PSP" check --pvs "$X"
 
 # A bigger PVS (every face of a 100-box city) verifies; --time-limit counts over all objects.

@@ -324,9 +324,19 @@ TEST_CASE("visible: an occluder crossing the target cuts it into pieces searched
   const VisibleAnswer slit = visible_from(s, src, {0});
   REQUIRE(slit.visible);
   check_witness(s, src, {0}, slit);
-  // Closing the slit: HIDDEN, both pieces blocked.
+  // Closing the slit: HIDDEN (the roof alone may block every cell first).
   s.polygons.push_back(poly({{6, -20, 2}, {7, -20, 2}, {7, 30, 2}, {6, 30, 2}}));
-  const VisibleAnswer closed = visible_from(s, src, {0});
-  CHECK_FALSE(closed.visible);
-  CHECK(closed.stats.target_pieces >= 1);
+  CHECK_FALSE(visible_from(s, src, {0}).visible);
+  // HIDDEN only because of the wall: a ledge hides the square's x > 5 part
+  // from a source far to the right, and every line to its x < 5 part crosses
+  // x = 5 at a height in (5, 10), through the wall. The cut is needed.
+  Scene ledge;
+  ledge.polygons = {s.polygons[0], s.polygons[1], poly({{7, -5, 8}, {15, -5, 8}, {15, 15, 8}, {7, 15, 8}})};
+  const Source right = make_source({{20, 0, 0}, {30, 0, 0}, {30, 10, 0}, {20, 10, 0}});
+  const VisibleAnswer hidden = visible_from(ledge, right, {0});
+  CHECK_FALSE(hidden.visible);
+  CHECK(hidden.stats.target_pieces >= 1);
+  VisibleOptions uncut;
+  uncut.shaft_culling = false;
+  CHECK_FALSE(visible_from(ledge, right, {0}, uncut).visible);
 }

@@ -166,15 +166,19 @@ class Search {
   // before the face), blocking (every line does), or undecided, with a
   // hyperplane that cuts the cell.
   enum class Verdict { Gone, Blocks, Undecided };
-  Verdict judge(const Cone<Int>& c, const Occluder& o, const Hyperplane<Int>*& cut) const {
+  Verdict judge(const Cone<Int>& c, const Occluder& o, const Hyperplane<Int>*& cut, int& cuts) const {
     bool pos = false, neg = false;
     cut = nullptr;
+    cuts = 0;
     for (const auto& h : o.edges) {
       const Side s = classify(c, h);
       pos = pos || s == Side::Positive;
       neg = neg || s == Side::Negative;
       if (pos && neg) return Verdict::Gone;  // strict opposite sides: the closed polygon is missed
-      if (s == Side::Cut && !cut) cut = &h;
+      if (s == Side::Cut) {
+        ++cuts;
+        if (!cut) cut = &h;
+      }
     }
     if (cut) return Verdict::Undecided;
     if (!o.before_target) {
@@ -194,9 +198,11 @@ class Search {
   bool cell(const Cone<Int>& c, const std::vector<int>& in_play, bool root, VisibleAnswer& answer) {
     std::vector<int> still;
     const Hyperplane<Int>* split = nullptr;
+    int fewest = 1 << 30;
     for (const int k : in_play) {
       const Hyperplane<Int>* cut = nullptr;
-      const Verdict v = judge(c, occluders_[static_cast<size_t>(k)], cut);
+      int cuts = 0;
+      const Verdict v = judge(c, occluders_[static_cast<size_t>(k)], cut, cuts);
       if (v == Verdict::Blocks) {
         ++st_.blocked;
         if (rec_) record_blocked(c, occluders_[static_cast<size_t>(k)]);
@@ -204,7 +210,9 @@ class Search {
       }
       if (v == Verdict::Undecided) {
         still.push_back(k);
-        if (!split) split = cut;
+        // Split where an occluder is nearest to being decided: the fewest
+        // of its edges cut the cell (a separator alone counts as none).
+        if (cuts < fewest) split = cut, fewest = cuts;
       }
     }
     if (root) st_.occluders_in_play += static_cast<long>(still.size());
