@@ -1,4 +1,5 @@
 #include "checker/checker.hpp"
+#include "checker/guarded.hpp"
 
 #include "checker/lines.hpp"
 #include "checker/linalg.hpp"
@@ -139,8 +140,6 @@ struct Derived {
   };
   std::vector<N> nodes;
 };
-
-struct TimeLimit {};
 
 class Checker {
  public:
@@ -848,7 +847,7 @@ Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_na
               std::istream* certificate, const std::string& certificate_name, double time_limit) {
   const auto start = std::chrono::steady_clock::now();
   Verdict v;
-  try {
+  guarded(v, time_limit, certificate_name, [&] {
     Lines tl(tree, tree_name);
     TreeFile t;
     try {
@@ -863,7 +862,7 @@ Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_na
       v.verified = false;
       v.message = "tree read (" + std::to_string(t.nodes.size()) +
                   " nodes); nothing verified without a certificate (use psp audit)";
-      return v;
+      return;
     }
     // The scene in canonical form: a caller of this function (not the file
     // parser, which reduces) may hand in unreduced fractions, on which GMP's
@@ -890,29 +889,7 @@ Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_na
     v.verified = true;
     v.message = "VERIFIED: the tree is the certified PSP tree of the scene (" +
                 std::to_string(v.nodes) + " nodes derived, trim " + t.trim + ")";
-  } catch (const Reject& r) {
-    v.verified = false;
-    v.malformed = r.malformed;
-    v.message = "REJECTED: " + r.what;
-  } catch (const TimeLimit&) {
-    v.verified = false;
-    v.limit_exceeded = true;
-    v.message = "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached; nothing verified";
-  } catch (const WorkBudget::Spent&) {
-    v.verified = false;
-    v.message = "REJECTED: " + certificate_name +
-                ": the certificate asks for more work than its size allows (docs/trust-base.md)";
-  } catch (const std::bad_alloc&) {
-    v.verified = false;
-    v.limit_exceeded = true;
-    v.message = "STOPPED: out of memory while checking; nothing verified";
-  } catch (const std::exception& e) {
-    // Every rule rejects with a Reject; anything else is the checker's own
-    // failure, not a verdict about the files (docs/exit-codes.md).
-    v.verified = false;
-    v.internal_error = true;
-    v.message = std::string("ERROR: an internal error of the checker: ") + e.what() + "; nothing verified";
-  }
+  });
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return v;
 }

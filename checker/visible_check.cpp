@@ -1,5 +1,6 @@
 #include "checker/visible_check.hpp"
 
+#include "checker/guarded.hpp"
 #include "checker/input.hpp"
 #include "checker/lines.hpp"
 #include "checker/rules.hpp"
@@ -21,8 +22,6 @@ namespace {
 using visible::Rows;
 using visible::Tokens;
 using Clock = std::chrono::steady_clock;
-
-struct TimeLimit {};
 
 // What both files state: the query and its answer.
 struct Query {
@@ -244,7 +243,7 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
                       const std::string& certificate_name, double time_limit) {
   const auto start = Clock::now();
   Verdict v;
-  try {
+  guarded(v, time_limit, certificate_name, [&] {
     Lines ql(query, query_name);
     version(ql, "PSPQUERY");
     const Query q = read_query(ql, scene);
@@ -275,27 +274,7 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
                   " infeasible) cover every line from the source to the target";
     }
     v.verified = true;
-  } catch (const Reject& r) {
-    v.verified = false;
-    v.malformed = r.malformed;
-    v.message = "REJECTED: " + r.what;
-  } catch (const TimeLimit&) {
-    v.verified = false;
-    v.limit_exceeded = true;
-    v.message = "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached; nothing verified";
-  } catch (const WorkBudget::Spent&) {
-    v.verified = false;
-    v.message = "REJECTED: " + certificate_name +
-                ": the certificate asks for more work than its size allows (docs/trust-base.md)";
-  } catch (const std::bad_alloc&) {
-    v.verified = false;
-    v.limit_exceeded = true;
-    v.message = "STOPPED: out of memory while checking; nothing verified";
-  } catch (const std::exception& e) {
-    v.verified = false;
-    v.internal_error = true;
-    v.message = std::string("ERROR: an internal error of the checker: ") + e.what() + "; nothing verified";
-  }
+  });
   if (!v.verified) v.answer.clear();
   v.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return v;

@@ -3,6 +3,7 @@
 #include "cli/scene_source.hpp"
 #include "exact/core/mesh_objects.hpp"
 #include "exact/core/query_hints.hpp"
+#include "exact/query/pvs.hpp"
 
 #include <sstream>
 
@@ -126,7 +127,7 @@ std::vector<int> choose_target(const Args& args, Scene& scene) {
     if (out.empty()) usage(args, "--target-face needs at least one face");
     return out;
   }
-  const auto faces = object_faces(scene);
+  const auto faces = scene_objects(scene);
   if (args.has("target-object")) {
     const std::string name = args.get("target-object");
     for (size_t o = 0; o < faces.size(); ++o)
@@ -140,16 +141,6 @@ std::vector<int> choose_target(const Args& args, Scene& scene) {
       return faces[static_cast<size_t>(t.index)];
   }
   usage(args, "give the target: --target POLY, --target-face K or --target-object NAME");
-}
-
-std::vector<std::vector<int>> object_faces(const Scene& scene) {
-  std::vector<std::vector<int>> out(object_count(scene));
-  for (size_t k = 0; k < scene.polygons.size(); ++k) {
-    const int o = object_of(scene, k);
-    if (o >= 0 && static_cast<size_t>(o) >= out.size()) out.resize(static_cast<size_t>(o) + 1);
-    if (o >= 0) out[static_cast<size_t>(o)].push_back(static_cast<int>(k));
-  }
-  return out;
 }
 
 }  // namespace psp::cli

@@ -32,7 +32,4 @@ std::string source_origin(const Args& args, const Scene& scene);
 // object K" comment. UsageError when none or more than one is given.
 std::vector<int> choose_target(const Args& args, Scene& scene);
 
-// The faces of each object, objects in order.
-std::vector<std::vector<int>> object_faces(const Scene& scene);
-
 }  // namespace psp::cli

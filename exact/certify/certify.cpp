@@ -8,13 +8,13 @@
 
 namespace psp {
 
-namespace {
-
 std::string ints(const Vec6<Int>& v) {
   std::string s;
   for (int k = 0; k < 6; ++k) s += (k ? " " : "") + v[k].get_str();
   return s;
 }
+
+namespace {
 
 // A positive integer multiple of a rational vector (not made primitive).
 Vec6<Int> scaled(const Vec6<Rat>& v) { return primitive_integer_multiple(v); }

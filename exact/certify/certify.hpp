@@ -31,6 +31,9 @@
 
 namespace psp {
 
+// A 6-vector as every certificate writes it: six integers, spaces between.
+std::string ints(const Vec6<Int>& v);
+
 struct CertificateStats {
   long cut = 0, side = 0, drop = 0, nonempty = 0, empty = 0, empty_splits = 0, zero = 0;
   long uncertified = 0;  // decisions no certificate could be produced for

@@ -105,14 +105,7 @@ PvsResult pvs(const Scene& scene, const ViewCell& cell, const std::vector<std::v
     VisibleStats total;
     for (size_t i = 0; i < faces.size(); ++i) {
       VisibleAnswer a = faces[i].answer(e.faces);
-      const VisibleStats& s = a.stats;
-      total.cells += s.cells, total.splits += s.splits, total.blocked += s.blocked, total.empty += s.empty;
-      total.free_cells += s.free_cells, total.emptiness_tests += s.emptiness_tests, total.culled += s.culled;
-      total.back_faces += s.back_faces, total.back_face_retries += s.back_face_retries;
-      total.target_pieces += s.target_pieces;
-      total.occluders_in_play += s.occluders_in_play, total.seconds += s.seconds;
-      total.seconds_cull += s.seconds_cull, total.seconds_search += s.seconds_search;
-      total.occluders = s.occluders;
+      accumulate(total, a.stats);
       if (a.visible) {
         e.answer = std::move(a);
         e.source_face = static_cast<int>(i);

@@ -361,18 +361,21 @@ std::pair<Point3, Point3> VisibilityQuery::simpler(int face, const std::vector<i
 VisibleAnswer VisibilityQuery::answer(const std::vector<int>& target) const {
   const auto start = Clock::now();
   VisibleAnswer a = search(target, options_.back_faces);
+  // Every witness is checked in 3-D, against every polygon, before it is given.
+  auto witness_fails = [&] { return a.witness && !is_witness(target, a.witness->first, a.witness->second); };
+  bool fails = witness_fails();
   // Without back faces the search may free lines that a dropped face
-  // blocks (a mesh that is not embedded): its witness, checked against
-  // every polygon, then fails, and the search runs again with them all.
-  // (A HIDDEN answer stays right with fewer occluders: they only free lines.)
-  if (a.visible && options_.back_faces && !is_witness(target, a.witness->first, a.witness->second)) {
+  // blocks (a mesh that is not embedded): its witness then fails, and the
+  // search runs again with them all. (A HIDDEN answer stays right with
+  // fewer occluders: they only free lines.)
+  if (fails && options_.back_faces) {
     const long dropped = a.stats.back_faces;
     a = search(target, false);
     a.stats.back_faces = dropped;
     a.stats.back_face_retries = 1;
+    fails = witness_fails();
   }
-  if (a.witness && !is_witness(target, a.witness->first, a.witness->second))
-    throw std::logic_error("visible: the witness fails the exact segment test");  // belt and braces
+  if (fails) throw std::logic_error("visible: the witness fails the exact segment test");  // belt and braces
   a.stats.seconds = since(start);
   a.stats.seconds_setup = setup_seconds_;
   return a;
@@ -403,7 +406,7 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
       const Polygon piece = std::move(pieces.back());
       pieces.pop_back();
       try {
-        search_piece(target, face, piece, drop_back_faces, candidates, answer, recorder ? &*recorder : nullptr);
+        search_piece(face, piece, drop_back_faces, candidates, answer, recorder ? &*recorder : nullptr);
       } catch (const CrossingOccluder& c) {
         if (answer.visible) break;  // a witness already: nothing to redo
         if (recorder) ++crossed;    // the recorded trees are for the whole face: no certificate
@@ -427,7 +430,7 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
   return answer;
 }
 
-void VisibilityQuery::search_piece(const std::vector<int>& target, int face, const Polygon& piece,
+void VisibilityQuery::search_piece(int face, const Polygon& piece,
                                    bool drop_back_faces, std::vector<int>& candidates, VisibleAnswer& answer,
                                    VisibleRecorder* recorder) const {
   VisibleStats& st = answer.stats;
@@ -463,13 +466,23 @@ void VisibilityQuery::search_piece(const std::vector<int>& target, int face, con
       ++kept;
     }
   }
-  (void)target;
   st.culled += static_cast<long>(boxed_.size()) - 1 - kept - st.back_faces + back_faces_before;
   st.seconds_cull += since(cull_start);
   const auto search_start = Clock::now();
   for (const int sigma : {+1, -1})
     if (s.run(sigma, answer)) answer.visible = true;
   st.seconds_search += since(search_start);
+}
+
+void accumulate(VisibleStats& into, const VisibleStats& s) {
+  into.occluders = std::max(into.occluders, s.occluders);
+  into.behind_source += s.behind_source, into.culled += s.culled, into.back_faces += s.back_faces;
+  into.back_face_retries += s.back_face_retries, into.target_pieces += s.target_pieces;
+  into.occluders_in_play += s.occluders_in_play, into.cells += s.cells, into.splits += s.splits;
+  into.blocked += s.blocked, into.empty += s.empty, into.free_cells += s.free_cells;
+  into.emptiness_tests += s.emptiness_tests;
+  into.seconds += s.seconds, into.seconds_cull += s.seconds_cull, into.seconds_search += s.seconds_search;
+  into.seconds_setup += s.seconds_setup;
 }
 
 VisibleAnswer visible_from(const Scene& scene, const Source& source, const std::vector<int>& target,

@@ -64,6 +64,11 @@ struct VisibleStats {
   double seconds_setup = 0;
 };
 
+// Adds the counters and times of one answer to another's (several
+// queries answering one question: a view cell's six faces); `occluders`
+// is the larger of the two.
+void accumulate(VisibleStats& into, const VisibleStats& s);
+
 struct VisibleAnswer {
   bool visible = false;
   // VISIBLE: p strictly inside the source, q strictly inside a target face,
@@ -100,7 +105,7 @@ class VisibilityQuery {
  private:
   VisibleAnswer search(const std::vector<int>& target, bool drop_back_faces) const;
   // One target face, or a piece of it, searched with its shaft's occluders.
-  void search_piece(const std::vector<int>& target, int face, const Polygon& piece, bool drop_back_faces,
+  void search_piece(int face, const Polygon& piece, bool drop_back_faces,
                     std::vector<int>& candidates, VisibleAnswer& answer, VisibleRecorder* recorder) const;
   const Scene& scene_;
   Source source_;

@@ -4,16 +4,6 @@
 
 namespace psp {
 
-namespace {
-
-std::string ints(const Vec6<Int>& v) {
-  std::string s;
-  for (int k = 0; k < 6; ++k) s += (k ? " " : "") + v[k].get_str();
-  return s;
-}
-
-}  // namespace
-
 void VisibleRecorder::begin_tree(int face, int sigma) {
   out_ << "tree " << face << ' ' << (sigma > 0 ? '+' : '-') << '\n';
 }
