@@ -39,7 +39,8 @@ namespace {
 struct Record {
   char kind = 'R';  // 'R' a run, 'E' an error (what), 'P' a PVS run
   int visible = 0;
-  double setup_seconds = 0;  // VisibilityQuery's construction (clipping, box trees)
+  double geometry_seconds = 0;  // the scene's SceneGeometry (whatever the source: once per scene)
+  double setup_seconds = 0;     // VisibilityQuery's construction for the source (clipping, back faces)
   VisibleStats stats;
   long faces_searched = 0;   // target faces whose shaft was searched
   long pvs_visible = 0, pvs_hidden = 0;
@@ -169,7 +170,8 @@ struct QueryResult {
   std::string answer;  // VISIBLE, HIDDEN, TIMEOUT, ERROR
   std::string error;
   int repeats = 0;
-  double ms = 0, setup_ms = 0, answer_ms = 0, cull_ms = 0, search_ms = 0;  // medians
+  // medians; ms = geometry_ms + setup_ms + answer_ms (from scratch), prepared_ms = setup_ms + answer_ms
+  double ms = 0, geometry_ms = 0, setup_ms = 0, answer_ms = 0, prepared_ms = 0, cull_ms = 0, search_ms = 0;
   // -1: not known (a query stopped at the budget knows only what culling keeps).
   long occluders = 0, after_cull = 0, in_play = 0, cells = 0, splits = 0;
   double rss_mb = 0;
@@ -217,9 +219,12 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
     const Stopwatch total;
     for (int i = 0; i < repeats; ++i) {
       const Stopwatch t;
-      const VisibilityQuery q(scene, source);
+      const auto geometry = std::make_shared<const SceneGeometry>(scene);
       Record r;
-      r.setup_seconds = t.seconds();
+      r.geometry_seconds = t.seconds();
+      const Stopwatch ts;
+      const VisibilityQuery q(geometry, source);
+      r.setup_seconds = ts.seconds();
       const VisibleAnswer a = q.answer(target);
       r.visible = a.visible ? 1 : 0;
       r.stats = a.stats;
@@ -231,7 +236,7 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
   });
   QueryResult res;
   res.rss_mb = b.peak_rss_mb;
-  std::vector<double> ms, setup, ans, cull, search;
+  std::vector<double> ms, geometry, setup, ans, prepared, cull, search;
   for (const Record& r : b.records) {
     if (r.kind == 'E') {
       res.answer = "ERROR";
@@ -239,9 +244,11 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
       return res;
     }
     ++res.repeats;
+    geometry.push_back(1e3 * r.geometry_seconds);
     setup.push_back(1e3 * r.setup_seconds);
     ans.push_back(1e3 * r.stats.seconds);
-    ms.push_back(1e3 * (r.setup_seconds + r.stats.seconds));
+    prepared.push_back(1e3 * (r.setup_seconds + r.stats.seconds));
+    ms.push_back(1e3 * (r.geometry_seconds + r.setup_seconds + r.stats.seconds));
     cull.push_back(1e3 * r.stats.seconds_cull);
     search.push_back(1e3 * r.stats.seconds_search);
   }
@@ -249,7 +256,7 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
     res.answer = b.timed_out ? "TIMEOUT" : "ERROR";
     if (b.crashed) res.error = "the query's process died";
     res.ms = 1e3 * b.wall;
-    res.setup_ms = res.answer_ms = res.cull_ms = res.search_ms = -1;
+    res.geometry_ms = res.setup_ms = res.answer_ms = res.prepared_ms = res.cull_ms = res.search_ms = -1;
     res.in_play = res.cells = res.splits = -1;
     res.occluders = static_cast<long>(scene.polygons.size() - target.size());
     res.after_cull = b.timed_out ? culling_survivors(scene, source, target) : -1;
@@ -257,7 +264,8 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
   }
   const Record& first = b.records.front();
   res.answer = first.visible ? "VISIBLE" : "HIDDEN";
-  res.ms = median(ms), res.setup_ms = median(setup), res.answer_ms = median(ans);
+  res.ms = median(ms), res.geometry_ms = median(geometry), res.setup_ms = median(setup);
+  res.answer_ms = median(ans), res.prepared_ms = median(prepared);
   res.cull_ms = median(cull), res.search_ms = median(search);
   const VisibleStats& s = first.stats;
   res.occluders = s.occluders;
@@ -337,13 +345,15 @@ void add_goal(const std::string& goal, const std::string& measured, bool met, co
 }
 
 constexpr const char* kVisibleHeader =
-    "%-8s %-20s %7s %-14s %-8s %3s %10s %9s %9s %8s %9s %8s %8s %7s %9s %9s\n";
+    "%-8s %-20s %7s %-14s %-8s %3s %10s %9s %9s %9s %9s %8s %9s %8s %8s %7s %9s %9s\n";
 constexpr const char* kVisibleCsv =
-    "kind,scene,triangles,pose,target,answer,repeats,ms,setup_ms,answer_ms,occluders,after_cull,in_play,cells,"
+    "kind,scene,triangles,pose,target,answer,repeats,ms,geometry_ms,setup_ms,answer_ms,prepared_ms,occluders,"
+    "after_cull,in_play,cells,"
     "splits,cull_ms,search_ms,rss_mb";
 
 void print_visible_header() {
-  std::printf(kVisibleHeader, "kind", "scene", "polys", "pose", "answer", "rep", "ms", "setup_ms", "answer_ms",
+  std::printf(kVisibleHeader, "kind", "scene", "polys", "pose", "answer", "rep", "ms", "geom_ms", "setup_ms",
+              "answer_ms", "prep_ms",
               "occl", "culled_to", "in_play", "cells", "splits", "cull_ms", "search_ms");
 }
 
@@ -359,16 +369,16 @@ std::string num(double x, bool csv) {
 void print_visible(std::FILE* csv, const std::string& kind, const std::string& scene, long polys,
                    const std::string& pose, const std::string& target, const QueryResult& r) {
   auto t = [](auto x) { return num(x, false); };
-  std::printf("%-8s %-20s %7ld %-14s %-8s %3d %10.2f %9s %9s %8s %9s %8s %8s %7s %9s %9s%s%s\n", kind.c_str(),
-              scene.c_str(), polys, pose.c_str(), r.answer.c_str(), r.repeats, r.ms, t(r.setup_ms).c_str(),
-              t(r.answer_ms).c_str(), t(r.occluders).c_str(), t(r.after_cull).c_str(), t(r.in_play).c_str(),
+  std::printf("%-8s %-20s %7ld %-14s %-8s %3d %10.2f %9s %9s %9s %9s %8s %9s %8s %8s %7s %9s %9s%s%s\n", kind.c_str(),
+              scene.c_str(), polys, pose.c_str(), r.answer.c_str(), r.repeats, r.ms, t(r.geometry_ms).c_str(),
+              t(r.setup_ms).c_str(), t(r.answer_ms).c_str(), t(r.prepared_ms).c_str(), t(r.occluders).c_str(), t(r.after_cull).c_str(), t(r.in_play).c_str(),
               t(r.cells).c_str(), t(r.splits).c_str(), t(r.cull_ms).c_str(), t(r.search_ms).c_str(),
               r.error.empty() ? "" : "  ", r.error.c_str());
   auto c = [](auto x) { return num(x, true); };
   if (csv)
-    std::fprintf(csv, "%s,%s,%ld,%s,%s,%s,%d,%g,%s,%s,%s,%s,%s,%s,%s,%s,%s,%g\n", kind.c_str(), scene.c_str(),
-                 polys, pose.c_str(), target.c_str(), r.answer.c_str(), r.repeats, r.ms, c(r.setup_ms).c_str(),
-                 c(r.answer_ms).c_str(), c(r.occluders).c_str(), c(r.after_cull).c_str(), c(r.in_play).c_str(),
+    std::fprintf(csv, "%s,%s,%ld,%s,%s,%s,%d,%g,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%g\n", kind.c_str(), scene.c_str(),
+                 polys, pose.c_str(), target.c_str(), r.answer.c_str(), r.repeats, r.ms, c(r.geometry_ms).c_str(),
+                 c(r.setup_ms).c_str(), c(r.answer_ms).c_str(), c(r.prepared_ms).c_str(), c(r.occluders).c_str(), c(r.after_cull).c_str(), c(r.in_play).c_str(),
                  c(r.cells).c_str(), c(r.splits).c_str(), c(r.cull_ms).c_str(), c(r.search_ms).c_str(), r.rss_mb);
   std::fflush(stdout);
   if (csv) std::fflush(csv);
@@ -511,7 +521,7 @@ std::vector<std::vector<int>> objects_of(const QueryScene& q) {
 
 // Medians over a set of queries' from-scratch and answer-only times.
 struct Summary {
-  std::vector<double> ms, answer_ms;
+  std::vector<double> ms, answer_ms, prepared_ms;
   int timeouts = 0, errors = 0, count = 0;
   void add(const QueryResult& r) {
     ++count;
@@ -519,11 +529,13 @@ struct Summary {
       ++timeouts;
       ms.push_back(r.ms);  // at least the budget
       answer_ms.push_back(r.ms);
+      prepared_ms.push_back(r.ms);
     } else if (r.answer == "ERROR") {
       ++errors;
     } else {
       ms.push_back(r.ms);
       answer_ms.push_back(r.answer_ms);
+      prepared_ms.push_back(r.prepared_ms);
     }
   }
   int within(double limit) const {
@@ -537,10 +549,13 @@ void time_goal(const std::string& goal, const Summary& s, double limit_ms) {
     std::printf("  goal %-50s not run (no query answered)\n", goal.c_str());
     return;
   }
-  const double m = median(s.ms), a = median(s.answer_ms);
+  const double m = median(s.ms), a = median(s.answer_ms), p = median(s.prepared_ms);
+  const int prepared_within =
+      static_cast<int>(std::count_if(s.prepared_ms.begin(), s.prepared_ms.end(), [&](double x) { return x <= limit_ms; }));
   const double mx = *std::max_element(s.ms.begin(), s.ms.end());
   std::string detail = std::to_string(s.within(limit_ms)) + "/" + std::to_string(s.ms.size()) +
-                       " queries within; max " + fmt("%.1f", mx) + " ms; answer only (query prepared) median " +
+                       " queries within; max " + fmt("%.1f", mx) + " ms; with the scene prepared (SceneGeometry once) median " +
+                       fmt("%.2f", p) + " ms, " + std::to_string(prepared_within) + " within; answer only (query prepared) median " +
                        fmt("%.2f", a) + " ms";
   if (s.timeouts) detail += "; " + std::to_string(s.timeouts) + " over the budget";
   if (s.errors) detail += "; " + std::to_string(s.errors) + " errors left out";

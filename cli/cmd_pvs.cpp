@@ -191,6 +191,7 @@ int cmd_pvs(int argc, char** argv) {
   Writer out(args, scene);
   Progress progress("pvs", !args.has("quiet"));
   const size_t runs = source ? 1 : cells.size();
+  const auto geometry = std::make_shared<const SceneGeometry>(scene);  // shared by every cell
   long visible = 0, hidden = 0;
   double seconds = 0;
   for (size_t c = 0; c < runs; ++c) {
@@ -200,7 +201,7 @@ int cmd_pvs(int argc, char** argv) {
                       (runs > 1 ? "cell " + std::to_string(c + 1) + "/" + std::to_string(runs) + ", " : std::string()) +
                           std::to_string(done) + "/" + std::to_string(total) + " objects");
     };
-    const PvsResult r = source ? pvs(scene, *source, objects, o, tick) : pvs(scene, cells[c], objects, o, tick);
+    const PvsResult r = source ? pvs(geometry, *source, objects, o, tick) : pvs(geometry, cells[c], objects, o, tick);
     for (const auto& e : r.entries) out.entry(source ? -1 : static_cast<int>(c), e);
     visible += r.visible;
     hidden += r.hidden;

@@ -170,16 +170,20 @@ def markdown(out, visible, pvs, goals, written):
         parts += ["## The issue's goals", "", table(goals, [("goal", "goal"), ("measured", "measured"),
                                                         ("verdict", "verdict"), ("detail", "detail")]), ""]
     if visible:
-        v = [dict(x, **{k: short(x[k]) for k in ("ms", "setup_ms", "answer_ms", "cull_ms", "search_ms")})
+        v = [dict(x, **{k: short(x.get(k, "")) for k in ("ms", "geometry_ms", "setup_ms", "answer_ms", "prepared_ms",
+                                                         "cull_ms", "search_ms")})
              for x in visible]
         parts += ["## Queries (`visible`)", "",
-                  "ms: from scratch (setup: clipping and box trees, then the answer), median of the repeats; "
+                  "ms: from scratch (geometry: the scene's SceneGeometry, once per scene whatever the source; "
+                  "setup: the source's clipping and back faces; then the answer), median of the repeats; "
+                  "prepared: setup + answer, as every query after the first on one scene costs; "
                   "after_cull: occluders left by shaft culling, in_play: those some line to the target can "
                   "cross (both summed over the target faces searched); TIMEOUT: stopped at the budget (ms is "
                   "then the time it ran).", "",
                   table(v, [("kind", "kind"), ("scene", "scene"), ("triangles", "polygons"), ("pose", "pose"),
                             ("target", "target"), ("answer", "answer"), ("repeats", "runs"), ("ms", "ms"),
-                            ("setup_ms", "setup ms"), ("answer_ms", "answer ms"), ("occluders", "occluders"),
+                            ("geometry_ms", "geometry ms"), ("setup_ms", "setup ms"), ("answer_ms", "answer ms"),
+                            ("prepared_ms", "prepared ms"), ("occluders", "occluders"),
                             ("after_cull", "after cull"), ("in_play", "in play"), ("cells", "cells"),
                             ("splits", "splits"), ("cull_ms", "cull ms"), ("search_ms", "search ms")]), ""]
     if pvs:

@@ -28,6 +28,7 @@ add_executable(psp_tests
   test_pvs.cpp
   test_query_fuzz.cpp
   test_back_faces.cpp
+  test_scene_geometry.cpp
   test_query_scenes.cpp
 )
 # Certified from-region answers (issue 12): psp visible --certify, psp check --visible.

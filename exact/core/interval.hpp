@@ -140,6 +140,12 @@ inline Interval to_interval(const Int& x, long shift = 0) {
 // an error below one ulp (or below the least subnormal), which the outward
 // steps of down/up cover; a value beyond double's range gives the whole line.
 inline Interval to_interval(const Rat& x) {
+  // An integer (most scenes' coordinates): mpz_get_d truncates too, and is
+  // much cheaper than mpq_get_d's division.
+  if (mpz_cmp_ui(x.get_den_mpz_t(), 1) == 0) {
+    const double d = mpz_get_d(x.get_num_mpz_t());
+    if (std::isfinite(d)) return {Interval::down(d), Interval::up(d)};
+  }
   const double d = mpq_get_d(x.get_mpq_t());
   if (!std::isfinite(d))
     return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};

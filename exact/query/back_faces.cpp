@@ -3,6 +3,7 @@
 #include "exact/core/interval.hpp"
 #include "exact/core/polygon_normal.hpp"
 #include "exact/core/vertex_ids.hpp"
+#include "exact/query/scene_geometry.hpp"
 
 #include <numeric>
 #include <optional>
@@ -33,10 +34,11 @@ Rat det(const Point3& a, const Point3& b, const Point3& c) {
 
 }  // namespace
 
-std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source, BackFaceStats* stats) {
+ClosedMeshes closed_meshes_of(const SceneGeometry& geometry) {
+  const Scene& scene = geometry.scene();
   const size_t n = scene.polygons.size();
-  std::vector<bool> out(n, false);
-  BackFaceStats st;
+  ClosedMeshes out;
+  out.component.assign(n, -1);
   if (n == 0) return out;
   const SceneVertexIds ids(scene);
   std::unordered_map<std::uint64_t, Use> edges;
@@ -69,44 +71,90 @@ std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source,
   }
   // Per closed component: its signed volume (6 V, by fans from the origin)
   // gives the orientation -- in intervals, exactly only if they straddle
-  // zero; its box must hold the source strictly outside.
+  // zero -- and its exact bounding box.
   struct Component {
     Interval volume6{0, 0};
-    int sign = 0;
     Point3 lo, hi;
+    Interval3 ilo, ihi;  // lo, hi in intervals
     std::vector<int> faces;
   };
   std::vector<int> index(n, -1);
   std::vector<Component> comps;
   const RoundToNearestScope nearest;
+  // x < y for one coordinate: intervals first, exactly when they overlap.
+  auto less = [](const Rat& x, const Interval& ix, const Rat& y, const Interval& iy) {
+    if (ix.hi < iy.lo) return true;
+    if (ix.lo > iy.hi) return false;
+    return x < y;
+  };
   for (size_t k = 0; k < n; ++k) {
     const int r = uf.find(static_cast<int>(k));
+    const auto& iv = geometry.vertices(static_cast<int>(k));
     if (index[static_cast<size_t>(r)] < 0) {
       index[static_cast<size_t>(r)] = static_cast<int>(comps.size());
       comps.emplace_back();
       comps.back().lo = comps.back().hi = scene.polygons[k].vertices[0];
+      comps.back().ilo = comps.back().ihi = iv[0];
     }
     if (open[static_cast<size_t>(r)]) continue;
     Component& c = comps[static_cast<size_t>(index[static_cast<size_t>(r)])];
     c.faces.push_back(static_cast<int>(k));
-    const auto& v = scene.polygons[k].vertices;
-    for (size_t i = 1; i + 1 < v.size(); ++i) {
-      const Interval ax = to_interval(v[0].x), ay = to_interval(v[0].y), az = to_interval(v[0].z);
-      const Interval bx = to_interval(v[i].x), by = to_interval(v[i].y), bz = to_interval(v[i].z);
-      const Interval cx = to_interval(v[i + 1].x), cy = to_interval(v[i + 1].y), cz = to_interval(v[i + 1].z);
-      c.volume6 += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+    for (size_t i = 1; i + 1 < iv.size(); ++i) {
+      const Interval3 &a = iv[0], &b = iv[i], &d = iv[i + 1];
+      c.volume6 += a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
+                   a[2] * (b[0] * d[1] - b[1] * d[0]);
     }
-    for (const auto& p : v) {
-      if (p.x < c.lo.x) c.lo.x = p.x;
-      if (p.y < c.lo.y) c.lo.y = p.y;
-      if (p.z < c.lo.z) c.lo.z = p.z;
-      if (p.x > c.hi.x) c.hi.x = p.x;
-      if (p.y > c.hi.y) c.hi.y = p.y;
-      if (p.z > c.hi.z) c.hi.z = p.z;
+    const auto& v = scene.polygons[k].vertices;
+    for (size_t i = 0; i < v.size(); ++i) {
+      const Rat* p[3] = {&v[i].x, &v[i].y, &v[i].z};
+      Rat* lo[3] = {&c.lo.x, &c.lo.y, &c.lo.z};
+      Rat* hi[3] = {&c.hi.x, &c.hi.y, &c.hi.z};
+      for (size_t a = 0; a < 3; ++a) {
+        if (less(*p[a], iv[i][a], *lo[a], c.ilo[a])) *lo[a] = *p[a], c.ilo[a] = iv[i][a];
+        if (less(*hi[a], c.ihi[a], *p[a], iv[i][a])) *hi[a] = *p[a], c.ihi[a] = iv[i][a];
+      }
     }
   }
-  st.components = static_cast<long>(comps.size());
-  auto outside = [&](const Component& c) {
+  out.connected = static_cast<long>(comps.size());
+  std::vector<int> kept(comps.size(), -1);
+  for (size_t r = 0; r < n; ++r) {
+    if (index[r] < 0 || open[r]) continue;
+    Component& c = comps[static_cast<size_t>(index[r])];
+    const FilterSign f = c.volume6.certain_sign();
+    int sign;
+    if (decided(f)) {
+      sign = sign_of(f);
+    } else {
+      Rat volume6 = 0;
+      for (const int k : c.faces) {
+        const auto& v = scene.polygons[static_cast<size_t>(k)].vertices;
+        for (size_t i = 1; i + 1 < v.size(); ++i) volume6 += det(v[0], v[i], v[i + 1]);
+      }
+      sign = sgn(volume6);
+    }
+    if (sign == 0) continue;
+    kept[static_cast<size_t>(index[r])] = static_cast<int>(out.components.size());
+    out.components.push_back({sign, c.lo, c.hi});
+  }
+  for (size_t k = 0; k < n; ++k)
+    out.component[k] = kept[static_cast<size_t>(index[static_cast<size_t>(uf.find(static_cast<int>(k)))])];
+  return out;
+}
+
+std::vector<bool> droppable_back_faces(const SceneGeometry& geometry, const Source& source, BackFaceStats* stats) {
+  const Scene& scene = geometry.scene();
+  const size_t n = scene.polygons.size();
+  std::vector<bool> out(n, false);
+  BackFaceStats st;
+  if (n == 0) {
+    if (stats) *stats = st;
+    return out;
+  }
+  const ClosedMeshes& closed = geometry.closed_meshes();
+  st.components = closed.connected;
+  st.closed = static_cast<long>(closed.components.size());
+  // A closed mesh's box must hold the source strictly outside.
+  auto outside = [&](const ClosedMeshes::Component& c) {
     auto all = [&](auto&& pred) {
       for (const auto& s : source.corners)
         if (!pred(s)) return false;
@@ -116,59 +164,23 @@ std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source,
            all([&](const Point3& s) { return s.y < c.lo.y; }) || all([&](const Point3& s) { return s.y > c.hi.y; }) ||
            all([&](const Point3& s) { return s.z < c.lo.z; }) || all([&](const Point3& s) { return s.z > c.hi.z; });
   };
-  std::vector<char> usable(n, 0);
-  for (size_t r = 0; r < n; ++r) {
-    if (index[r] < 0 || open[r]) continue;
-    Component& c = comps[static_cast<size_t>(index[r])];
-    const FilterSign f = c.volume6.certain_sign();
-    if (decided(f)) {
-      c.sign = sign_of(f);
-    } else {
-      Rat volume6 = 0;
-      for (const int k : c.faces) {
-        const auto& v = scene.polygons[static_cast<size_t>(k)].vertices;
-        for (size_t i = 1; i + 1 < v.size(); ++i) volume6 += det(v[0], v[i], v[i + 1]);
-      }
-      c.sign = sgn(volume6);
-    }
-    if (c.sign == 0) continue;
-    ++st.closed;
-    usable[r] = outside(c) ? 1 : 0;
-  }
+  std::vector<char> usable(closed.components.size());
+  for (size_t c = 0; c < usable.size(); ++c) usable[c] = outside(closed.components[c]) ? 1 : 0;
+  const RoundToNearestScope nearest;
+  std::vector<Interval3> corners;
+  for (const auto& s : source.corners) corners.push_back(to_intervals(s));
   for (size_t k = 0; k < n; ++k) {
-    const size_t r = static_cast<size_t>(uf.find(static_cast<int>(k)));
-    if (!usable[r]) continue;
-    const auto& v = scene.polygons[k].vertices;
-    const int sign = comps[static_cast<size_t>(index[r])].sign;  // outward normals: +1
-    // Newell's normal and each corner's height over the face's plane, in
-    // intervals first; exactly only when an interval straddles zero.
-    Interval ix{0, 0}, iy{0, 0}, iz{0, 0};
-    for (size_t i = 0; i < v.size(); ++i) {
-      const Point3& a = v[i];
-      const Point3& b = v[(i + 1) % v.size()];
-      const Interval ax = to_interval(a.x), ay = to_interval(a.y), az = to_interval(a.z);
-      const Interval bx = to_interval(b.x), by = to_interval(b.y), bz = to_interval(b.z);
-      ix += (ay - by) * (az + bz);
-      iy += (az - bz) * (ax + bx);
-      iz += (ax - bx) * (ay + by);
-    }
-    const Interval v0x = to_interval(v[0].x), v0y = to_interval(v[0].y), v0z = to_interval(v[0].z);
-    std::optional<Normal3> exact;
+    const int c = closed.component[k];
+    if (c < 0 || !usable[static_cast<size_t>(c)]) continue;
+    const int sign = closed.components[static_cast<size_t>(c)].sign;  // outward normals: +1
+    // Each corner's height over the face's plane (filtered, SceneGeometry::side):
+    // a back face has every corner weakly inside.
     bool back = true;
-    for (const auto& s : source.corners) {
-      const Interval h = ix * (to_interval(s.x) - v0x) + iy * (to_interval(s.y) - v0y) + iz * (to_interval(s.z) - v0z);
-      int hs;
-      if (decided(h.certain_sign())) {
-        hs = sign_of(h.certain_sign());
-      } else {
-        if (!exact) exact = newell_normal(scene.polygons[k]);
-        hs = sgn(exact->x * (s.x - v[0].x) + exact->y * (s.y - v[0].y) + exact->z * (s.z - v[0].z));
-      }
-      if (hs * sign > 0) {
+    for (size_t i = 0; i < corners.size(); ++i)
+      if (geometry.side(static_cast<int>(k), source.corners[i], corners[i]) * sign > 0) {
         back = false;
         break;
       }
-    }
     if (back) {
       out[k] = true;
       ++st.dropped;
@@ -176,6 +188,10 @@ std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source,
   }
   if (stats) *stats = st;
   return out;
+}
+
+std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source, BackFaceStats* stats) {
+  return droppable_back_faces(SceneGeometry(scene), source, stats);
 }
 
 }  // namespace psp

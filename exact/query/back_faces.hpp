@@ -22,7 +22,23 @@ struct BackFaceStats {
   long dropped = 0;                 // faces dropped as occluders
 };
 
+// The scene's closed, consistently oriented components of non-zero volume,
+// whatever the source.
+struct ClosedMeshes {
+  struct Component {
+    int sign;       // of the signed volume: +1 when the faces' normals point outward
+    Point3 lo, hi;  // the exact bounding box
+  };
+  std::vector<int> component;  // per polygon: its closed component, or -1
+  std::vector<Component> components;
+  long connected = 0;  // connected components of any kind
+};
+class SceneGeometry;  // scene_geometry.hpp
+ClosedMeshes closed_meshes_of(const SceneGeometry& geometry);
+
 // Per polygon: true when it may be dropped as an occluder (above).
+std::vector<bool> droppable_back_faces(const SceneGeometry& geometry, const Source& source,
+                                       BackFaceStats* stats = nullptr);
 std::vector<bool> droppable_back_faces(const Scene& scene, const Source& source, BackFaceStats* stats = nullptr);
 
 }  // namespace psp

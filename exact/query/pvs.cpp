@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
@@ -88,19 +89,31 @@ std::vector<std::vector<int>> scene_objects(const Scene& scene) {
 
 PvsResult pvs(const Scene& scene, const Source& source, const std::vector<std::vector<int>>& objects,
               const PvsOptions& options, const PvsProgress& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<PvsEntry> entries = entries_of(objects, options);
-  const VisibilityQuery query(scene, source, options.visible);
-  answer_all(entries, options.jobs, progress, options.answered, [&](PvsEntry& e) { e.answer = query.answer(e.faces); });
-  return finish(std::move(entries), start);
+  return pvs(std::make_shared<const SceneGeometry>(scene), source, objects, options, progress);
 }
 
 PvsResult pvs(const Scene& scene, const ViewCell& cell, const std::vector<std::vector<int>>& objects,
               const PvsOptions& options, const PvsProgress& progress) {
+  return pvs(std::make_shared<const SceneGeometry>(scene), cell, objects, options, progress);
+}
+
+PvsResult pvs(std::shared_ptr<const SceneGeometry> geometry, const Source& source,
+              const std::vector<std::vector<int>>& objects, const PvsOptions& options,
+              const PvsProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<PvsEntry> entries = entries_of(objects, options);
-  std::vector<VisibilityQuery> faces;
-  for (const auto& f : view_cell_faces(cell)) faces.emplace_back(scene, make_source(f), options.visible);
+  const VisibilityQuery query(std::move(geometry), source, options.visible);
+  answer_all(entries, options.jobs, progress, options.answered, [&](PvsEntry& e) { e.answer = query.answer(e.faces); });
+  return finish(std::move(entries), start);
+}
+
+PvsResult pvs(std::shared_ptr<const SceneGeometry> geometry, const ViewCell& cell,
+              const std::vector<std::vector<int>>& objects, const PvsOptions& options,
+              const PvsProgress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<PvsEntry> entries = entries_of(objects, options);
+  std::deque<VisibilityQuery> faces;  // not copied: its lazy parts are made once
+  for (const auto& f : view_cell_faces(cell)) faces.emplace_back(geometry, make_source(f), options.visible);
   answer_all(entries, options.jobs, progress, options.answered, [&](PvsEntry& e) {
     VisibleStats total;
     for (size_t i = 0; i < faces.size(); ++i) {

@@ -53,5 +53,13 @@ PvsResult pvs(const Scene& scene, const Source& source, const std::vector<std::v
 // VISIBLE from the cell iff it is from one of them.
 PvsResult pvs(const Scene& scene, const ViewCell& cell, const std::vector<std::vector<int>>& objects,
               const PvsOptions& options = {}, const PvsProgress& progress = {});
+// The same with the scene's source-independent geometry made once by the
+// caller (a grid of view cells: one SceneGeometry for every cell).
+PvsResult pvs(std::shared_ptr<const SceneGeometry> geometry, const Source& source,
+              const std::vector<std::vector<int>>& objects, const PvsOptions& options = {},
+              const PvsProgress& progress = {});
+PvsResult pvs(std::shared_ptr<const SceneGeometry> geometry, const ViewCell& cell,
+              const std::vector<std::vector<int>>& objects, const PvsOptions& options = {},
+              const PvsProgress& progress = {});
 
 }  // namespace psp

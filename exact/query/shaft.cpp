@@ -122,7 +122,29 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
   // Planes through an edge of one polygon and a vertex of the other (and
   // the two polygons' own planes) that hold every point on one side: the
   // hull's facets among them. Each is exact; any subset would be sound.
+  ilo_ = {to_interval(lo_.x), to_interval(lo_.y), to_interval(lo_.z)};
+  ihi_ = {to_interval(hi_.x), to_interval(hi_.y), to_interval(hi_.z)};
+  std::vector<std::array<Interval, 3>> ip;
+  for (const auto& p : points) ip.push_back({to_interval(p.x), to_interval(p.y), to_interval(p.z)});
+  auto index_of = [&](const Point3* p) { return static_cast<size_t>(p - points.data()); };
   auto consider = [&](const Point3& a, const Point3& b, const Point3& c) {
+    // Most candidates have points strictly on both sides, which intervals
+    // show without the exact normal.
+    {
+      const auto& ia = ip[index_of(&a)];
+      const auto& ib = ip[index_of(&b)];
+      const auto& ic = ip[index_of(&c)];
+      const Interval u[3] = {ib[0] - ia[0], ib[1] - ia[1], ib[2] - ia[2]};
+      const Interval w[3] = {ic[0] - ia[0], ic[1] - ia[1], ic[2] - ia[2]};
+      const Interval m[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      bool pos = false, neg = false;
+      for (const auto& x : ip) {
+        const FilterSign f = (m[0] * (x[0] - ia[0]) + m[1] * (x[1] - ia[1]) + m[2] * (x[2] - ia[2])).certain_sign();
+        pos = pos || f == FilterSign::Positive;
+        neg = neg || f == FilterSign::Negative;
+      }
+      if (pos && neg) return;
+    }
     const Vec3 n = cross(b - a, c - a);
     if (is_zero(n)) return;
     bool pos = false, neg = false;
@@ -136,31 +158,58 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
     const Rat offset = dot(m, a);
     planes_.push_back({m, offset, to_interval(m.x), to_interval(m.y), to_interval(m.z), to_interval(offset)});
   };
-  auto edges_with = [&](const std::vector<Point3>& e, const std::vector<Point3>& v) {
-    for (size_t i = 0; i < e.size(); ++i)
-      for (const auto& p : v) consider(e[i], e[(i + 1) % e.size()], p);
+  // points = the source's corners, then the face's vertices.
+  const size_t ks = source.corners.size(), kf = f.size();
+  const Point3* s0 = points.data();
+  const Point3* f0 = points.data() + ks;
+  auto edges_with = [&](const Point3* e, size_t ke, const Point3* v, size_t kv) {
+    for (size_t i = 0; i < ke; ++i)
+      for (size_t j = 0; j < kv; ++j) consider(e[i], e[(i + 1) % ke], v[j]);
   };
-  edges_with(source.corners, f);
-  edges_with(f, source.corners);
-  consider(source.corners[0], source.corners[1], source.corners[2]);
-  consider(f[0], f[1], f[2]);
+  edges_with(s0, ks, f0, kf);
+  edges_with(f0, kf, s0, ks);
+  consider(s0[0], s0[1], s0[2]);
+  consider(f0[0], f0[1], f0[2]);
 }
 
 bool Shaft::misses(const Polygon& polygon) const {
+  const RoundToNearestScope nearest;
+  std::vector<std::array<Interval, 3>> iv;
+  iv.reserve(polygon.vertices.size());
+  for (const Point3& p : polygon.vertices) iv.push_back({to_interval(p.x), to_interval(p.y), to_interval(p.z)});
+  return misses(polygon, iv);
+}
+
+bool Shaft::misses(const Polygon& polygon, const std::vector<std::array<Interval, 3>>& iv) const {
   const auto& v = polygon.vertices;
   auto all = [&](auto&& pred) { return std::all_of(v.begin(), v.end(), pred); };
   // Strictly outside the hull's exact box (measured: first is fastest, as
   // the box hierarchy's candidates are many on the cities' streets).
-  if (all([&](const Point3& p) { return p.x < lo_.x; }) || all([&](const Point3& p) { return p.x > hi_.x; }) ||
-      all([&](const Point3& p) { return p.y < lo_.y; }) || all([&](const Point3& p) { return p.y > hi_.y; }) ||
-      all([&](const Point3& p) { return p.z < lo_.z; }) || all([&](const Point3& p) { return p.z > hi_.z; }))
-    return true;
+  // Each of the six tests "every vertex is below lo (above hi) on axis a":
+  // a vertex certainly not below (above) decides it false, all certainly
+  // below (above) true, and only the rest are compared exactly.
+  const RoundToNearestScope nearest;
+  for (size_t a = 0; a < 3; ++a) {
+    const Rat Point3::*coord = a == 0 ? &Point3::x : a == 1 ? &Point3::y : &Point3::z;
+    for (const int dir : {-1, +1}) {
+      const Interval& bound = dir < 0 ? ilo_[a] : ihi_[a];
+      const Rat& exact = dir < 0 ? lo_.*coord : hi_.*coord;
+      bool all_beyond = true, unsure = false;
+      for (const auto& x : iv) {
+        const FilterSign f = (dir < 0 ? bound - x[a] : x[a] - bound).certain_sign();
+        if (f == FilterSign::Positive) continue;
+        if (f == FilterSign::Negative) {
+          all_beyond = false;
+          break;
+        }
+        unsure = true;
+      }
+      if (!all_beyond) continue;
+      if (!unsure || all([&](const Point3& p) { return dir < 0 ? p.*coord < exact : p.*coord > exact; })) return true;
+    }
+  }
   // Each plane: in intervals first -- a vertex certainly on the hull's side
   // rules the plane out, all certainly beyond culls -- exactly otherwise.
-  const RoundToNearestScope nearest;
-  std::vector<std::array<Interval, 3>> iv;
-  iv.reserve(v.size());
-  for (const Point3& p : v) iv.push_back({to_interval(p.x), to_interval(p.y), to_interval(p.z)});
   for (const auto& h : planes_) {
     bool beyond = true, unsure = false;
     for (const auto& x : iv) {

@@ -55,6 +55,8 @@ class Shaft {
   // face: it is strictly outside the hull's box, or strictly beyond one of
   // the hull's supporting planes. Exact.
   bool misses(const Polygon& polygon) const;
+  // The same, with the polygon's vertices in intervals (SceneGeometry's).
+  bool misses(const Polygon& polygon, const std::vector<std::array<Interval, 3>>& vertices) const;
   std::size_t planes() const { return planes_.size(); }
 
  private:
@@ -65,6 +67,7 @@ class Shaft {
   };
   std::vector<Plane> planes_;
   Point3 lo_, hi_;
+  std::array<Interval, 3> ilo_, ihi_;  // lo_, hi_ in intervals
   Box box_;
 };
 

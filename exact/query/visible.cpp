@@ -27,34 +27,9 @@ Vec3 normal_vec(const Polygon& poly) {
   return {n.x, n.y, n.z};
 }
 
-// Does the closed segment p + t (q - p), t in [0, 1], meet the closed convex
-// polygon? Cyrus-Beck in the polygon's plane after cutting the segment there.
+// Does the closed segment [p, q] meet the closed convex polygon? Exact.
 bool segment_meets(const Polygon& poly, const Point3& p, const Point3& q) {
-  const Vec3 n = normal_vec(poly);
-  const Point3& v0 = poly.vertices[0];
-  const Rat sp = dot(n, (p - v0)), sq = dot(n, (q - v0));
-  if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) return false;
-  // The part of the segment in the plane: one point, or all of it.
-  Rat lo = 0, hi = 1;
-  if (sp != sq) lo = hi = sp / (sp - sq);
-  const Vec3 d = (q - p);
-  const size_t m = poly.vertices.size();
-  for (size_t i = 0; i < m; ++i) {
-    const Point3& a = poly.vertices[i];
-    const Point3& b = poly.vertices[(i + 1) % m];
-    const Vec3 inward = cross(n, (b - a));  // the polygon turns counter-clockwise about n
-    const Rat at = dot(inward, (p - a)), slope = dot(inward, d);
-    // at + t slope >= 0
-    if (slope == 0) {
-      if (at < 0) return false;
-    } else if (slope > 0) {
-      lo = std::max(lo, Rat(-at / slope));
-    } else {
-      hi = std::min(hi, Rat(-at / slope));
-    }
-    if (lo > hi) return false;
-  }
-  return true;
+  return segment_meets_polygon(poly, plane_of(poly), p, q);
 }
 
 Point3 along(const Point3& p, const Point3& q, const Rat& t) {
@@ -120,7 +95,7 @@ struct CrossingOccluder : std::invalid_argument {
 struct Occluder {
   int polygon;
   const Polygon* shape;  // its part beyond the source
-  std::vector<Hyperplane<Int>> edges;
+  const std::vector<Hyperplane<Int>>* edges;  // the shape's (edge_hyperplanes)
   // Positive side: the occluder is crossed first. Made when first needed:
   // most occluders are gone from a cell by their edges alone.
   mutable std::optional<Hyperplane<Int>> before_target;
@@ -133,14 +108,12 @@ class Search {
          VisibleRecorder* rec)
       : source_(source), face_(face), face_index_(face_index), o_(o), st_(st), rec_(rec) {}
 
-  // An occluder (its part beyond the source) that shaft culling kept.
-  void add(int polygon, const Polygon& o) {
-    // Coplanar with the face: a line crossing both meets them at one
-    // point, which lies in the target: such an occluder never blocks.
-    if (coplanar(o, face_)) return;
-    Occluder oc{polygon, &o, {}, std::nullopt};
-    for (const auto& h : edge_normals(o)) oc.edges.emplace_back(h);
-    occluders_.push_back(std::move(oc));
+  // An occluder (its part beyond the source, with its edges' hyperplanes)
+  // that shaft culling kept; not coplanar with the face (a line crossing
+  // both meets them at one point, which lies in the target: such an
+  // occluder never blocks).
+  void add(int polygon, const Polygon& o, const std::vector<Hyperplane<Int>>& edges) {
+    occluders_.push_back(Occluder{polygon, &o, &edges, std::nullopt});
   }
 
   // The cells of lines crossing the face in direction sigma; true on a witness.
@@ -170,7 +143,7 @@ class Search {
     bool pos = false, neg = false;
     cut = nullptr;
     cuts = 0;
-    for (const auto& h : o.edges) {
+    for (const auto& h : *o.edges) {
       const Side s = classify(c, h);
       pos = pos || s == Side::Positive;
       neg = neg || s == Side::Negative;
@@ -265,7 +238,7 @@ class Search {
   // The certificate's facts for a blocked cell (judge found them to hold).
   void record_blocked(const Cone<Int>& c, const Occluder& o) const {
     std::vector<Vec6<Int>> edges;
-    for (const auto& h : o.edges) edges.push_back(h.normal);
+    for (const auto& h : *o.edges) edges.push_back(h.normal);
     rec_->blocked(c, o.polygon, *o.shape, edges, o.before_target->normal);
   }
 
@@ -289,42 +262,74 @@ class Search {
 }  // namespace
 
 VisibilityQuery::VisibilityQuery(const Scene& scene, const Source& source, const VisibleOptions& options)
-    : scene_(scene), source_(source), options_(options) {
+    : VisibilityQuery(std::make_shared<const SceneGeometry>(scene), source, options) {}
+
+VisibilityQuery::VisibilityQuery(std::shared_ptr<const SceneGeometry> geometry, const Source& source,
+                                 const VisibleOptions& options)
+    : geometry_(std::move(geometry)), scene_(geometry_->scene()), source_(source), options_(options) {
   const auto start = Clock::now();
-  std::vector<Box> boxes, all;
   const Rat offset = dot(source_.normal, source_.corners[0]);  // height(x) = n . x - offset
   // The sign of a height, filtered: intervals first, exact when they straddle 0.
   const RoundToNearestScope nearest;
   const Interval nx = to_interval(source_.normal.x), ny = to_interval(source_.normal.y),
                  nz = to_interval(source_.normal.z), off = to_interval(offset);
-  auto height_sign = [&](const Point3& x) {
-    const Interval h = nx * to_interval(x.x) + ny * to_interval(x.y) + nz * to_interval(x.z) - off;
+  auto height_sign = [&](const Point3& x, const Interval3& ix) {
+    const Interval h = nx * ix[0] + ny * ix[1] + nz * ix[2] - off;
     const FilterSign f = h.certain_sign();
     return decided(f) ? sign_of(f) : sgn(dot(source_.normal, x) - offset);
   };
-  for (const auto& poly : scene.polygons) {
-    all.push_back(outward_box(poly.vertices));
+  const size_t n = scene_.polygons.size();
+  beyond_.assign(n, 0);
+  in_plane_.assign(n, false);
+  for (size_t k = 0; k < n; ++k) {
+    const auto& poly = scene_.polygons[k];
+    const auto& iv = geometry_->vertices(static_cast<int>(k));
     bool above = false, below = false;
-    for (const auto& x : poly.vertices) {
-      const int s = height_sign(x);
+    for (size_t i = 0; i < iv.size(); ++i) {
+      const int s = height_sign(poly.vertices[i], iv[i]);
       above = above || s > 0;
       below = below || s < 0;
     }
-    in_plane_.push_back(!above && !below);
+    in_plane_[k] = !above && !below;
     if (!above) {
-      beyond_.emplace_back();
       ++behind_;
       continue;
     }
-    // Wholly beyond: the polygon itself and its box; else its clipped part.
-    beyond_.push_back(below ? beyond_source(source_, poly) : poly);
-    boxed_.push_back(static_cast<int>(beyond_.size() - 1));
-    boxes.push_back(below ? outward_box(beyond_.back()->vertices) : all.back());
+    ++beyond_count_;
+    if (!below) {  // wholly beyond: the polygon itself
+      beyond_[k] = 1;
+      continue;
+    }
+    beyond_[k] = 2;
+    clipped_.emplace(static_cast<int>(k), Clipped{});
   }
-  boxes_ = BoxTree(std::move(boxes));
-  all_boxes_ = BoxTree(std::move(all));
-  if (options_.back_faces) back_face_ = droppable_back_faces(scene_, source_);
+  if (options_.back_faces) back_face_ = droppable_back_faces(*geometry_, source_);
   setup_seconds_ = since(start);
+}
+
+const VisibilityQuery::Clipped& VisibilityQuery::clipped(int k) const {
+  const Clipped& c = clipped_.at(k);
+  std::call_once(*c.part_once, [&] {
+    c.part = *beyond_source(source_, scene_.polygons[static_cast<size_t>(k)]);
+    const RoundToNearestScope nearest;
+    for (const auto& x : c.part.vertices) c.vertices.push_back(to_intervals(x));
+    c.box = outward_box(c.part.vertices);
+  });
+  return c;
+}
+
+const std::vector<Hyperplane<Int>>& VisibilityQuery::clipped_edges(int k) const {
+  const Clipped& c = clipped(k);
+  std::call_once(*c.edges_once, [&] { c.edges = edge_hyperplanes(c.part); });
+  return c.edges;
+}
+
+const Polygon& VisibilityQuery::beyond(int k) const {
+  return beyond_[static_cast<size_t>(k)] == 2 ? clipped(k).part : scene_.polygons[static_cast<size_t>(k)];
+}
+
+const std::vector<Interval3>& VisibilityQuery::beyond_vertices(int k) const {
+  return beyond_[static_cast<size_t>(k)] == 2 ? clipped(k).vertices : geometry_->vertices(k);
 }
 
 bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p, const Point3& q) const {
@@ -336,10 +341,11 @@ bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p
       face = f;
   if (face < 0) return false;
   std::vector<int> near;
-  all_boxes_.overlapping(outward_box(std::vector<Point3>{p, q}), near);
+  geometry_->boxes().overlapping(outward_box(std::vector<Point3>{p, q}), near);
+  const RoundToNearestScope nearest;
+  const Interval3 ip = to_intervals(p), iq = to_intervals(q);
   for (const int k : near)
-    if (!in_plane_[static_cast<size_t>(k)] && k != face && segment_meets(scene_.polygons[static_cast<size_t>(k)], p, q))
-      return false;
+    if (!in_plane_[static_cast<size_t>(k)] && k != face && geometry_->segment_meets(k, p, q, ip, iq)) return false;
   return true;
 }
 
@@ -397,11 +403,10 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
   if (options_.certify) recorder.emplace();
   long crossed = 0;
   for (const int face : target) {
-    const auto& t = beyond_[static_cast<size_t>(face)];
-    if (!t) continue;  // no part of the face beyond the source: no line reaches it
+    if (!beyond_[static_cast<size_t>(face)]) continue;  // no part of the face beyond the source: no line reaches it
     // The face, or the pieces an occluder crossing it cuts it into: lines
     // through the cut are a null set, so the pieces' answers are the face's.
-    std::vector<Polygon> pieces = {*t};
+    std::vector<Polygon> pieces = {beyond(face)};
     while (!pieces.empty() && !(answer.visible && options_.early_exit)) {
       const Polygon piece = std::move(pieces.back());
       pieces.pop_back();
@@ -410,7 +415,7 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
       } catch (const CrossingOccluder& c) {
         if (answer.visible) break;  // a witness already: nothing to redo
         if (recorder) ++crossed;    // the recorded trees are for the whole face: no certificate
-        const Polygon& o = *beyond_[static_cast<size_t>(c.polygon)];
+        const Polygon& o = beyond(c.polygon);
         const Normal3 nn = newell_normal(o);
         const Vec3 n{nn.x, nn.y, nn.z}, m{-nn.x, -nn.y, -nn.z};
         const Rat offset = dot(n, o.vertices[0]);
@@ -437,36 +442,41 @@ void VisibilityQuery::search_piece(int face, const Polygon& piece,
   auto cull_start = Clock::now();
   const long back_faces_before = st.back_faces;
   Search s(source_, piece, face, options_, st, recorder);
-  candidates.clear();
   long kept = 0;
+  // The piece lies in the face's plane: an occluder with every vertex in
+  // it is coplanar (Search::add), which intervals mostly rule out.
+  auto coplanar_with_face = [&](int k) {
+    const Polygon& o = beyond(k);
+    const auto& iv = beyond_vertices(k);
+    for (size_t i = 0; i < iv.size(); ++i)
+      if (geometry_->side(face, o.vertices[i], iv[i]) != 0) return false;
+    return true;
+  };
+  auto consider = [&](int k) {
+    if (k == face || !beyond_[static_cast<size_t>(k)]) return;  // the target's other faces occlude too
+    if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
+      ++st.back_faces;
+      return;
+    }
+    ++kept;
+    if (coplanar_with_face(k)) return;
+    s.add(k, beyond(k), beyond_[static_cast<size_t>(k)] == 2 ? clipped_edges(k) : geometry_->edges(k));
+  };
+  candidates.clear();
   if (options_.shaft_culling) {
     const Shaft shaft(source_, piece);
-    boxes_.overlapping(shaft.box(), candidates);
-    for (int& c : candidates) c = boxed_[static_cast<size_t>(c)];
+    geometry_->boxes().overlapping(shaft.box(), candidates);
     std::sort(candidates.begin(), candidates.end());  // file order, as without culling
     for (const int k : candidates) {
-      if (k == face) continue;  // the target's other faces occlude too: the witness then sees this face first
-      const Polygon& o = *beyond_[static_cast<size_t>(k)];
-      if (shaft.misses(o)) continue;
-      if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
-        ++st.back_faces;
-        continue;
-      }
-      s.add(k, o);
-      ++kept;
+      if (k == face || !beyond_[static_cast<size_t>(k)]) continue;
+      if (beyond_[static_cast<size_t>(k)] == 2 && !overlap(clipped(k).box, shaft.box())) continue;
+      if (shaft.misses(beyond(k), beyond_vertices(k))) continue;
+      consider(k);
     }
   } else {
-    for (const int k : boxed_) {
-      if (k == face) continue;
-      if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
-        ++st.back_faces;
-        continue;
-      }
-      s.add(k, *beyond_[static_cast<size_t>(k)]);
-      ++kept;
-    }
+    for (int k = 0; k < static_cast<int>(scene_.polygons.size()); ++k) consider(k);
   }
-  st.culled += static_cast<long>(boxed_.size()) - 1 - kept - st.back_faces + back_faces_before;
+  st.culled += beyond_count_ - 1 - kept - st.back_faces + back_faces_before;
   st.seconds_cull += since(cull_start);
   const auto search_start = Clock::now();
   for (const int sigma : {+1, -1})

@@ -28,11 +28,14 @@
 #include "exact/core/scene.hpp"
 #include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
+#include "exact/query/scene_geometry.hpp"
 #include "exact/query/shaft.hpp"
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace psp {
@@ -85,11 +88,14 @@ struct VisibleAnswer {
 
 class VisibleRecorder;  // visible_record.hpp: the proof of a HIDDEN answer, while it is searched
 
-// Queries against one scene and one source: the clipping and the box
-// hierarchy are made once, for a PVS's many targets. The scene must outlive it.
+// Queries against one scene and one source: the clipping is made once, for
+// a PVS's many targets, and what does not depend on the source
+// (SceneGeometry) can be shared by several sources. The scene must outlive it.
 class VisibilityQuery {
  public:
   VisibilityQuery(const Scene& scene, const Source& source, const VisibleOptions& options = {});
+  VisibilityQuery(std::shared_ptr<const SceneGeometry> geometry, const Source& source,
+                  const VisibleOptions& options = {});
   // Throws std::invalid_argument for a target outside the scene or an empty
   // target. An occluder crossing a target face cuts it into pieces, each
   // searched alone (VisibleStats::target_pieces).
@@ -107,14 +113,29 @@ class VisibilityQuery {
   // One target face, or a piece of it, searched with its shaft's occluders.
   void search_piece(int face, const Polygon& piece, bool drop_back_faces,
                     std::vector<int>& candidates, VisibleAnswer& answer, VisibleRecorder* recorder) const;
+  // A polygon crossing the source's plane: its part beyond, as the search
+  // and the culling see it. Made on first use (a source's plane may cut
+  // many polygons that no shaft holds); safe from several threads.
+  struct Clipped {
+    std::unique_ptr<std::once_flag> part_once = std::make_unique<std::once_flag>();
+    std::unique_ptr<std::once_flag> edges_once = std::make_unique<std::once_flag>();
+    mutable Polygon part;
+    mutable std::vector<Interval3> vertices;
+    mutable Box box;
+    mutable std::vector<Hyperplane<Int>> edges;
+  };
+  const Clipped& clipped(int k) const;                    // beyond_[k] == 2: part, vertices, box
+  const std::vector<Hyperplane<Int>>& clipped_edges(int k) const;
+  std::shared_ptr<const SceneGeometry> geometry_;
   const Scene& scene_;
   Source source_;
   VisibleOptions options_;
-  std::vector<std::optional<Polygon>> beyond_;  // per polygon: its part beyond the source's plane
-  std::vector<int> boxed_;                      // polygons with a part beyond, in box-tree order
-  BoxTree boxes_;
-  BoxTree all_boxes_;     // every polygon, whole: for the witness's segment
+  std::vector<signed char> beyond_;  // per polygon: 1 wholly beyond the source's plane, 2 crossing it, 0 neither
+  std::unordered_map<int, Clipped> clipped_;  // the polygons with beyond_ == 2
+  long beyond_count_ = 0;                     // polygons with a part beyond
   std::vector<bool> in_plane_;  // polygons in the source's plane (never occluders)
+  const Polygon& beyond(int k) const;                     // the part beyond (beyond_[k] != 0)
+  const std::vector<Interval3>& beyond_vertices(int k) const;
   std::vector<bool> back_face_;  // back faces of closed meshes (options_.back_faces)
   long behind_ = 0;
   double setup_seconds_ = 0;
