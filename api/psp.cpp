@@ -82,6 +82,10 @@ Scene scene_from_mesh(std::vector<Point3> vertices, const std::vector<std::vecto
 Window window_from_string(const std::string& text) { return parse_window(text); }
 
 Tree build(const Scene& scene, const Window& window, const BuildOptions& options) {
+  return build(scene, source_of(window), options);
+}
+
+Tree build(const Scene& scene, const Source& source, const BuildOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   PipelineOptions o;
   o.arith = options.arithmetic;
@@ -99,7 +103,7 @@ Tree build(const Scene& scene, const Window& window, const BuildOptions& options
     o.certificate = &certificate;
     o.certificate_open = visibility;
   }
-  PipelineResult r = build_tree(scene, window, o);
+  PipelineResult r = build_tree(scene, source, o);
   CertificateStats vcert;
   TrimResult t = timed_trim(r.tree, options.trim, o.certificate_open ? &certificate : nullptr, &vcert);
   Tree out;
@@ -142,8 +146,12 @@ View render(const Tree& tree, const ViewOptions& options) {
 }
 
 ViewOptions centre_view(const Window& window, int width, int height) {
+  return centre_view(source_of(window), width, height);
+}
+
+ViewOptions centre_view(const Source& source, int width, int height) {
   ViewOptions o;
-  o.eye = Point3{(window.x0 + window.x1) / 2, (window.y0 + window.y1) / 2, window.z};
+  o.eye = source_centre(source);
   o.width = width;
   o.height = height;
   return o;

@@ -1,5 +1,6 @@
 #include "checker/checker.hpp"
 #include "checker/guarded.hpp"
+#include "checker/header.hpp"
 
 #include "checker/lines.hpp"
 #include "checker/linalg.hpp"
@@ -33,10 +34,9 @@ TreeFile read_tree(Lines& in) {
   std::vector<std::string> tok;
   in.expect(tok, "PSPTREE", 2);
   if (tok[1].rfind("1.", 0) != 0) in.fail("unsupported tree format version '" + tok[1] + "' (1.x)");
-  in.expect(tok, "window", 6);
-  t.window = Window{in.rational(tok[1]), in.rational(tok[2]), in.rational(tok[3]),
-                    in.rational(tok[4]), in.rational(tok[5])};
-  if (!(t.window.x0 < t.window.x1) || !(t.window.y0 < t.window.y1)) in.fail("empty window");
+  const Header header = read_header(in);
+  t.source = header.source;
+  t.window = header.window;
   in.expect(tok, "lines", 2);
   t.lines = in.small(tok[1], 0, 100000000);
   in.expect(tok, "trim", 2);
@@ -152,7 +152,7 @@ class Checker {
       polygon_of_.push_back(e.polygon);
     }
     polygons_ = static_cast<int>(scene.polygons.size());
-    for (const auto& h : header_normals(tree.window)) header_.push_back(h);
+    header_ = source_header_normals(tree.source);  // k >= 3 normals, the corners' edge lines
     if (static_cast<long>(lines_.size()) != tree.lines)
       throw Reject{"the tree has " + std::to_string(tree.lines) + " lines, the scene " +
                    std::to_string(lines_.size())};
@@ -162,16 +162,17 @@ class Checker {
     std::vector<std::string> tok;
     cert_->expect(tok, "PSPCERT", 2);
     if (tok[1].rfind("1.", 0) != 0) cert_->fail("unsupported certificate version '" + tok[1] + "' (1.x)");
-    cert_->expect(tok, "window", 6);
-    const Window w{cert_->rational(tok[1]), cert_->rational(tok[2]), cert_->rational(tok[3]),
-                   cert_->rational(tok[4]), cert_->rational(tok[5])};
-    if (to_string(w) != to_string(tree_.window)) cert_->fail("the certificate's window is not the tree's");
+    const Header mine{tree_.source, tree_.window}, theirs = read_header(*cert_);
+    if (!same_header(theirs, mine))
+      cert_->fail(mine.window && theirs.window ? std::string("the certificate's window is not the tree's")
+                                               : "the certificate's header (" + describe(theirs) +
+                                                     ") is not the tree's (" + describe(mine) + ")");
     cert_->expect(tok, "lines", 2);
     if (cert_->small(tok[1], 0, 100000000) != static_cast<long>(lines_.size()))
       cert_->fail("the certificate's line count is not the scene's");
     sign_.assign(lines_.size(), 0);
     d_.nodes.emplace_back();
-    d_.nodes[0].facets = {0, 1, 2, 3};
+    for (size_t t = 0; t < header_.size(); ++t) d_.nodes[0].facets.push_back(static_cast<int>(t));
     std::vector<long> all(lines_.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<long>(i);
     derive(0, all);
@@ -225,7 +226,7 @@ class Checker {
   // two or more polygons split by separators until one polygon is first on
   // each piece, as the certificate's facts prove (proofs-notes/visibility-map.md).
   void derive_visibility() {
-    if (auto why = visibility_precondition(scene_, tree_.window)) throw Reject{"visibility: " + *why};
+    if (auto why = visibility_precondition(scene_, tree_.source)) throw Reject{"visibility: " + *why};
     cgv_ = tree_.trim == "CGV";
     Shape base = shape_of(0);
     if (cgv_) {

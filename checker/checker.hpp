@@ -12,11 +12,13 @@
 #pragma once
 
 #include "exact/core/scene.hpp"
+#include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
 
 #include <cstdint>
 #include <istream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,7 +42,9 @@ struct Verdict {
 
 // A tree as read from a PSPTREE file (docs/tree-format.md).
 struct TreeFile {
-  Window window;
+  // The header line: a window, or (format 1.2) a source polygon (header.hpp).
+  Source source;
+  std::optional<Window> window;
   long lines = 0;
   std::string trim;
   struct Node {

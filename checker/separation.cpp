@@ -57,21 +57,29 @@ bool in_one_plane(const Polygon& a, const Polygon& b) {
   return false;
 }
 
-std::optional<std::string> visibility_precondition(const Scene& scene, const Window& w) {
+std::optional<std::string> visibility_precondition(const Scene& scene, const Source& source) {
+  const bool window = window_of(source).has_value();  // a window keeps its own words
   for (size_t k = 0; k < scene.polygons.size(); ++k)
     for (const auto& v : scene.polygons[k].vertices)
-      if (!(v.z > w.z)) return "polygon " + std::to_string(k) + " is not strictly above the window";
-  // The vertical line up through the window's centre lies in the header
-  // cone with a positive d_z; the real lines of the cone form a connected
-  // set on which d_z never vanishes, so every one of them points up.
-  const Rat cx = (w.x0 + w.x1) / 2, cy = (w.y0 + w.y1) / 2;
-  const Vec6<Rat> x = plucker_rational(Point3{cx, cy, w.z}, Point3{cx, cy, w.z + 1});
-  for (const auto& h : header_normals(w)) {
+      if (!(height_above(source, v) > 0))
+        return "polygon " + std::to_string(k) +
+               (window ? " is not strictly above the window" : " is not strictly beyond the source's plane");
+  // The line from the corners' centroid along n_S (a window's: up through
+  // its centre) lies in the header cone with d . n_S > 0; the real lines of
+  // the cone form a connected set on which d . n_S never vanishes, so every
+  // one of them travels along n_S (proofs-notes/visibility-map.md §1).
+  const Point3 c = corner_centroid(source);
+  const Vec3& n = source.normal;
+  const Vec6<Rat> x = plucker_rational(c, Point3{c.x + n.x, c.y + n.y, c.z + n.z});
+  for (const auto& h : source_header_normals(source)) {
     Rat s = 0;
     for (int k = 0; k < 6; ++k) s += Rat(h[k]) * x[k];
-    if (s <= 0) return "the header cone does not hold the upward vertical line through the window";
+    if (s <= 0)
+      return window ? "the header cone does not hold the upward vertical line through the window"
+                    : "the header cone does not hold the line along n_S through the source's centroid";
   }
-  if (x[2] <= 0) return "the upward vertical line has no positive d_z";
+  if (n.x * x[0] + n.y * x[1] + n.z * x[2] <= 0)
+    return window ? "the upward vertical line has no positive d_z" : "the line along n_S has no positive d . n_S";
   return std::nullopt;
 }
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "exact/core/scene.hpp"
-#include "exact/core/window.hpp"
+#include "exact/core/source.hpp"
 
 #include <optional>
 #include <string>
@@ -20,9 +20,9 @@ std::optional<std::string> separation_defect(const Polygon& first, const Polygon
 // Do all vertices of both polygons lie in one plane?
 bool in_one_plane(const Polygon& a, const Polygon& b);
 
-// Why the scene and window do not fit the visibility trim (a polygon not
-// strictly above the window, or the header cone not holding the upward
-// lines), or nullopt.
-std::optional<std::string> visibility_precondition(const Scene& scene, const Window& w);
+// Why the scene and header do not fit the visibility trim (a polygon not
+// strictly beyond the source's plane -- for a window: above it --, or the
+// header cone not holding the lines along n_S), or nullopt.
+std::optional<std::string> visibility_precondition(const Scene& scene, const Source& source);
 
 }  // namespace psp::check

@@ -233,10 +233,6 @@ class Body {
   std::int64_t granted_ = 0;
 };
 
-bool same_corners(const Source& a, const Source& b) {
-  return a.corners.size() == b.corners.size() && std::equal(a.corners.begin(), a.corners.end(), b.corners.begin());
-}
-
 }  // namespace
 
 Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,

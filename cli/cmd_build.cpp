@@ -1,10 +1,11 @@
-// psp build SCENE.off | --random N --seed K  [--window ...] [--trim ...] [--json]
+// psp build SCENE.off | --random N --seed K  [--window ...|--source ...|--source-face K] [--trim ...] [--json]
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/json.hpp"
 #include "cli/limits.hpp"
 #include "cli/progress.hpp"
+#include "cli/query_options.hpp"
 #include "cli/scene_source.hpp"
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/exit_codes.hpp"
@@ -53,10 +54,10 @@ class NewDirectory {
 };
 
 // Writes DIR/scene.off and DIR/disagreements.jsonl (one leaf per line).
-void write_disagreements(const std::string& dir, const Scene& scene, const Window& window,
+void write_disagreements(const std::string& dir, const Scene& scene, const Source& source,
                          const PipelineResult& r) {
   make_directory(dir);
-  write_file_atomically(dir + "/scene.off", to_off(scene, &window));
+  write_file_atomically(dir + "/scene.off", scene_off_with_header(scene, source));
   std::string lines;
   for (const auto& d : r.leaves.disagreements) {
     JsonObject j;  // docs/schemas/build-disagreement-line.schema.json
@@ -72,6 +73,8 @@ void write_disagreements(const std::string& dir, const Scene& scene, const Windo
 
 int cmd_build(int argc, char** argv) {
   std::vector<OptionSpec> specs = scene_options();
+  const auto header_specs = header_options();
+  specs.insert(specs.begin() + 4, header_specs.begin(), header_specs.end());  // after --window
   specs.insert(specs.end(), {
       {"json", false, "print one JSON object on stdout (docs/schemas/build.schema.json)"},
       {"trim", true, trim_options_list() + " (default none; psp tables)"},
@@ -92,7 +95,10 @@ int cmd_build(int argc, char** argv) {
   Args args("build", argc, argv, 2, specs);
   if (args.has("help")) {
     std::cout << "usage: psp build SCENE.off|.obj|.ply|-|--random N [--seed K] [options]   (-: stdin)\n"
-              << Args::usage(specs) << kExitCodesHelp
+              << Args::usage(specs)
+              << "The header: --window, --source or --source-face (one of them), else the scene's\n"
+                 "psp-source comment, its psp-window comment, or the window below its bounding box.\n"
+              << kExitCodesHelp
               << "Output files appear only on exit 0; --certify exits 1 and writes nothing when\n"
                  "some fact could not be certified.\n";
     return kExitOk;
@@ -123,7 +129,8 @@ int cmd_build(int argc, char** argv) {
                  "psp build: stopped: the time limit (--time-limit " + args.get("time-limit") +
                      ") ran out; nothing written\n");
   const Scene scene = load_scene(args);
-  const Window window = choose_window(args, scene);
+  const Source source = choose_source(args, scene);  // a window: its source_of()
+  const std::optional<Window> window = window_of(source);
 
   Progress progress("build", !args.has("quiet"));
   o.progress = [&](long nodes, double fraction) {
@@ -145,7 +152,7 @@ int cmd_build(int argc, char** argv) {
   }
   PipelineResult r;
   try {
-    r = build_tree(scene, window, o);
+    r = build_tree(scene, source, o);
   } catch (const BuildLimitExceeded& e) {
     progress.finish();
     throw LimitError("psp build: stopped: " + std::string(e.what()) +
@@ -161,7 +168,7 @@ int cmd_build(int argc, char** argv) {
   const bool certified = cert_dir.empty() || uncertified == 0;
   if (!cert_dir.empty() && certified) {
     TemporaryFile scene_file(cert_dir + "/scene.off"), tree_file(cert_dir + "/tree.psptree");
-    scene_file.stream() << to_off(scene, &window);
+    scene_file.stream() << scene_off_with_header(scene, source);
     tree_file.stream() << tree_text(t.tree, mode, mode == Trim::None);
     TemporaryFile* const files[] = {&scene_file, &tree_file, cert.get()};
     commit_together(cert_dir, files, 3);
@@ -171,12 +178,13 @@ int cmd_build(int argc, char** argv) {
   }
   const TreeStats before = r.tree.stats(), after = t.tree.stats();
   if (certified && args.has("disagreements"))
-    write_disagreements(args.get("disagreements"), scene, window, r);
+    write_disagreements(args.get("disagreements"), scene, source, r);
 
   if (args.has("json")) {
     JsonObject j = json_document("build");
     j.add("scene", scene.source)
-        .add("window", to_string(window))
+        .raw("window", window ? json_quote(to_string(*window)) : "null")
+        .add("source", to_string(source))
         .add("faces", static_cast<long>(scene.polygons.size()))
         .add("lines_inserted", static_cast<long>(r.tree.lines.size()))
         .add("trim", to_string(mode))
@@ -238,7 +246,8 @@ int cmd_build(int argc, char** argv) {
   } else {
     std::printf("scene   %s (%zu faces, %zu edge lines)\n", scene.source.c_str(),
                 scene.polygons.size(), r.tree.lines.size());
-    std::printf("window  %s\n", to_string(window).c_str());
+    if (window) std::printf("window  %s\n", to_string(*window).c_str());
+    else std::printf("source  %s\n", to_string(source).c_str());
     std::printf("tree    %ld nodes, %ld leaves (%ld transparent), height %d\n", before.nodes,
                 before.leaves, before.transparent_leaves, before.height);
     if (mode != Trim::None)

@@ -4,6 +4,7 @@
 #include "cli/exit_status.hpp"
 #include "cli/input.hpp"
 #include "cli/json.hpp"
+#include "cli/query_options.hpp"
 #include "cli/scene_source.hpp"
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/json_read.hpp"
@@ -79,6 +80,8 @@ constexpr size_t kMaxLine = size_t{1} << 20;  // 1 MiB: far beyond any line of s
 
 int cmd_query(int argc, char** argv) {
   std::vector<OptionSpec> specs = scene_options();
+  const auto header_specs = header_options();
+  specs.insert(specs.begin() + 4, header_specs.begin(), header_specs.end());  // after --window
   specs.insert(specs.end(), {
       {"line", true, "px,py,pz,qx,qy,qz: the directed line p -> q (exact rationals)"},
       {"batch", false, "read JSON lines {\"line\": [px,py,pz,qx,qy,qz]} on stdin, answer each"},
@@ -91,7 +94,9 @@ int cmd_query(int argc, char** argv) {
     std::cout << "usage: psp query SCENE --line px,py,pz,qx,qy,qz\n       psp query SCENE --batch < lines.jsonl\n"
                  "SCENE may be - (stdin), but not with --batch, which reads stdin.\n"
               << Args::usage(specs)
-              << "A line through the window (in_tree) gets its leaf; any other line gets \"leaf\": null,\n"
+              << "The tree's header: as psp build's (--window, --source, --source-face, the scene's comments).\n"
+                 "A line through the window or source along n_S (in_tree) gets its leaf; any other line gets\n"
+                 "\"leaf\": null,\n"
                  "its stabbed polygons from its own edge-line signs, and \"visible\": null.\n"
                  "--batch: JSON Lines out, one per input line (docs/schemas/query-batch-line.schema.json);\n"
                  "lines of at most 1 MiB, no NUL bytes; a bad line gets {\"error\": ...} and the\n"
@@ -104,7 +109,7 @@ int cmd_query(int argc, char** argv) {
   if (args.has("batch") && !args.positional().empty())
     claim_stdin("query", {{"the scene", args.positional()[0]}, {"--batch", "-"}});
   const Scene scene = load_scene(args);
-  const Window window = choose_window(args, scene);
+  const Source source = choose_source(args, scene);
   Trim mode;
   try {
     mode = parse_trim(args.get("trim", "none"));
@@ -113,7 +118,7 @@ int cmd_query(int argc, char** argv) {
   }
   PipelineOptions o;
   o.leaves.skeleton = false;
-  const PspTree tree = trim(build_tree(scene, window, o).tree, mode);
+  const PspTree tree = trim(build_tree(scene, source, o).tree, mode);
   if (args.has("line")) {
     std::vector<std::string> parts;
     std::stringstream ss(args.get("line"));

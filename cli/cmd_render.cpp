@@ -4,10 +4,12 @@
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/input.hpp"
+#include "cli/query_options.hpp"
 #include "cli/render_query.hpp"
 #include "cli/scene_source.hpp"
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/exit_codes.hpp"
+#include "exact/core/header_line.hpp"
 #include "exact/tools/pictures/export.hpp"
 #include "exact/tools/pictures/render.hpp"
 #include "exact/tools/pictures/scene_picture.hpp"
@@ -73,7 +75,7 @@ std::pair<int, int> image_size(const std::string& text) {
 }
 
 // The tree to answer from: the file's, or one built now (V by default).
-PspTree load_or_build(const Args& args, const Scene& scene, const Window& window,
+PspTree load_or_build(const Args& args, const Scene& scene, const Source& source,
                       const std::unique_ptr<check::TreeFile>& file) {
   if (file) {
     try {
@@ -89,22 +91,22 @@ PspTree load_or_build(const Args& args, const Scene& scene, const Window& window
     throw UsageError(std::string("psp render: ") + e.what());
   }
   if (mode == Trim::V || mode == Trim::CGV)
-    if (auto why = visibility_unsupported(scene, window))
+    if (auto why = visibility_unsupported(scene, source))
       throw UsageError("psp render: " + *why + " (--trim cg renders without the visibility map)");
   PipelineOptions o;
   o.leaves.skeleton = false;
   o.leaves.emptiness = mode == Trim::G || mode == Trim::CG || mode == Trim::CGV;  // G needs it, V does not
-  return trim(build_tree(scene, window, o).tree, mode);
+  return trim(build_tree(scene, source, o).tree, mode);
 }
 
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
   std::vector<OptionSpec> specs = {
-      {"window", true, "x0,y0,x1,y1,z (exact rationals); default: the tree file's, else the scene's"},
+      {"window", true, "x0,y0,x1,y1,z (exact rationals); default: the tree file's header, else the scene's (as psp build)"},
       {"tree", true, "answer from this tree file (docs/tree-format.md); default: build the tree now"},
       {"trim", true, "without --tree: the tree to build, v (default), cgv, none, c, g or cg"},
-      {"view", true, "x,y,z: the eye, strictly inside the window (default: the window's centre)"},
+      {"view", true, "x,y,z: the eye, strictly inside the window or source (default: its centre)"},
       {"size", true, "WxH pixels (default 256x256; the scene picture 640x480)"},
       {"fov", true, "half-width of the field of view, an exact rational > 0 (default 1: 90 degrees)"},
       {"what", true, "view (default: the eye's view, answered by the tree), scene (a 3-D picture), or pvs / "
@@ -162,27 +164,29 @@ int cmd_render(int argc, char** argv) {
       throw UsageError(std::string("psp render: ") + e.what());
     }
   }
-  Window window;
-  try {
-    window = args.has("window") ? parse_window(args.get("window")) : file ? file->window : default_window(scene);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("psp render: ") + e.what());
+  // The header: the tree file's; an explicit --window, --source or
+  // --source-face must be it. Without a file, as psp build chooses.
+  const bool given = args.has("window") || args.has("source") || args.has("source-face");
+  const Source source = file && !given ? file->source : choose_source(args, scene);
+  if (file && !same_corners(source, file->source)) {
+    const auto w = window_of(source), fw = window_of(file->source);
+    throw UsageError(w && fw ? "psp render: --window " + to_string(*w) + " is not the tree file's window " +
+                                   to_string(*fw)
+                             : "psp render: the " + describe_header(source) + " is not the tree file's " +
+                                   describe_header(file->source));
   }
-  if (file && to_string(window) != to_string(file->window))
-    throw UsageError("psp render: --window " + to_string(window) + " is not the tree file's window " +
-                     to_string(file->window));
   if (args.has("view")) {
     const auto v = rationals("view", args.get("view"), 3);
     view.eye = {v[0], v[1], v[2]};
   } else {
-    view.eye = {(window.x0 + window.x1) / 2, (window.y0 + window.y1) / 2, window.z};
+    view.eye = source_centre(source);
   }
-  if (const std::string why = view_problem(window, view); !why.empty()) throw UsageError("psp render: " + why);
+  if (const std::string why = view_problem(source, view); !why.empty()) throw UsageError("psp render: " + why);
 
   // The tree (and the view) only when something needs them.
   const bool need_view = what == "view" || !export_kind.empty();
   std::unique_ptr<PspTree> tree;
-  if (need_view || args.has("dot")) tree = std::make_unique<PspTree>(load_or_build(args, scene, window, file));
+  if (need_view || args.has("dot")) tree = std::make_unique<PspTree>(load_or_build(args, scene, source, file));
   View v;
   if (need_view) v = render_view(*tree, scene, view);
 
@@ -199,10 +203,10 @@ int cmd_render(int argc, char** argv) {
     ScenePictureOptions so;
     if (args.has("size")) so.width = view.width, so.height = view.height;
     so.view = view;
-    stage(args.get("out"), out_kind == "png" ? png_bytes(scene_image(scene, window, so)) : scene_svg(scene, window, so));
+    stage(args.get("out"), out_kind == "png" ? png_bytes(scene_image(scene, source, so)) : scene_svg(scene, source, so));
   }
   const std::string about = "view from " + to_string(view.eye.x) + "," + to_string(view.eye.y) + "," +
-                            to_string(view.eye.z) + ", window " + to_string(window);
+                            to_string(view.eye.z) + ", " + describe_header(source);
   if (export_kind == "obj") stage(args.get("export-visible"), obj_text(scene, v.polygons_seen, {}, about));
   if (export_kind == "ply") stage(args.get("export-visible"), ply_text(scene, v.polygons_seen, {}, about));
   if (args.has("dot")) stage(args.get("dot"), tree_dot(*tree, dot_depth));

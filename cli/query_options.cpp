@@ -41,12 +41,17 @@ std::vector<Point3> polygon_argument(const Args& args, const std::string& option
 
 }  // namespace
 
-std::vector<OptionSpec> source_options() {
+std::vector<OptionSpec> header_options() {
   return {
       {"source", true, "x,y,z;x,y,z;... or a one-face OFF file: the source polygon (lines leave it along n_S)"},
       {"source-face", true, "K: face K of the scene is the source"},
-      {"objects", true, "faces (default), groups, components or ranges:A-B,C-D: the scene's objects"},
   };
+}
+
+std::vector<OptionSpec> source_options() {
+  std::vector<OptionSpec> out = header_options();
+  out.push_back({"objects", true, "faces (default), groups, components or ranges:A-B,C-D: the scene's objects"});
+  return out;
 }
 
 std::vector<OptionSpec> target_options() {

@@ -13,6 +13,9 @@ namespace psp::cli {
 
 // --source, --source-face, --objects (and, for visible, the target's).
 std::vector<OptionSpec> source_options();
+// --source and --source-face alone: the header of psp build and psp query
+// (with --window from scene_options(); choose_source picks one).
+std::vector<OptionSpec> header_options();
 std::vector<OptionSpec> target_options();
 
 // The scene with the objects of --objects (a mesh file's faces, groups,

@@ -4,6 +4,7 @@
 #include "cli/args.hpp"
 #include "exact/core/mesh_scene.hpp"
 #include "exact/core/scene.hpp"
+#include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
 
 #include <vector>
@@ -29,5 +30,10 @@ Scene load_scene(const Args& args);
 
 // --window if given, else the scene's default (exact/core/window.hpp).
 Window choose_window(const Args& args, const Scene& scene);
+
+// The OFF text of a scene with the tree's header as its comment: SPEC §2's
+// "# psp-window:" for a window (as always), else "# psp-source:" with the
+// source's corners, so that the file alone gives the same tree again.
+std::string scene_off_with_header(const Scene& scene, const Source& source);
 
 }  // namespace psp::cli

@@ -228,7 +228,7 @@ bool solver_agrees(const Scene& scene, const std::string& tree) {
   } catch (const std::exception&) {
     return false;
   }
-  const CertifiedTree c = certified_tree(scene, f.window, trim);
+  const CertifiedTree c = certified_tree(scene, f.source, trim);
   return c.ok && tree_meaning(tree, true) == tree_meaning(c.tree, f.has_records);
 }
 

@@ -26,7 +26,9 @@ std::string separator_meaning(const check::TreeFile::Separator& s) {
 std::optional<std::string> tree_meaning(const check::TreeFile& t, bool with_records) {
   if (check::structure_defect(t)) return std::nullopt;
   std::ostringstream o;
-  o << "window " << to_string(t.window) << " lines " << t.lines << " trim " << t.trim << '\n';
+  // The header's meaning is its corners (a window's line or a source line
+  // with repeated or collinear vertices that read as the same corners).
+  o << "header " << to_string(t.source) << " lines " << t.lines << " trim " << t.trim << '\n';
   std::vector<std::string> seps;
   for (const auto& s : t.separators) seps.push_back(separator_meaning(s));
   std::set<std::string> table(seps.begin(), seps.end());

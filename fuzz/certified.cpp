@@ -11,6 +11,10 @@
 namespace psp::fuzz {
 
 CertifiedTree certified_tree(const Scene& scene, const Window& window, Trim mode) {
+  return certified_tree(scene, source_of(window), mode);
+}
+
+CertifiedTree certified_tree(const Scene& scene, const Source& window, Trim mode) {
   CertifiedTree c;
   const bool visibility = mode == Trim::V || mode == Trim::CGV;
   if (visibility)

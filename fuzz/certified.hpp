@@ -3,6 +3,7 @@
 #pragma once
 
 #include "exact/core/scene.hpp"
+#include "exact/core/source.hpp"
 #include "exact/tree/trim.hpp"
 #include "exact/core/window.hpp"
 
@@ -20,5 +21,7 @@ struct CertifiedTree {
 // Never throws for an unsupported scene (V/CGV need polygons above the
 // window with separating planes): ok = false and why.
 CertifiedTree certified_tree(const Scene& scene, const Window& window, Trim mode);
+// The same for any source polygon's header (a window's: the same files).
+CertifiedTree certified_tree(const Scene& scene, const Source& source, Trim mode);
 
 }  // namespace psp::fuzz

@@ -24,7 +24,7 @@ py::array_t<T> plane(const psp::View& v, const std::function<T(const psp::ViewPi
 }
 
 psp::View render(const psp::Tree& t, py::handle eye, int width, int height, py::handle fov) {
-  psp::ViewOptions o = psp::centre_view(t.window(), width, height);
+  psp::ViewOptions o = psp::centre_view(t.source(), width, height);
   if (!eye.is_none()) o.eye = to_point(eye, "eye");
   if (!fov.is_none()) o.half_width = to_rat(fov, "fov");
   py::gil_scoped_release release;

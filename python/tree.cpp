@@ -37,6 +37,20 @@ psp::Tree build(const psp::Scene& scene, const psp::Window& window, const std::s
   return psp::build(scene, window, o);
 }
 
+psp::Tree build_source(const psp::Scene& scene, const std::string& source, const std::string& trim,
+                       const std::string& arithmetic, bool certify, long max_nodes, double time_limit) {
+  const psp::Source s = psp::parse_source(source);  // std::invalid_argument becomes ValueError
+  psp::BuildOptions o;
+  o.trim = psp::parse_trim(trim);
+  o.arithmetic = psp::parse_arith(arithmetic);
+  o.certify = certify;
+  if (max_nodes < 0 || time_limit < 0) throw std::invalid_argument("max_nodes and time_limit must be >= 0");
+  o.max_nodes = max_nodes;
+  o.time_limit = time_limit;
+  py::gil_scoped_release release;
+  return psp::build(scene, s, o);
+}
+
 // One line's answer, with a message that names the line in a batch.
 psp::QueryResult query(const psp::Tree& t, const psp::Point3& p, const psp::Point3& q, size_t row) {
   try {
@@ -106,7 +120,17 @@ void bind_tree(py::module_& m) {
   py::class_<psp::Tree>(m, "Tree", "A built PSP tree together with its scene (psp.build).")
       .def_property_readonly("stats", &stats, "leaves, nodes, height, transparent_leaves.")
       .def_property_readonly("trim", [](const psp::Tree& t) { return psp::to_string(t.trim()); })
-      .def_property_readonly("window", &psp::Tree::window)
+      .def_property_readonly(
+          "window", [](const psp::Tree& t) { return t.window(); },
+          "The header's window (SPEC §2), or None when the header is another source polygon.")
+      .def_property_readonly(
+          "source",
+          [](const psp::Tree& t) {
+            py::list out;
+            for (const auto& c : t.source().corners) out.append(to_python(c));
+            return out;
+          },
+          "The header's corners [(x, y, z), ...] as Fractions (a window's four, counter-clockwise from +z).")
       .def_property_readonly("scene", &psp::Tree::scene)
       .def_property_readonly("seconds", &psp::Tree::seconds, "Build time, trims included.")
       .def_property_readonly("certificate", &psp::Tree::certificate,
@@ -131,6 +155,8 @@ void bind_tree(py::module_& m) {
       });
 
   m.def("_build", &build, py::arg("scene"), py::arg("window"), py::arg("trim"), py::arg("arithmetic"),
+        py::arg("certify"), py::arg("max_nodes"), py::arg("time_limit"));
+  m.def("_build_source", &build_source, py::arg("scene"), py::arg("source"), py::arg("trim"), py::arg("arithmetic"),
         py::arg("certify"), py::arg("max_nodes"), py::arg("time_limit"));
 }
 

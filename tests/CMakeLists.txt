@@ -29,6 +29,7 @@ add_executable(psp_tests
   test_query_fuzz.cpp
   test_back_faces.cpp
   test_query_scenes.cpp
+  test_tree_source.cpp
 )
 # Certified from-region answers (issue 12): psp visible --certify, psp check --visible.
 target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.cpp)

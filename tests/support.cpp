@@ -93,9 +93,13 @@ Polygon polygon_of(const std::vector<Point3>& vertices) {
 }
 
 std::vector<int> cgv_visible_faces(const Scene& scene, const Window& window) {
+  return cgv_visible_faces(scene, source_of(window));
+}
+
+std::vector<int> cgv_visible_faces(const Scene& scene, const Source& source) {
   PipelineOptions o;
   o.leaves.emptiness = true;
-  const PspTree cgv = timed_trim(build_tree(scene, window, o).tree, Trim::CGV).tree;
+  const PspTree cgv = timed_trim(build_tree(scene, source, o).tree, Trim::CGV).tree;
   std::vector<int> seen;
   for (const auto& n : cgv.nodes)
     if (n.is_leaf() && n.visible >= 0 && n.emptiness == Emptiness::NonEmpty) seen.push_back(n.visible);

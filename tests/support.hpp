@@ -5,6 +5,7 @@
 #include "exact/core/random_scene.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/tree/tree.hpp"
+#include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
 
 #include <optional>
@@ -62,5 +63,7 @@ Polygon polygon_of(const std::vector<Point3>& vertices);
 // The faces some non-empty leaf of the CGV tree of the window sees: the
 // full visibility map's answer to SPEC §8's question for that window.
 std::vector<int> cgv_visible_faces(const Scene& scene, const Window& window);
+// The same for any source polygon (the tree's header, SPEC §8).
+std::vector<int> cgv_visible_faces(const Scene& scene, const Source& source);
 
 }  // namespace psp::test

@@ -329,8 +329,8 @@ TEST_CASE("a window changed in both files can be a right tree: the oracle asks t
   CHECK(run(s, tree, slurp(data_path(dir + "certificate.pspcert"))).verified);
   std::istringstream in(tree);
   const auto f = check::read_tree_file(in, "tree");
-  CHECK(to_string(f.window) != to_string(default_window(s)));
-  const auto c = fuzz::certified_tree(s, f.window, Trim::CG);
+  CHECK(to_string(*f.window) != to_string(default_window(s)));
+  const auto c = fuzz::certified_tree(s, *f.window, Trim::CG);
   REQUIRE(c.ok);
   CHECK(fuzz::tree_meaning(tree) == fuzz::tree_meaning(c.tree));
 }

@@ -24,10 +24,10 @@ OracleReport run_oracle(const PspTree& t, const Scene& s, std::uint64_t seed, in
   SplitMix64 rng(seed);
   OracleReport r;
   for (int i = 0; i < samples; ++i) {
-    const TestLine tl = random_window_line(rng, t.window);
+    const TestLine tl = random_window_line(rng, *t.window);
     const Vec6<Int> l = plucker_integer(tl.p, tl.q);
     // Inside the header: all four window sides positive.
-    for (const auto& h : header_normals(t.window)) REQUIRE(sign(dot(h, l)) > 0);
+    for (const auto& h : header_normals(*t.window)) REQUIRE(sign(dot(h, l)) > 0);
     const auto leaf = locate_leaf(t, l);
     bool degenerate = !leaf;
     for (const auto& e : t.lines) degenerate = degenerate || sign(side(l, e.plucker)) == 0;

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "exact/core/scene.hpp"
+#include "exact/core/source.hpp"
 #include "exact/core/version.hpp"
 #include "exact/core/window.hpp"
 #include "exact/tools/audit.hpp"
@@ -30,6 +31,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,7 +88,10 @@ class Tree {
   /// The tree, trimmed as asked.
   const PspTree& tree() const { return tree_; }
   const Scene& scene() const { return *scene_; }
-  const Window& window() const { return tree_.window; }
+  /// The header: the source polygon (SPEC §8; a window's four corners).
+  const Source& source() const { return tree_.source; }
+  /// The window when the header is one (SPEC §2), else none.
+  const std::optional<Window>& window() const { return tree_.window; }
   Trim trim() const { return trim_; }
   TreeStats stats() const { return tree_.stats(); }
   double seconds() const { return seconds_; }
@@ -104,7 +109,7 @@ class Tree {
   long uncertified() const { return uncertified_; }
 
  private:
-  friend Tree build(const Scene&, const Window&, const BuildOptions&);
+  friend Tree build(const Scene&, const Source&, const BuildOptions&);
   std::shared_ptr<const Scene> scene_;
   PspTree tree_;
   Trim trim_ = Trim::None;
@@ -118,6 +123,10 @@ class Tree {
 /// CGV: polygons that reach the window's plane or overlap), and
 /// BuildLimitExceeded when a limit of the options is reached.
 Tree build(const Scene& scene, const Window& window, const BuildOptions& options = {});
+/// The same behind any convex planar source polygon (SPEC §8: make_source,
+/// parse_source): its k edge lines are the header, the tree's lines cross it
+/// along n_S. A window's source_of() gives the window's tree, node for node.
+Tree build(const Scene& scene, const Source& source, const BuildOptions& options = {});
 
 // ------------------------------------------------- from-region queries ---
 
@@ -151,6 +160,8 @@ PvsResult pvs(const Scene& scene, const ViewCell& cell, const PvsOptions& option
 View render(const Tree& tree, const ViewOptions& options);
 /// The options of a view from the window's centre.
 ViewOptions centre_view(const Window& window, int width = 256, int height = 256);
+/// The same from a source's centre (its corners' centroid), looking along n_S.
+ViewOptions centre_view(const Source& source, int width = 256, int height = 256);
 /// Writes the view's picture, PNG or SVG by the extension of `path`
 /// (atomically: the file is complete or absent).
 void save_view(const View& view, const std::string& path);

@@ -1,5 +1,6 @@
 #include "exact/certify/certify.hpp"
 
+#include "exact/core/header_line.hpp"
 #include "exact/core/version.hpp"
 
 #include <algorithm>
@@ -256,10 +257,10 @@ CertifyingEngine::CertifyingEngine(std::ostream& out, LeafAnalysisOptions option
 
 CertifyingEngine::Cell CertifyingEngine::root(const PspTree& t) {
   tree_ = &t;
-  out_ << "PSPCERT 1.0\n" << kProducerComment;  // a comment: the checker never reads it
-  out_ << "window " << to_string(t.window.x0) << ' ' << to_string(t.window.y0) << ' '
-       << to_string(t.window.x1) << ' ' << to_string(t.window.y1) << ' '
-       << to_string(t.window.z) << '\n';
+  // 1.1 only for a source line (docs/certificate-format.md).
+  out_ << "PSPCERT 1." << certificate_minor_version(t.source) << '\n'
+       << kProducerComment;  // a comment: the checker never reads it
+  out_ << header_line(t.source);
   out_ << "lines " << t.lines.size() << '\n';
   return inner.root(t);
 }

@@ -6,7 +6,9 @@ add_library(psp_core
   text_input.cpp face_check.cpp mesh.cpp mesh_off.cpp mesh_obj.cpp ply_header.cpp mesh_ply.cpp
   triangulate.cpp vertex_ids.cpp mesh_objects.cpp mesh_scene.cpp mesh_edges.cpp
   # Query scenes (issue 12): the query comments, city, terrain, apertures.
-  query_hints.cpp query_scenes.cpp city_scene.cpp terrain_scene.cpp aperture_scenes.cpp source.cpp)
+  query_hints.cpp query_scenes.cpp city_scene.cpp terrain_scene.cpp aperture_scenes.cpp source.cpp
+  # The tree's header: a window or a source polygon (issue 12).
+  header_line.cpp)
 add_library(psp::core ALIAS psp_core)
 target_include_directories(psp_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>

@@ -61,6 +61,31 @@ Source source_of(const Window& w) {
   return make_source({{w.x0, w.y0, w.z}, {w.x1, w.y0, w.z}, {w.x1, w.y1, w.z}, {w.x0, w.y1, w.z}});
 }
 
+std::optional<Window> window_of(const Source& s) {
+  const auto& c = s.corners;
+  if (c.size() != 4) return std::nullopt;
+  const Window w{c[0].x, c[0].y, c[2].x, c[2].y, c[0].z};
+  if (!(w.x0 < w.x1) || !(w.y0 < w.y1)) return std::nullopt;
+  const Point3 want[4] = {{w.x0, w.y0, w.z}, {w.x1, w.y0, w.z}, {w.x1, w.y1, w.z}, {w.x0, w.y1, w.z}};
+  for (int i = 0; i < 4; ++i)
+    if (!(c[static_cast<size_t>(i)] == want[i])) return std::nullopt;
+  return w;
+}
+
+bool same_corners(const Source& a, const Source& b) {
+  if (a.corners.size() != b.corners.size()) return false;
+  for (size_t i = 0; i < a.corners.size(); ++i)
+    if (!(a.corners[i] == b.corners[i])) return false;
+  return true;
+}
+
+Point3 corner_centroid(const Source& s) {
+  Rat x = 0, y = 0, z = 0;
+  for (const auto& p : s.corners) x += p.x, y += p.y, z += p.z;
+  const Rat k(static_cast<long>(s.corners.size()));
+  return {x / k, y / k, z / k};
+}
+
 Source parse_source(const std::string& text) { return make_source(parse_source_hint(text)); }
 
 std::string to_string(const Source& s) { return source_hint(s.corners); }

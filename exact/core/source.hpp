@@ -10,13 +10,14 @@
 #include "exact/core/plucker.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/core/vec3.hpp"
+#include "exact/core/window.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace psp {
 
-struct Window;
 
 struct Source {
   std::vector<Point3> corners;  // k >= 3, strictly convex, counter-clockwise about normal
@@ -27,6 +28,14 @@ struct Source {
 // corners once repeated and collinear vertices go, not planar, not convex.
 Source make_source(const std::vector<Point3>& vertices);
 Source source_of(const Window& window);  // the window's four corners
+// The window whose source_of() this source is (the same corners in the same
+// order, from (x0,y0) counter-clockwise seen from +z), or nullopt: a tree
+// with such a header writes SPEC §2's window line (exact/core/header_line.hpp).
+std::optional<Window> window_of(const Source& source);
+// The same corners in the same order: the same header, constraint for constraint.
+bool same_corners(const Source& a, const Source& b);
+// The average of the corners: strictly inside a convex source.
+Point3 corner_centroid(const Source& source);
 
 // "x,y,z;x,y,z;..." (exact rationals), as make_source takes it.
 Source parse_source(const std::string& text);

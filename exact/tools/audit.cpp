@@ -82,7 +82,7 @@ std::string split_meaning(long split, long lines, const std::vector<Separator>& 
 AuditReport audit_tree(const Scene& scene, const check::TreeFile& file) {
   const auto start = std::chrono::steady_clock::now();
   AuditReport report;
-  PspTree untrimmed = empty_tree(scene, file.window);
+  PspTree untrimmed = empty_tree(scene, file.source);
   if (static_cast<long>(untrimmed.lines.size()) != file.lines)
     throw std::invalid_argument("the tree file has " + std::to_string(file.lines) +
                                 " lines, the scene " + std::to_string(untrimmed.lines.size()));

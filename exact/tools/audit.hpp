@@ -24,7 +24,7 @@ struct AuditReport {
   double seconds = 0;
 };
 
-// Builds the exact tree of the scene in the file's window, trims it as the
+// Builds the exact tree of the scene in the file's header, trims it as the
 // file says, and compares node by node, top down (below a wrong split the
 // subtrees are not compared further).
 AuditReport audit_tree(const Scene& scene, const check::TreeFile& file);

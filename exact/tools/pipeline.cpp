@@ -65,9 +65,13 @@ void build_with_rays(Engine& e, const PipelineOptions& o, PipelineResult& r) {
 }  // namespace
 
 PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o) {
+  return build_tree(scene, source_of(window), o);
+}
+
+PipelineResult build_tree(const Scene& scene, const Source& source, const PipelineOptions& o) {
   const RoundToNearest rounding;
   PipelineResult r;
-  r.tree = empty_tree(scene, window);
+  r.tree = empty_tree(scene, source);
   if (o.certificate) {
     if (o.cut != CutMethod::Rays) throw std::invalid_argument("certificates need the ray cut test");
     if (o.arith == ArithMode::Double) throw std::invalid_argument("certificates need exact arithmetic");

@@ -61,6 +61,9 @@ struct PipelineResult {
   CertificateStats certificate;
 };
 
+// The tree of the scene behind the source (SPEC §8's header; a window is
+// its source_of(), the same tree and files).
+PipelineResult build_tree(const Scene& scene, const Source& source, const PipelineOptions& o);
 PipelineResult build_tree(const Scene& scene, const Window& window, const PipelineOptions& o);
 
 struct TrimResult {

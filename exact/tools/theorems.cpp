@@ -25,6 +25,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 #include <fstream>
 #include <sys/stat.h>
@@ -270,11 +271,13 @@ struct CellCount {
 };
 
 CellCount count_cells(const PspTree& t, const Arrangement& a, SplitMix64& g) {
-  const auto header = header_normals(t.window);
-  // A generic interior point to start: a random real line through the window.
+  const auto& header = t.header;
+  // A generic interior point to start: a random real line through the window
+  // (the theorems' trees are SPEC §7's, each with its default window).
+  if (!t.window) throw std::logic_error("count_cells: a tree without a window");
   std::vector<int> start;
   for (;;) {
-    const auto [p, q] = window_line(g, t.window);
+    const auto [p, q] = window_line(g, *t.window);
     const Vec6<Int> l = plucker_integer(p, q);
     start.clear();
     bool generic = true;

@@ -8,7 +8,7 @@
 namespace psp {
 
 PspTree tree_from_file(const Scene& scene, const check::TreeFile& file) {
-  PspTree t = empty_tree(scene, file.window);
+  PspTree t = empty_tree(scene, file.source);
   const long lines = static_cast<long>(t.lines.size()), polygons = static_cast<long>(scene.polygons.size());
   if (file.lines != lines)
     throw std::invalid_argument("the tree file has " + std::to_string(file.lines) + " edge lines, the scene " +

@@ -1,14 +1,13 @@
 #include "exact/tree/lp_engine.hpp"
 
 #include "exact/polyhedra/cone.hpp"
-#include "exact/core/window.hpp"
 
 namespace psp {
 
 LpEngine::Cell LpEngine::root(const PspTree& t) {
   tree_ = &t;
   Cell c;
-  for (const auto& h : header_normals(t.window)) c.constraints.push_back(h);
+  c.constraints = t.header;
   return c;
 }
 

@@ -1,6 +1,7 @@
 #include "exact/tree/query.hpp"
 
 #include "exact/core/polygon_normal.hpp"
+#include "exact/core/vec3.hpp"
 
 #include <stdexcept>
 
@@ -26,7 +27,7 @@ QueryResult query_line(const PspTree& tree, const Scene& scene, const Point3& p,
   const Vec6<Rat> line = plucker_rational(p, q);
   const Vec6<Int> li = primitive_integer_multiple(line);
   r.in_tree = true;
-  for (const auto& h : header_normals(tree.window)) r.in_tree = r.in_tree && sgn(dot(h, li)) > 0;
+  for (const auto& h : tree.header) r.in_tree = r.in_tree && sgn(dot(h, li)) > 0;
   r.through_window = r.in_tree;
   // The line's own side with every edge line: its stabbed set wherever the
   // tree's label does not apply.
@@ -60,8 +61,11 @@ QueryResult query_line(const PspTree& tree, const Scene& scene, const Point3& p,
   const std::vector<Stab> stabs = v >= 0 && !r.on_boundary && !tree.visibility
                                       ? tree.nodes[static_cast<size_t>(v)].stabs
                                       : label_from_signs(tree, sign);
-  // Hits count after the window, along the line's direction (d_z > 0 there).
-  const Rat t_window = r.through_window ? Rat((tree.window.z - p.z) / line[2]) : Rat(0);
+  // Hits count after the source, along the line's direction (d . n_S > 0
+  // there): p + t d crosses the source's plane at t_window.
+  const Vec3 d{line[0], line[1], line[2]};
+  const Rat t_window =
+      r.through_window ? Rat(height_above(tree.source, p) / -dot(tree.source.normal, d)) : Rat(0);
   int first = -1;  // index into r.stabbed
   for (const auto& s : stabs) {
     r.stabbed.push_back({s.polygon, s.direction,

@@ -16,16 +16,18 @@ struct QueryHit {
 };
 
 struct QueryResult {
-  bool through_window = false;  // crosses the window's interior towards +z
-  // Strictly inside the header cone (all four window sides > 0), the tree's
+  // Crosses the source's interior along n_S (a window's: towards +z); the
+  // name stays from when every header was a window.
+  bool through_window = false;
+  // Strictly inside the header cone (all k header sides > 0), the tree's
   // domain; for a line (a real point of Plücker space) the same as
-  // through_window. Only then is a leaf located.
+  // through_window (proofs-notes/from-region.md). Only then is a leaf located.
   bool in_tree = false;
   bool on_boundary = false;     // meets an edge line (a zero side), or lies on a split hyperplane
   int leaf = -1;                // the leaf (in_tree and not on a split hyperplane), else -1
   std::string path;             // '+'/'-' from the root
   std::vector<QueryHit> stabbed;   // polygons the line crosses (strictly)
-  std::optional<int> visible;      // the first stabbed polygon after the window
+  std::optional<int> visible;      // the first stabbed polygon beyond the source
   bool visible_tie = false;        // two stabbed polygons hit at the same point
   std::optional<int> leaf_visible;  // V trees: the visible polygon the leaf claims (-1: none)
 };
@@ -39,7 +41,7 @@ struct QueryResult {
 // signs (label_from_signs): the polygons whose edge sides all have one strict
 // sign, i.e. whose interior it crosses (SPEC §5, proofs-notes/stabbing.md).
 // Hit parameters are exact; `visible` is the first stabbed polygon beyond
-// the window, only for lines through the window.
+// the source (the window), only for lines through it.
 QueryResult query_line(const PspTree& tree, const Scene& scene, const Point3& p, const Point3& q);
 
 }  // namespace psp

@@ -4,15 +4,16 @@
 
 namespace psp {
 
-Cone<Int> header_cone(const Window& w) {
+Cone<Int> header_cone(const Source& s) {
   Cone<Int> c = whole_space<Int>();
-  for (const auto& h : header_normals(w)) add_halfspace(c, h);
+  for (const auto& h : source_header_normals(s)) add_halfspace(c, h);
   return c;
 }
 
+Cone<Int> header_cone(const Window& w) { return header_cone(source_of(w)); }
+
 std::vector<Vec6<Int>> node_constraints(const PspTree& t, std::int32_t node) {
-  std::vector<Vec6<Int>> out;
-  for (const auto& h : header_normals(t.window)) out.push_back(h);
+  std::vector<Vec6<Int>> out = t.header;
   std::vector<Vec6<Int>> path;
   for (std::int32_t v = node; t.nodes[static_cast<size_t>(v)].parent >= 0;) {
     const std::int32_t p = t.nodes[static_cast<size_t>(v)].parent;
@@ -61,7 +62,7 @@ typename RayEngineT<T>::Cell RayEngineT<T>::root(const PspTree& t) {
   planes_.clear();
   for (const auto& n : t.normals) planes_.emplace_back(convert_normal<T>(n));
   Cone<T> c = whole_space<T>(store_);
-  for (const auto& h : header_normals(t.window)) add_halfspace(c, convert_normal<T>(h));
+  for (const auto& h : t.header) add_halfspace(c, convert_normal<T>(h));
   return c;
 }
 

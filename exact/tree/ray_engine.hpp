@@ -60,7 +60,9 @@ using FloatRayEngine = RayEngineT<double>;
 template <class T>
 Vec6<T> convert_normal(const Vec6<Int>& v);
 
-// The header cone of a window, by double description from R^6.
+// The header cone of a source (a window: of its source_of()), by double
+// description from R^6.
+Cone<Int> header_cone(const Source& s);
 Cone<Int> header_cone(const Window& w);
 
 // The cone of a node from scratch: header and the halfspaces on its path.

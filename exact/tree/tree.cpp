@@ -6,9 +6,13 @@
 
 namespace psp {
 
-PspTree empty_tree(const Scene& scene, const Window& window) {
+PspTree empty_tree(const Scene& scene, const Window& window) { return empty_tree(scene, source_of(window)); }
+
+PspTree empty_tree(const Scene& scene, const Source& source) {
   PspTree t;
-  t.window = window;
+  t.source = source;
+  t.window = window_of(source);
+  t.header = source_header_normals(source);
   t.lines = edge_lines(scene);
   for (const auto& l : t.lines) t.normals.push_back(hyperplane_normal(l.plucker));
   int at = 0;

@@ -4,10 +4,12 @@
 #include "exact/core/plucker.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/core/side.hpp"
+#include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
 #include "exact/polyhedra/emptiness.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace psp {
@@ -62,7 +64,13 @@ struct TreeStats {
 
 class PspTree {
  public:
-  Window window;
+  // The header (SPEC §2, §8): the source polygon whose edge lines bound the
+  // tree's domain, and their halfspace normals. `window` is the window whose
+  // source_of() the source is (window_of), if any: it only decides that the
+  // files write SPEC §2's window line.
+  Source source;
+  std::optional<Window> window;
+  std::vector<Vec6<Int>> header;     // source_header_normals(source)
   std::vector<EdgeLine> lines;       // insertion order
   std::vector<Vec6<Int>> normals;    // normals[e] . x = side(x, line e)
   std::vector<int> polygon_first_line;  // polygon k owns lines [first[k], first[k+1])
@@ -86,8 +94,10 @@ class PspTree {
   TreeStats stats() const;
 };
 
-// The lines and polygon bookkeeping of a tree for this scene and window,
-// with only the root node (a leaf).
+// The lines and polygon bookkeeping of a tree for this scene and header,
+// with only the root node (a leaf). A window is its source_of(): the same
+// tree, node for node.
+PspTree empty_tree(const Scene& scene, const Source& source);
 PspTree empty_tree(const Scene& scene, const Window& window);
 
 // The label of a leaf whose sign vector (one entry per line, each +-1) is given.

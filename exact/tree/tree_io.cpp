@@ -1,5 +1,6 @@
 #include "exact/tree/tree_io.hpp"
 
+#include "exact/core/header_line.hpp"
 #include "exact/core/version.hpp"
 
 #include <sstream>
@@ -8,11 +9,10 @@ namespace psp {
 
 void write_tree(std::ostream& out, const PspTree& t, Trim trim, bool with_records) {
   const bool v = trim == Trim::V || trim == Trim::CGV;
-  out << (v ? "PSPTREE 1.1\n" : "PSPTREE 1.0\n");
+  // 1.1 for the separator table, 1.2 for a source line (docs/tree-format.md).
+  out << "PSPTREE 1." << tree_minor_version(t.source, v ? 1 : 0) << '\n';
   out << kProducerComment;  // a comment: no reader gives it a meaning
-  out << "window " << to_string(t.window.x0) << ' ' << to_string(t.window.y0) << ' '
-      << to_string(t.window.x1) << ' ' << to_string(t.window.y1) << ' ' << to_string(t.window.z)
-      << '\n';
+  out << header_line(t.source);
   out << "lines " << t.lines.size() << '\n';
   out << "trim " << to_string(trim) << '\n';
   if (v) {

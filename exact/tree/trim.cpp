@@ -13,7 +13,9 @@ namespace {
 // were built bottom-up) into pre-order, fixing parents, depths and threads.
 PspTree renumber(const PspTree& like, const std::vector<Node>& scratch, std::int32_t root) {
   PspTree out;
+  out.source = like.source;
   out.window = like.window;
+  out.header = like.header;
   out.lines = like.lines;
   out.normals = like.normals;
   out.polygon_first_line = like.polygon_first_line;

@@ -62,13 +62,22 @@ bool coplanar(const Polygon& p, const Polygon& q) {
   return true;
 }
 
-std::optional<std::string> visibility_unsupported(const Scene& scene, const Window& w) {
+std::optional<std::string> visibility_unsupported(const Scene& scene, const Source& source) {
+  // A window's height is 2 area (v.z - z): the same test, in its own words.
+  const bool window = window_of(source).has_value();
   for (size_t k = 0; k < scene.polygons.size(); ++k)
     for (const auto& v : scene.polygons[k].vertices)
-      if (!(v.z > w.z))
-        return "polygon " + std::to_string(k) + " reaches the window's plane or below it; the "
-               "visibility trim needs every polygon strictly above the window";
+      if (!(height_above(source, v) > 0))
+        return "polygon " + std::to_string(k) +
+               (window ? " reaches the window's plane or below it; the visibility trim needs every polygon "
+                         "strictly above the window"
+                       : " reaches the source's plane or lies behind it; the visibility trim needs every "
+                         "polygon strictly beyond the source (along its normal n_S)");
   return std::nullopt;
+}
+
+std::optional<std::string> visibility_unsupported(const Scene& scene, const Window& w) {
+  return visibility_unsupported(scene, source_of(w));
 }
 
 namespace {
@@ -282,7 +291,7 @@ PspTree merge_visible(const PspTree& t, bool remove_empty, VisibilityStats& stat
 
 PspTree trim_visibility(const PspTree& tree, const Scene& scene, bool with_emptiness,
                         VisibilityStats* stats, std::ostream* certificate, VisibilityFacts* facts) {
-  if (auto why = visibility_unsupported(scene, tree.window)) throw std::invalid_argument(*why);
+  if (auto why = visibility_unsupported(scene, tree.source)) throw std::invalid_argument(*why);
   if (certificate && !facts) throw std::invalid_argument("trim_visibility: a certificate needs its VisibilityFacts writer");
   VisibilityStats local;
   VisibilityStats& st = stats ? *stats : local;

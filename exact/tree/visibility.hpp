@@ -44,9 +44,13 @@ std::optional<SeparatingPlane> separating_plane(const Polygon& p, const Polygon&
 // Do the polygons lie in one plane?
 bool coplanar(const Polygon& p, const Polygon& q);
 
-// Why a scene is not supported by the visibility trim (a polygon that
-// reaches the window's plane or below, two stabbable polygons without a
-// separating plane), or nullopt.
+// Why a scene is not supported by the visibility trim, or nullopt: a polygon
+// that reaches the source's plane or lies behind it (height_above <= 0 at a
+// vertex; for a window: not strictly above it). Every real line of the
+// header cone then travels along n_S and meets the polygons beyond the
+// source, so the first polygon it meets is the first along its d
+// (proofs-notes/visibility-map.md §1).
+std::optional<std::string> visibility_unsupported(const Scene& scene, const Source& source);
 std::optional<std::string> visibility_unsupported(const Scene& scene, const Window& w);
 
 struct VisibilityStats {

@@ -100,15 +100,29 @@ def _window(scene, window):
     return Window(*window)
 
 
-def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, max_nodes=0, time_limit=0):
-    """Builds the exact tree of the scene behind the window (SPEC §2-§6).
+def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, max_nodes=0, time_limit=0,
+          source=None):
+    """Builds the exact tree of the scene behind the window or source (SPEC §2-§6, §8).
 
-    window: a Window, "x0,y0,x1,y1,z", five numbers, or None for
-    default_window(scene). trim: none, c, g, cg, v or cgv. arithmetic:
+    window: a Window, "x0,y0,x1,y1,z", five numbers. source: any convex
+    planar polygon as a list of (x, y, z) points (ints, Fractions or exact
+    strings) or "x,y,z;x,y,z;...": its edge lines are the header and the
+    tree's lines cross it along its right-hand normal (a window's four
+    corners give the window's tree). Neither: the file's '# psp-source:'
+    comment (scene.source_hint), else default_window(scene); both: ValueError.
+    The tree's .window is None for a source that is no window; .source its
+    corners. trim: none, c, g, cg, v or cgv. arithmetic:
     filtered (exact, float filters first), exact, or double (the float build:
     not exact). certify: also write the certificate psp.check re-proves.
     max_nodes, time_limit (seconds): BuildLimitExceeded beyond them (0: none).
     The build runs without the GIL."""
+    if source is None and window is None and scene.source_hint is not None:
+        source = scene.source_hint  # the file's '# psp-source:' comment
+    if source is not None:
+        if window is not None:
+            raise ValueError("give a source or a window, not both")
+        return _psp._build_source(scene, _source_text(source), str(trim), str(arithmetic), bool(certify),
+                                  int(max_nodes), float(time_limit))
     return _psp._build(scene, _window(scene, window), str(trim), str(arithmetic), bool(certify),
                        int(max_nodes), float(time_limit))
 
@@ -232,9 +246,9 @@ def _source_text(source):
 
 
 def render(tree, eye=None, size=(256, 256), fov=1):
-    """The view from a point of the window (a View): a pinhole camera at
-    `eye` (default: the window's centre; strictly inside the window) looking
-    towards +z, `size` = (width, height) pixels, `fov` the half-width of the
+    """The view from a point of the window or source (a View): a pinhole
+    camera at `eye` (default: the centre; strictly inside the tree's window
+    or source) looking towards +z (a source: along its normal), `size` = (width, height) pixels, `fov` the half-width of the
     image plane one unit ahead (1: 90 degrees; a Fraction is exact). Every
     pixel's ray is answered exactly by the tree: View.visible, View.leaf
     ((H, W) arrays), View.save("view.png" or "view.svg"). docs/render.md."""

@@ -1,13 +1,15 @@
 // The VIEW from a point of the source, answered by a PSP tree (issue 11,
 // item 5). A pinhole camera at a rational point `eye` strictly inside the
-// window looks towards +z; pixel (i, j) of a W x H image is the exact ray
-// eye + t (u_i, w_j, 1), t > 0, through its pixel centre on the image plane
-// one unit ahead:
+// tree's source (its window) looks along n_S (a window's: towards +z); pixel
+// (i, j) of a W x H image is the exact ray eye + t (u_i U + w_j V + N),
+// t > 0, through its pixel centre on the image plane one unit ahead:
 //   u_i = R (2i + 1 - W) / W,   w_j = R (2j + 1 - H) / W
-// (R the half-width of the field of view, square pixels). Columns grow with
-// +x and rows with +y: seen from below with +x to the right, +y is down, so
-// the picture is not mirrored. Every answer here is exact; only the colours
-// are display.
+// (R the half-width of the field of view, square pixels), in the frame
+// (U, V, N) of view_frame(): for a source facing +z (every window) the axes,
+// so that (u_i, w_j, 1) is the direction; columns grow with +x and rows with
+// +y: seen from below with +x to the right, +y is down, so the picture is
+// not mirrored. Every answer here is exact; only the colours (and, for a
+// tilted source, the frame's rounding) are display.
 #pragma once
 
 #include "exact/tools/pictures/image_io.hpp"
@@ -24,12 +26,29 @@ struct ViewOptions {
   Rat half_width = 1;  // tan of half the horizontal field of view: 1 is 90 degrees
 };
 
-// Why the view cannot be taken (the eye not strictly inside the window, a
-// size or field of view out of range), or "" when it can.
+// Why the view cannot be taken (the eye not strictly inside the source or
+// window, a size or field of view out of range), or "" when it can.
+std::string view_problem(const Source& s, const ViewOptions& o);
 std::string view_problem(const Window& w, const ViewOptions& o);
 
-// The exact direction (u_i, w_j, 1) of pixel (i, j).
+// The camera's frame, rational: U (columns), V (rows), N (ahead, a positive
+// multiple of n_S up to rounding). A source facing +z gets the exact axes;
+// another the orthonormal frame of its plane (U along its first edge,
+// V = N x U) rounded to multiples of 2^-20 -- display only: each pixel's
+// ray is exact, whichever frame it came from, and N . n_S > 0 keeps it in
+// the tree's domain.
+struct ViewFrame {
+  Point3 u{Rat(1), Rat(0), Rat(0)}, v{Rat(0), Rat(1), Rat(0)}, n{Rat(0), Rat(0), Rat(1)};
+};
+ViewFrame view_frame(const Source& s);
+
+// The exact direction (u_i, w_j, 1) of pixel (i, j), in the axes' frame.
 Point3 pixel_direction(const ViewOptions& o, int i, int j);
+// u_i U + w_j V + N.
+Point3 pixel_direction(const ViewOptions& o, const ViewFrame& f, int i, int j);
+
+// The centre of the source (its corners' centroid; a window's centre).
+Point3 source_centre(const Source& s);
 
 struct ViewPixel {
   int visible = -1;  // the polygon the ray sees first, -1: none
@@ -58,7 +77,7 @@ struct View {
 
 // Asks the tree for every pixel's line (query_line). A V/CGV tree's leaf
 // names the visible polygon; another tree's leaf its stabbed set, of which
-// the first hit beyond the window is taken. Throws std::invalid_argument
+// the first hit beyond the source is taken. Throws std::invalid_argument
 // with view_problem()'s message when the view cannot be taken.
 View render_view(const PspTree& tree, const Scene& scene, const ViewOptions& o);
 

@@ -2,6 +2,7 @@
 
 #include "exact/tools/pictures/canvas.hpp"
 #include "exact/tools/pictures/palette.hpp"
+#include "exact/tools/pictures/render.hpp"
 
 #include <algorithm>
 #include <array>
@@ -68,32 +69,34 @@ P3 centroid(const std::vector<P3>& pts) {
   return c;
 }
 
-std::vector<Shape> shapes(const Scene& scene, const Window& w, const ScenePictureOptions& o) {
+std::vector<Shape> shapes(const Scene& scene, const Source& src, const ScenePictureOptions& o) {
   std::vector<std::vector<P3>> faces;
   for (const auto& poly : scene.polygons) {
     std::vector<P3> f;
     for (const auto& v : poly.vertices) f.push_back(point(v));
     faces.push_back(f);
   }
-  const double z = to_double(w.z);
-  std::vector<P3> window = {{to_double(w.x0), to_double(w.y0), z}, {to_double(w.x1), to_double(w.y0), z},
-                            {to_double(w.x1), to_double(w.y1), z}, {to_double(w.x0), to_double(w.y1), z}};
-  if (!o.source.empty()) {
-    window.clear();
-    for (const auto& p : o.source) window.push_back(point(p));
-  }
-  // The field of view: the four corner rays from the eye up to the top of the scene.
+  std::vector<P3> window;
+  for (const auto& p : o.source.empty() ? src.corners : o.source) window.push_back(point(p));
+  // The field of view: the four corner rays from the eye along the view's
+  // frame (render.hpp; a window's: the axes) up to the farthest point of the
+  // scene ahead.
   std::vector<P3> fov;
   P3 eye{};
   if (o.view) {
     eye = point(o.view->eye);
-    double top = z;
+    const ViewFrame frame = view_frame(src);
+    const P3 fu = point(frame.u), fv = point(frame.v), fn = point(frame.n);
+    double ahead = 0;
     for (const auto& f : faces)
-      for (const auto& p : f) top = std::max(top, p[2]);
-    const double t = top > z ? top - z : 1;
+      for (const auto& p : f) ahead = std::max(ahead, dotp({p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]}, fn));
+    const double t = ahead > 0 ? ahead : 1;
     const double u = to_double(o.view->half_width), v = u * o.view->height / o.view->width;
-    for (const auto& [su, sv] : std::vector<P2>{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
-      fov.push_back({eye[0] + t * su * u, eye[1] + t * sv * v, eye[2] + t});
+    for (const auto& [su, sv] : std::vector<P2>{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+      P3 c;
+      for (int k = 0; k < 3; ++k) c[k] = eye[k] + t * (su * u * fu[k] + sv * v * fv[k] + fn[k]);
+      fov.push_back(c);
+    }
   }
   std::vector<P3> all = window;
   for (const auto& f : faces) all.insert(all.end(), f.begin(), f.end());
@@ -137,7 +140,7 @@ std::vector<Shape> shapes(const Scene& scene, const Window& w, const ScenePictur
   win.opacity = 0.18;
   win.stroke_width = 1.8;
   win.dashed = true;
-  win.cls = o.source.empty() ? "window" : "source";
+  win.cls = o.source.empty() && window_of(src) ? "window" : "source";
   items.push_back({cam.depth(centroid(window)), win});
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
   std::vector<Shape> out;
@@ -194,6 +197,14 @@ std::vector<Shape> shapes(const Scene& scene, const Window& w, const ScenePictur
 }  // namespace
 
 std::string scene_svg(const Scene& scene, const Window& window, const ScenePictureOptions& o) {
+  return scene_svg(scene, source_of(window), o);
+}
+
+Image scene_image(const Scene& scene, const Window& window, const ScenePictureOptions& o) {
+  return scene_image(scene, source_of(window), o);
+}
+
+std::string scene_svg(const Scene& scene, const Source& window, const ScenePictureOptions& o) {
   SvgDocument doc(o.width, o.height);
   doc.comment("psp render --what scene: display only (double-precision projection, painter's order by centroid)");
   doc.rect(0, 0, o.width, o.height, Rgb{255, 255, 255}, "background");
@@ -216,7 +227,7 @@ std::string scene_svg(const Scene& scene, const Window& window, const ScenePictu
   return doc.str();
 }
 
-Image scene_image(const Scene& scene, const Window& window, const ScenePictureOptions& o) {
+Image scene_image(const Scene& scene, const Source& window, const ScenePictureOptions& o) {
   Canvas canvas(o.width, o.height, Rgb{255, 255, 255});
   for (const Shape& s : shapes(scene, window, o)) {
     if (s.kind == Shape::Polygon) {

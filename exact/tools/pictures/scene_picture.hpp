@@ -6,6 +6,7 @@
 // the exact answers are the view's (render.hpp).
 #pragma once
 
+#include "exact/core/source.hpp"
 #include "exact/core/window.hpp"
 #include "exact/tools/pictures/image_io.hpp"
 #include "exact/tools/pictures/render.hpp"
@@ -29,6 +30,9 @@ struct ScenePictureOptions {
   std::vector<std::pair<Point3, Point3>> witnesses;
 };
 
+// The tree's source (or window) is drawn, unless o.source names another.
+std::string scene_svg(const Scene& scene, const Source& source, const ScenePictureOptions& o);
+Image scene_image(const Scene& scene, const Source& source, const ScenePictureOptions& o);
 std::string scene_svg(const Scene& scene, const Window& window, const ScenePictureOptions& o);
 Image scene_image(const Scene& scene, const Window& window, const ScenePictureOptions& o);
 
