@@ -95,8 +95,8 @@ int cmd_query(int argc, char** argv) {
                  "SCENE may be - (stdin), but not with --batch, which reads stdin.\n"
               << Args::usage(specs)
               << "The tree's header: as psp build's (--window, --source, --source-face, the scene's comments).\n"
-                 "A line through the window or source along n_S (in_tree) gets its leaf; any other line gets\n"
-                 "\"leaf\": null,\n"
+                 "A line through the window or source along n_S (in_tree) gets its leaf; any other line\n"
+                 "gets \"leaf\": null,\n"
                  "its stabbed polygons from its own edge-line signs, and \"visible\": null.\n"
                  "--batch: JSON Lines out, one per input line (docs/schemas/query-batch-line.schema.json);\n"
                  "lines of at most 1 MiB, no NUL bytes; a bad line gets {\"error\": ...} and the\n"

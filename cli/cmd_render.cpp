@@ -1,4 +1,4 @@
-// psp render SCENE [--window ...] [--tree TREE] [--view x,y,z] [--size WxH] [--fov R]
+// psp render SCENE [--window ...|--source ...|--source-face K] [--tree TREE] [--view x,y,z] [--size WxH] [--fov R]
 //            [--what view|scene] --out F.png|F.svg [--export-visible F.obj|F.ply] [--dot F.dot]
 #include "cli/args.hpp"
 #include "cli/commands.hpp"

@@ -253,6 +253,37 @@ check "query: scene on stdin" grep -q '"visible": 0' "$TMP/out"
 exits $USAGE "query: - with --batch" "$PSP" query - --batch
 "$PSP" fuzz --replay - <"$TMP/g.off" >"$TMP/out"; check "fuzz --replay -" grep -q "exact build" "$TMP/out"
 
+# build --source: a tree whose header is any convex source polygon (PSPTREE
+# 1.2, PSPCERT 1.1), certified and checked; the window's corners give the
+# window's files byte for byte; the header flags exclude each other.
+TRI="0,0,-10;64,0,-30;0,64,-20"
+exits $OK "build --source" "$PSP" build --random 3 --seed 1 --size 64 --source "$TRI" --trim cgv --certify "$TMP/sc" --quiet
+check "build --source: a source line in the tree" grep -qx 'source 3 0,0,-10 64,0,-30 0,64,-20' "$TMP/sc/tree.psptree"
+check "build --source: format 1.2" test "$(head -1 "$TMP/sc/tree.psptree")" = "PSPTREE 1.2"
+check "build --source: certificate 1.1 with the same line" test "$(sed -n '1p;3p' "$TMP/sc/certificate.pspcert" | tr '\n' '|')" = "PSPCERT 1.1|source 3 0,0,-10 64,0,-30 0,64,-20|"
+check "build --source: scene.off names the source" grep -qx "# psp-source: $TRI" "$TMP/sc/scene.off"
+exits $OK "check: a source tree VERIFIED" "$PSP" check "$TMP/sc/scene.off" "$TMP/sc/tree.psptree" "$TMP/sc/certificate.pspcert"
+exits $OK "psp-check: a source tree VERIFIED" "$PSP_CHECK" "$TMP/sc/scene.off" "$TMP/sc/tree.psptree" "$TMP/sc/certificate.pspcert"
+sed 's/^source 3 0,0,-10 64,0,-30 0,64,-20$/source 3 0,0,-10 64,0,-30 0,0,-10/' "$TMP/sc/tree.psptree" >"$TMP/sc-bad.psptree"
+exits $USAGE "check: a degenerate source line" "$PSP_CHECK" "$TMP/sc/scene.off" "$TMP/sc-bad.psptree" "$TMP/sc/certificate.pspcert"
+check "check: the degenerate source line is named" grep -q "the source line: the source polygon" "$TMP/out"
+exits $OK "build --json --source" "$PSP" build "$TMP/sc/scene.off" --json --quiet
+check "build --json: the scene's psp-source comment is the default header" grep -q '"window": null, "source": "0,0,-10;64,0,-30;0,64,-20"' "$TMP/out"
+exits $OK "build --source-face" "$PSP" build "$TMP/sc/scene.off" --source-face 0 --json --quiet
+exits $OK "build --source a one-face file" "$PSP" build --random 3 --seed 1 --size 64 --source "$TMP/tri.off" --quiet
+exits $USAGE "build --source and --window" "$PSP" build --random 3 --source "$TRI" --window 0,0,1,1,0
+check "build --source and --window: the message says so" grep -q "give one of --source, --source-face and --window" "$TMP/err"
+exits $USAGE "build: a non-convex --source" "$PSP" build --random 3 --source "0,0,0;4,0,0;1,1,0;0,4,0"
+exits $USAGE "build --trim v: a polygon behind the source" "$PSP" build --random 3 --size 64 --source-face 1 --trim v
+"$PSP" build --random 3 --seed 2 --trim cg --window 0,0,65536,65536,-16384 --certify "$TMP/wc" --quiet >/dev/null
+"$PSP" build --random 3 --seed 2 --trim cg --source "0,0,-16384;65536,0,-16384;65536,65536,-16384;0,65536,-16384" --certify "$TMP/ws" --quiet >/dev/null
+check "build: the window's corners as --source give the window's tree" cmp -s "$TMP/wc/tree.psptree" "$TMP/ws/tree.psptree"
+check "build: ... and its certificate" cmp -s "$TMP/wc/certificate.pspcert" "$TMP/ws/certificate.pspcert"
+exits $OK "query --source" "$PSP" query --random 3 --seed 1 --size 64 --source "$TRI" --line 10,10,-30,12,12,100
+check "query --source: the line crosses the source" grep -q '"in_tree": true' "$TMP/out"
+exits $OK "render --tree of a source tree" "$PSP" render "$TMP/sc/scene.off" --tree "$TMP/sc/tree.psptree" --size 16x16 --out "$TMP/sv.png"
+exits $USAGE "render: another header than the tree file's" "$PSP" render "$TMP/sc/scene.off" --tree "$TMP/sc/tree.psptree" --window 0,0,64,64,-16 --out "$TMP/sv2.png"
+
 # The version: psp --version, psp-check --version, the project's version,
 # and line 2 of the files psp writes.
 want=$(sed -n 's/^project(psp VERSION \([0-9.]*\).*/\1/p' "$ROOT/CMakeLists.txt")

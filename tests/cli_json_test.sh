@@ -59,6 +59,7 @@ check "check_pvs_rejected: names the object" grep -q '"file": "objects/1.pspquer
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet
 run build_lp build 0 build --random 2 --cut lp --json --quiet
+run build_source build 0 build --random 3 --seed 2 --size 64 --source "0,0,-10;64,0,-30;0,64,-20" --trim cgv --certify "$TMP/c3" --json --quiet
 run build_uncertified build 1 build "$DATA/uncertified_huge.off" --certify "$TMP/huge" --json --quiet
 check "build_uncertified: says written false" grep -q '"written": false' "$TMP/build_uncertified.json"
 run check check 0 check "$TMP/cert/scene.off" "$TMP/cert/tree.psptree" "$TMP/cert/certificate.pspcert" --json
