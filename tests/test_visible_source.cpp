@@ -84,6 +84,12 @@ TEST_CASE("source: corners drop repeats and collinear vertices; bad polygons are
   CHECK_THROWS_AS(make_source({{0, 0, 0}, {1, 0, 0}}), std::invalid_argument);
   CHECK_THROWS_AS(make_source({{0, 0, 0}, {2, 0, 0}, {2, 2, 1}, {0, 2, 0}}), std::invalid_argument);  // not planar
   CHECK_THROWS_AS(make_source({{0, 0, 0}, {4, 0, 0}, {1, 1, 0}, {0, 4, 0}}), std::invalid_argument);  // not convex
+  // An outline that doubles back along a line is no convex polygon, though
+  // dropping the spike's vertex would leave one.
+  CHECK_THROWS_WITH(make_source({{0, 0, 0}, {2, 0, 0}, {1, 1, 0}, {2, 2, 0}}), Catch::Contains("doubles back"));
+  CHECK_THROWS_WITH(make_source({{0, 0, 0}, {2, 0, 0}, {3, 0, 0}, {1, 0, 0}, {1, 1, 0}}), Catch::Contains("doubles back"));
+  // A vertex on an edge is dropped.
+  CHECK(make_source({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 2, 0}}).corners.size() == 3);
   CHECK_THROWS_AS(parse_source("0,0,0;1,0,0;x,1,0"), std::invalid_argument);
   CHECK(to_string(parse_source("0,0,0;1/2,0,0;0,1/3,0")) == "0,0,0;1/2,0,0;0,1/3,0");
 }

@@ -37,6 +37,10 @@ Source make_source(const std::vector<Point3>& vertices) {
       const Point3& a = v[(i + v.size() - 1) % v.size()];
       const Point3& b = v[(i + 1) % v.size()];
       if (is_zero(cross(v[i] - a, b - v[i]))) {
+        // Collinear and between its neighbours: a vertex on an edge. Not
+        // between them: the outline doubles back, which no convex polygon does.
+        if (!(dot(v[i] - a, b - v[i]) > 0))
+          throw std::invalid_argument("the source polygon is not convex: its outline doubles back at a vertex");
         v.erase(v.begin() + static_cast<long>(i));
         changed = true;
         break;
