@@ -220,6 +220,7 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
     for (int i = 0; i < repeats; ++i) {
       const Stopwatch t;
       const auto geometry = std::make_shared<const SceneGeometry>(scene);
+      geometry->closed_meshes();  // made on first use; whatever the source, so timed here
       Record r;
       r.geometry_seconds = t.seconds();
       const Stopwatch ts;

@@ -84,8 +84,9 @@ int cmd_build(int argc, char** argv) {
       {"no-lazy-dd", false, "compute every split's cells, even of leaves nobody looks at"},
       {"lp", true, "exact LP backend of --cut lp: simplex (default) or cgal"},
       {"no-witness-reuse", false, "--cut lp: solve every LP"},
-      {"no-skeleton", false, "skip the paper's 1-skeleton test at the leaves"},
-      {"disagreements", true, "write the scene and every skeleton disagreement to DIR"},
+      {"skeleton-census", false, "also run the paper's 1-skeleton test at every leaf and count where it is wrong"},
+      {"no-skeleton", false, "the default (kept for old scripts): no 1-skeleton test"},
+      {"disagreements", true, "write the scene and every skeleton disagreement to DIR (implies --skeleton-census)"},
       {"certify", true, "write DIR/scene.off, DIR/tree.psptree and DIR/certificate.pspcert"},
       {"quiet", false, "no progress on stderr"},
       {"help", false, "this help"},
@@ -120,7 +121,11 @@ int cmd_build(int argc, char** argv) {
   o.witness_reuse = !args.has("no-witness-reuse");
   o.tolerance = args.get_double("eps", 1e-9);
   o.lazy_leaves = !args.has("no-lazy-dd");
-  o.leaves.skeleton = !args.has("no-skeleton");
+  // The paper's 1-skeleton test is a diagnostic of its claim, never part of
+  // an answer (issue 13): only when asked.
+  o.leaves.skeleton = args.has("skeleton-census") || args.has("disagreements");
+  if (o.leaves.skeleton && args.has("no-skeleton"))
+    throw UsageError("psp build: give one of --skeleton-census (or --disagreements) and --no-skeleton");
   o.leaves.emptiness = true;
   o.budget = limits.budget;
   Watchdog watchdog;  // the time limit of the phases after the build (trims)
@@ -205,8 +210,13 @@ int cmd_build(int argc, char** argv) {
         .add("dd_steps", r.dd_steps)
         .add("empty_leaves", r.leaves.empty_leaves)
         .add("boundary_only_leaves", r.leaves.touching_leaves)
-        .add("skeleton_disagreements", static_cast<long>(r.leaves.disagreements.size()))
-        .add("skeleton_not_applicable", r.leaves.skeleton_not_applicable)
+        .raw("skeleton_census", o.leaves.skeleton ? "true" : "false");
+    if (o.leaves.skeleton)
+      j.add("skeleton_disagreements", static_cast<long>(r.leaves.disagreements.size()))
+          .add("skeleton_not_applicable", r.leaves.skeleton_not_applicable);
+    else
+      j.raw("skeleton_disagreements", "null").raw("skeleton_not_applicable", "null");
+    j
         .add("leaf_analysis_seconds", r.leaves.seconds);
     if (!cert_dir.empty()) {
       JsonObject c;

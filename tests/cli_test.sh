@@ -37,7 +37,11 @@ t=$("$PSP" build "$DATA/vectors/tetra.off" --window 0,0,4,4,0 --trim cg --json -
 check "trim named" grep -q '"trim": "CG"' <<<"$t"
 check "CG nodes of tetra" grep -q '"nodes": 63,' <<<"$t"
 check "untrimmed kept" grep -q '"untrimmed": {"leaves": 56, "transparent_leaves": 24, "nodes": 111, "height": 6}' <<<"$t"
-check "skeleton disagreements reported" grep -qE '"skeleton_disagreements": [0-9]+' <<<"$t"
+check "no 1-skeleton census unless asked" grep -q '"skeleton_census": false, "skeleton_disagreements": null' <<<"$t"
+t=$("$PSP" build "$DATA/vectors/tetra.off" --window 0,0,4,4,0 --trim cg --skeleton-census --json --quiet)
+check "skeleton disagreements reported" grep -qE '"skeleton_census": true, "skeleton_disagreements": [0-9]+' <<<"$t"
+"$PSP" build --random 2 --skeleton-census --no-skeleton --quiet >/dev/null 2>"$TMP/err"; rc=$?
+check "census and no-skeleton together exit 2" test "$rc" -eq 2
 "$PSP" build --random 2 --trim bogus 2>"$TMP/err"; rc=$?
 check "bad trim exits 2" test "$rc" -eq 2
 "$PSP" build "$DATA/vectors/mesh2.off" --window 0,0,4,4,0 --disagreements "$TMP/dis" --quiet >/dev/null

@@ -31,6 +31,7 @@ SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size, std::string* sc
                    std::string* disagreements) {
   const Scene scene = random_scene(n, seed, size);
   PipelineOptions o;
+  o.leaves.skeleton = true;  // the sweep is also the census of the paper's 1-skeleton claim (params: "skeleton on")
   const Window window = default_window(scene);
   const PipelineResult r = build_tree(scene, window, o);
   if (!r.leaves.disagreements.empty() && scene_off && disagreements) {

@@ -24,7 +24,9 @@ const char* to_string(SkeletonDisagreement::Kind k);
 // What to compute at each leaf.
 struct LeafAnalysisOptions {
   bool emptiness = true;  // the complete test (needed by G trimming)
-  bool skeleton = true;   // the paper's test, for comparison
+  // The paper's 1-skeleton test, for comparison only (a census of its
+  // claim, never part of an answer): off unless asked (issue 13).
+  bool skeleton = false;
 };
 
 // Counts and findings of the leaf analysis, shared by the engines.
