@@ -61,11 +61,11 @@ else()
                  "(Debian: apt-get install python3-dev pybind11-dev)")
 endif()
 
-if(PSP_BUILD_FUZZERS)
-  # Coverage and sanitizers everywhere; the targets add the libFuzzer driver.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+# The libFuzzer targets: coverage and sanitizers come from outside, in
+# CMAKE_CXX_FLAGS (OSS-Fuzz's and ClusterFuzzLite's $CXXFLAGS: ASan, UBSan or
+# MSan, -fsanitize=fuzzer-no-link), and only the targets link the engine
+# ($LIB_FUZZING_ENGINE). fuzz/build.sh sets both.
+set(PSP_FUZZING_ENGINE "-fsanitize=fuzzer" CACHE STRING "The fuzzing engine's link flags ($LIB_FUZZING_ENGINE)")
 
 find_package(PkgConfig QUIET)
 find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)

@@ -38,6 +38,8 @@ class Args {
                        std::int64_t hi) const;
   double get_double(const std::string& name, double fallback) const;
   const std::vector<std::string>& positional() const { return positional_; }
+  // Every option given, by name ("1" for a flag).
+  const std::map<std::string, std::string>& values() const { return values_; }
   const std::string& command() const { return command_; }
 
   static std::string usage(const std::vector<OptionSpec>& specs);

@@ -112,6 +112,7 @@ int cmd_fuzz(int argc, char** argv) {
       {"eps", true, "the float build's sign tolerance (default 1e-9)"},
       {"size", true, "triangles per scene at most (default 4)"},
       {"max-scenes", true, "stop after this many scenes"},
+      {"shard", true, "i/N: run scenes i-1, i-1+N, ... of the campaign (its seeds and families unchanged)"},
       {"no-certify", false, "do not certify and check every exact build"},
       {"replay", true, "rerun one reproducer scene (- : stdin) and print both answers"},
       {"json", false, "print the summary as one JSON object (docs/schemas/fuzz.schema.json)"},
@@ -152,7 +153,9 @@ int cmd_fuzz(int argc, char** argv) {
   Progress progress("fuzz", !args.has("quiet"));
   const auto start = std::chrono::steady_clock::now();
   long bugs = 0;
-  for (long i = 0; i < max_scenes; ++i) {
+  const auto [shard, shards] = args.has("shard") ? parse_shard("fuzz", args.get("shard")) : std::pair{1, 1};
+  if (args.has("shard")) c.shard = std::to_string(shard) + "/" + std::to_string(shards);
+  for (long i = shard - 1; i < max_scenes; i += shards) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (elapsed >= seconds) break;
     const std::string& family = c.families[static_cast<size_t>(i) % c.families.size()];

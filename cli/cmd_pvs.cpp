@@ -12,14 +12,24 @@
 #include "cli/progress.hpp"
 #include "cli/query_options.hpp"
 #include "cli/scene_source.hpp"
+#include "cli/shards.hpp"
 #include "cli/visible_json.hpp"
+#include "exact/core/atomic_file.hpp"
+#include "exact/core/cpus.hpp"
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/query_hints.hpp"
 #include "exact/query/pvs.hpp"
 #include "exact/query/visible_files.hpp"
+#include "exact/core/version.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <unistd.h>
+#include <fstream>
 #include <iostream>
+#include <set>
 #include <mutex>
 #include <sstream>
 
@@ -71,10 +81,13 @@ std::vector<ViewCell> parse_cells(const std::string& text) {
 
 std::string point_text(const Point3& p) { return to_string(p.x) + "," + to_string(p.y) + "," + to_string(p.z); }
 
+const char* const kCsvHeader = "cell,object,name,answer,face,source_face,p,q,cells,seconds";
+
 class Writer {
  public:
-  Writer(const Args& args, const Scene& scene) : json_(args.has("json")), csv_(args.has("csv")), scene_(scene) {
-    if (csv_) std::cout << "cell,object,name,answer,face,source_face,p,q,cells,seconds\n";
+  Writer(const Args& args, const Scene& scene, std::ostream& out)
+      : json_(args.has("json")), csv_(args.has("csv")), scene_(scene), out_(out) {
+    if (csv_) out_ << kCsvHeader << '\n';
   }
   void entry(int cell, const PvsEntry& e) {
     const VisibleAnswer& a = e.answer;
@@ -86,27 +99,114 @@ class Writer {
       add_answer(j, a);
       if (cell >= 0) j.add("source_face", e.source_face);
       j.add("cells", a.stats.cells).add("seconds", a.stats.seconds);
-      std::cout << j.str() << '\n';
+      out_ << j.str() << '\n';
     } else if (csv_) {
-      std::cout << cell << ',' << e.object << ",\"" << name << "\"," << (a.visible ? "VISIBLE" : "HIDDEN") << ','
+      out_ << cell << ',' << e.object << ",\"" << name << "\"," << (a.visible ? "VISIBLE" : "HIDDEN") << ','
                 << a.witness_face << ',' << e.source_face << ','
                 << (a.witness ? "\"" + point_text(a.witness->first) + "\"" : "") << ','
                 << (a.witness ? "\"" + point_text(a.witness->second) + "\"" : "") << ',' << a.stats.cells << ','
                 << a.stats.seconds << '\n';
     } else {
-      if (cell >= 0) std::cout << "cell " << cell << ": ";
-      std::cout << name << ": " << (a.visible ? "VISIBLE" : "HIDDEN");
+      if (cell >= 0) out_ << "cell " << cell << ": ";
+      out_ << name << ": " << (a.visible ? "VISIBLE" : "HIDDEN");
       if (a.witness)
-        std::cout << " (face " << a.witness_face << ", witness " << a.witness->first << " -> " << a.witness->second
+        out_ << " (face " << a.witness_face << ", witness " << a.witness->first << " -> " << a.witness->second
                   << ")";
-      std::cout << '\n';
+      out_ << '\n';
     }
   }
 
  private:
   bool json_, csv_;
   const Scene& scene_;
+  std::ostream& out_;
 };
+
+// --out DIR: everything that changes an answer line, for the shard's
+// manifest (cli/shards.hpp): the scene's text (hashed), the format, the
+// counts, and every option but those that only schedule the work.
+std::string pvs_identity(const Args& args, const Scene& scene, size_t objects, size_t cells) {
+  static const std::set<std::string> scheduling = {"shard", "jobs", "out", "quiet", "time-limit", "max-memory",
+                                                   "certify", "help", "merge"};
+  std::string text = std::string("version ") + kVersion + "\nscene " + fnv1a_hex(visible_certificate_scene(scene)) +
+                     "\nformat " + (args.has("csv") ? "csv" : "jsonl") + "\nobjects_count " +
+                     std::to_string(objects) + "\ncells_count " + std::to_string(cells) + "\n";
+  for (const auto& [k, v] : args.values())
+    if (!scheduling.count(k)) text += "option-" + k + " " + v + "\n";
+  return text;
+}
+
+long identity_long(const ShardManifest& m, const std::string& key) {
+  auto it = m.identity.find(key);
+  try {
+    if (it != m.identity.end()) return std::stol(it->second);
+  } catch (const std::exception&) {
+  }
+  throw UsageError("psp pvs --merge: " + m.path + " has no valid '" + key + "' line");
+}
+
+// (cell, object) of an answer line: the first two CSV fields, or the JSON
+// keys "cell" (absent without --cells: -1) and "object".
+std::pair<long, long> line_key(const std::string& line, bool csv) {
+  if (csv) {
+    const size_t c = line.find(',');
+    return {std::stol(line.substr(0, c)), std::stol(line.substr(c + 1))};
+  }
+  auto number = [&](const char* key) -> long {
+    const size_t at = line.find(key);
+    return at == std::string::npos ? -1 : std::stol(line.substr(at + std::strlen(key)));
+  };
+  return {number("\"cell\": "), number("\"object\": ")};
+}
+
+// psp pvs --merge [DIR...] --out DIR: one complete set of shards into
+// DIR/pvs.csv or DIR/pvs.jsonl, the lines in the order of one run.
+int merge_pvs(const Args& args) {
+  const std::string out = args.get("out");
+  if (out.empty()) throw UsageError("psp pvs --merge: give --out DIR (where pvs.csv or pvs.jsonl goes)");
+  std::vector<std::string> dirs{out};
+  for (const auto& d : args.positional())
+    if (d != out) dirs.push_back(d);
+  const auto set = complete_set(find_manifests(dirs, "pvs", "pvs"), "pvs",
+                                "each shard run with --out DIR writes DIR/pvs.shard-i-of-N.done when all its answers "
+                                "are written; rerun the missing ones");
+  const bool csv = set.front().identity.at("format") == "csv";
+  std::vector<std::pair<std::pair<long, long>, std::string>> lines;
+  long total = 0;
+  for (const auto& m : set) {
+    const std::string path = m.dir + "/" + m.data;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw UsageError("psp pvs --merge: " + path + " (named by " + m.path + ") is missing");
+    long count = 0;
+    std::string line;
+    if (csv && (!std::getline(in, line) || line != kCsvHeader))
+      throw UsageError("psp pvs --merge: " + path + ":1: not the CSV header of this version");
+    while (std::getline(in, line)) {
+      try {
+        lines.emplace_back(line_key(line, csv), line);
+      } catch (const std::exception&) {
+        throw UsageError("psp pvs --merge: " + path + ":" + std::to_string(count + 1 + csv) + ": not an answer line");
+      }
+      ++count;
+    }
+    if (count != m.entries)
+      throw UsageError("psp pvs --merge: " + path + " has " + std::to_string(count) + " answers, its manifest " +
+                       m.path + " says " + std::to_string(m.entries) + "; rerun that shard");
+    total += count;
+  }
+  const long want = identity_long(set.front(), "objects_count") * identity_long(set.front(), "cells_count");
+  if (total != want)
+    throw UsageError("psp pvs --merge: the shards hold " + std::to_string(total) + " answers, the PVS has " +
+                     std::to_string(want));
+  std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::string text = csv ? std::string(kCsvHeader) + "\n" : std::string();
+  for (const auto& [key, line] : lines) text += line + "\n";
+  const std::string file = out + "/pvs." + (csv ? "csv" : "jsonl");
+  write_file_atomically(file, text);
+  if (!args.has("quiet"))
+    std::cerr << "psp pvs: merged " << set.size() << " shard(s), " << total << " answers into " << file << "\n";
+  return kExitOk;
+}
 
 }  // namespace
 
@@ -119,7 +219,9 @@ int cmd_pvs(int argc, char** argv) {
       {"json", false, "one JSON line per object (per cell and object with --cells)"},
       {"csv", false, "CSV with a header line"},
       {"shard", true, "i/N: answer every N-th object, from the i-th (for batch schedulers)"},
-      {"jobs", true, "J threads (default 1)"},
+      {"jobs", true, "J threads (default: the CPUs this process may use)"},
+      {"out", true, "DIR: write the answers (--json or --csv) to DIR/pvs[.shard-i-of-N].jsonl|csv at once, then its manifest .done; a complete shard is not redone"},
+      {"merge", false, "join one complete set of shards (--out DIR and the DIRs given) into DIR/pvs.csv|jsonl"},
       {"certify", true,
        "DIR: write DIR/scene.off and each object's proof DIR/objects/K.pspquery, K.pspvcert (psp check --pvs DIR)"},
       {"quiet", false, "no progress on stderr"},
@@ -140,16 +242,24 @@ int cmd_pvs(int argc, char** argv) {
                  "DIR/objects/K.pspquery and K.pspvcert (docs/visible-certificate-format.md), each atomically,\n"
                  "as it is answered; shards may share one DIR. An object whose proof has a fact that could\n"
                  "not be made gets no files (exit 1, naming it).\n"
+                 "--out DIR (with --json or --csv) writes the answers to DIR/pvs.shard-i-of-N.csv|jsonl (pvs.csv\n"
+                 "unsharded) at once when all are answered, then DIR/pvs.shard-i-of-N.done; a rerun of a complete\n"
+                 "shard does nothing. psp pvs --merge [DIR...] --out DIR exits 2 unless every shard 1..N of one\n"
+                 "set (same scene, options, version) is there, naming the missing, and writes DIR/pvs.csv|jsonl.\n"
               << Args::usage(specs) << kExitCodesHelp;
     return kExitOk;
   }
+  if (args.has("merge")) return merge_pvs(args);
   if (args.has("json") && args.has("csv")) throw UsageError("psp pvs: give --json or --csv, not both");
+  const std::string out_dir = args.get("out");
+  if (args.has("out") && !args.has("json") && !args.has("csv"))
+    throw UsageError("psp pvs: --out DIR writes --json or --csv answers: give one");
   Watchdog watchdog;
   arm_query_limits(args, watchdog);
   Scene scene = load_query_scene(args);
   PvsOptions o;
   o.visible = visible_options_of(args);
-  o.jobs = static_cast<int>(args.get_int("jobs", 1, 1, 256));
+  o.jobs = static_cast<int>(args.get_int("jobs", std::min(available_cpus(), 256), 1, 256));
   if (args.has("shard")) {
     const auto [i, n] = parse_shard("pvs", args.get("shard"));
     o.shard = i - 1;
@@ -167,6 +277,24 @@ int cmd_pvs(int argc, char** argv) {
     source = choose_source(args, scene);
   }
   const auto objects = scene_objects(scene);
+  // --out DIR: this shard's files, and a complete earlier run of it.
+  const std::string stem = shard_stem("pvs", o.shard + 1, o.shards);
+  const std::string data_name = stem + (args.has("csv") ? ".csv" : ".jsonl");
+  const std::string identity = pvs_identity(args, scene, objects.size(), source ? 1 : cells.size());
+  if (!out_dir.empty()) {
+    make_directories(out_dir);
+    ShardManifest done;
+    if (read_manifest(out_dir + "/" + stem + ".done", "pvs", done) && done.shard == o.shard + 1 &&
+        done.shards == o.shards && done.data == data_name) {
+      std::ifstream probe(out_dir + "/" + data_name);
+      if (probe && first_difference(done.identity, identity_map(identity)).empty()) {
+        if (!args.has("quiet"))
+          std::cerr << "psp pvs: " << out_dir << "/" << data_name << " is complete (" << done.entries
+                    << " answers, " << stem << ".done); nothing to do\n";
+        return kExitOk;
+      }
+    }
+  }
   // --certify: each proof is written as soon as it is answered, and dropped.
   const std::string cert_dir = args.get("certify");
   std::mutex cert_lock;
@@ -188,7 +316,9 @@ int cmd_pvs(int argc, char** argv) {
       std::string().swap(e.answer.certificate);
     };
   }
-  Writer out(args, scene);
+  std::ostringstream buffer;  // --out: written at once when complete
+  Writer out(args, scene, out_dir.empty() ? std::cout : buffer);
+  long entries = 0;
   Progress progress("pvs", !args.has("quiet"));
   const size_t runs = source ? 1 : cells.size();
   long visible = 0, hidden = 0;
@@ -202,11 +332,19 @@ int cmd_pvs(int argc, char** argv) {
     };
     const PvsResult r = source ? pvs(scene, *source, objects, o, tick) : pvs(scene, cells[c], objects, o, tick);
     for (const auto& e : r.entries) out.entry(source ? -1 : static_cast<int>(c), e);
+    entries += static_cast<long>(r.entries.size());
     visible += r.visible;
     hidden += r.hidden;
     seconds += r.seconds;
   }
   progress.finish();
+  if (!out_dir.empty()) {
+    if (::unlink((out_dir + "/" + stem + ".done").c_str()) != 0 && errno != ENOENT)
+      throw std::runtime_error(out_dir + "/" + stem + ".done: cannot remove the manifest of an earlier run");
+    write_file_atomically(out_dir + "/" + data_name, buffer.str());
+    write_file_atomically(out_dir + "/" + stem + ".done",
+                          manifest_text("pvs", o.shard + 1, o.shards, data_name, entries, identity));
+  }
   if (!args.has("quiet"))
     std::cerr << "psp pvs: " << visible << " VISIBLE, " << hidden << " HIDDEN of " << (visible + hidden)
               << " answers (" << objects.size() << " objects" << (runs > 1 ? ", " + std::to_string(runs) + " cells" : "")

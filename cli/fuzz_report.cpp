@@ -74,8 +74,10 @@ std::string fuzz_summary_json(const FuzzCampaign& c) {
   doc.add("seed", static_cast<long long>(c.seed))
       .add("size", c.size)
       .add("eps", c.eps)
-      .add("certify", c.certify)
-      .add("seconds", c.seconds)
+      .add("certify", c.certify);
+  if (c.shard.empty()) doc.raw("shard", "null");
+  else doc.add("shard", c.shard);
+  doc.add("seconds", c.seconds)
       .add("scenes", static_cast<long>(c.scenes.size()))
       .add("float_findings", float_differs)
       .add("bugs", c.bugs())

@@ -40,6 +40,7 @@ struct FuzzCampaign {
   double eps = 1e-9, seconds = 0;
   bool certify = true;
   std::string out;                        // where findings go
+  std::string shard;                      // "i/N" under --shard, else ""
   long bugs() const;
 };
 

@@ -1,7 +1,7 @@
 # psp::core: what the independent checker may share with the solver.
 add_library(psp_core
   numbers.cpp plucker.cpp scene.cpp window.cpp random_scene.cpp triangle_contact.cpp
-  atomic_file.cpp json_read.cpp trims.cpp
+  atomic_file.cpp json_read.cpp trims.cpp cpus.cpp
   # Mesh input (issue 12): readers, face test, triangulation, objects, edges.
   text_input.cpp face_check.cpp mesh.cpp mesh_off.cpp mesh_obj.cpp ply_header.cpp mesh_ply.cpp
   triangulate.cpp vertex_ids.cpp mesh_objects.cpp mesh_scene.cpp mesh_edges.cpp
