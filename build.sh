@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make libgmp-dev libcgal-dev libboost-dev catch2 libcdd-dev libppl-dev zlib1g-dev
           python3 python3-matplotlib python3-jsonschema
-          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
+          slurm-wlm munge parallel)  # the cluster recipes' tests (issue 14): Slurm, GNU parallel
 
 install_missing() {
   local missing=()
@@ -43,17 +44,20 @@ case "${1:-run}" in
   test)
     # The Catch2 suite, the command-line checks, every `psp theorem` claim on
     # a small budget and a bounded differential fuzz campaign (all CTest),
-    # then a short libFuzzer run of each target when clang is installed.
+    # then a short libFuzzer run of each target when clang is installed,
+    # built by fuzz/build.sh as ClusterFuzzLite builds them (ASan + UBSan by
+    # default; CFLAGS/CXXFLAGS from outside choose another sanitizer).
     install_missing; build
     (cd build && ctest --output-on-failure -j "$(nproc)")
     if command -v clang++ >/dev/null 2>&1 && [ "${PSP_SKIP_LIBFUZZER:-0}" != 1 ]; then
       fuzz_seconds=${PSP_LIBFUZZER_SECONDS:-20}
       if OUT="$PWD/build-fuzz/out" fuzz/build.sh >build-fuzz.log 2>&1; then
-        for t in fuzz_scene_parser fuzz_tree_reader fuzz_checker; do
+        for t in fuzz_scene_parser fuzz_tree_reader fuzz_checker fuzz_differential; do
           work=$(mktemp -d)
           cp fuzz/corpus/$t/* "$work"/
+          dict=(); [ -f "fuzz/$t.dict" ] && dict=(-dict="../fuzz/$t.dict")
           echo "build.sh: libFuzzer $t for ${fuzz_seconds}s" >&2
-          (cd build-fuzz && ./out/$t -max_total_time="$fuzz_seconds" -dict=../fuzz/$t.dict \
+          (cd build-fuzz && set -o pipefail && ./out/$t -max_total_time="$fuzz_seconds" "${dict[@]}" \
              -print_final_stats=1 "$work" 2>&1 | tail -3) || { echo "build.sh: libFuzzer $t FAILED" >&2; exit 1; }
           rm -rf "$work"
         done

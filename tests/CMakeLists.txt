@@ -34,6 +34,8 @@ add_executable(psp_tests
 target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.cpp)
 # psp pvs --certify DIR, psp check --pvs DIR.
 target_sources(psp_tests PRIVATE test_pvs_cert.cpp)
+# Issue 14: the default of every --jobs.
+target_sources(psp_tests PRIVATE test_cpus.cpp)
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.
 target_sources(psp_tests PRIVATE mesh_files.cpp test_mesh_input.cpp test_mesh_scene.cpp)
 find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks
@@ -143,3 +145,18 @@ add_test(NAME bench_query_sections
           --repeats 1 --budget 60 --pvs-budget 120)
 set_tests_properties(bench_query_sections PROPERTIES
   FAIL_REGULAR_EXPRESSION "(ERROR|TIMEOUT) +[0-9-]|plotting failed")
+
+# Campaigns that outgrow one machine (issue 14), label "cluster"
+# (ctest -L cluster): shards merge only as complete sets of one version and
+# parameters, resume after a kill, equal one process; --jobs follows the CPU
+# mask; sharded fuzz campaigns merge; GNU parallel. Then Slurm for real: a
+# single-node cluster started on this machine, array jobs and merge jobs
+# (SKIP, 77, only when Slurm cannot start here, with the reason).
+add_test(NAME cli_shards
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_shards_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data
+          ${PROJECT_SOURCE_DIR}/scripts)
+add_test(NAME slurm_array_jobs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_shards slurm_array_jobs PROPERTIES LABELS cluster)
+set_tests_properties(slurm_array_jobs PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

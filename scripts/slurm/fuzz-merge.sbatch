@@ -7,4 +7,4 @@
 set -euo pipefail
 out=${1:?usage: fuzz-merge.sbatch OUT}
 # $PSP_SCRIPTS: the scripts/ folder (sbatch runs a copy of this file, so not $0's).
-exec /usr/bin/python3 "${PSP_SCRIPTS:?set PSP_SCRIPTS to psp's scripts/ folder}/merge_fuzz.py" "$out" "${PSP_SHARDS:?set PSP_SHARDS}"
+exec /usr/bin/python3 "${PSP_SCRIPTS:?set PSP_SCRIPTS to the scripts folder of psp}/merge_fuzz.py" "$out" "${PSP_SHARDS:?set PSP_SHARDS}"
