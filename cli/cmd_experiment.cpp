@@ -181,10 +181,11 @@ void check_params(const std::string& dir, const std::string& want) {
   write_file_atomically(dir + "/params.txt", want);
 }
 
-// What every shard of a set shares (its manifest's identity): the version,
-// the scene list's parameters and every parameter that changes a row.
+// What every shard of a set shares (its manifest's identity): the scene
+// list's parameters and params.txt (every parameter that changes a row, and
+// the psp version).
 std::string shard_identity(int min_n, int max_n, int scenes, const std::string& params) {
-  return std::string("version ") + kVersion + "\nmin_n " + std::to_string(min_n) + "\nmax_n " +
+  return "min_n " + std::to_string(min_n) + "\nmax_n " +
          std::to_string(max_n) + "\nscenes_per_n " + std::to_string(scenes) + "\n" + params;
 }
 

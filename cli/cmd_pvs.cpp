@@ -124,10 +124,11 @@ class Writer {
 
 // --out DIR: everything that changes an answer line, for the shard's
 // manifest (cli/shards.hpp): the scene's text (hashed), the format, the
-// counts, and every option but those that only schedule the work.
+// counts, and every option but those that only schedule the work (--certify
+// DIR counts: a rerun with it must not skip a shard answered without).
 std::string pvs_identity(const Args& args, const Scene& scene, size_t objects, size_t cells) {
   static const std::set<std::string> scheduling = {"shard", "jobs", "out", "quiet", "time-limit", "max-memory",
-                                                   "certify", "help", "merge"};
+                                                   "help", "merge"};
   std::string text = std::string("version ") + kVersion + "\nscene " + fnv1a_hex(visible_certificate_scene(scene)) +
                      "\nformat " + (args.has("csv") ? "csv" : "jsonl") + "\nobjects_count " +
                      std::to_string(objects) + "\ncells_count " + std::to_string(cells) + "\n";

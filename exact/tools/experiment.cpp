@@ -2,6 +2,7 @@
 
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/random_scene.hpp"
+#include "exact/core/version.hpp"
 #include "exact/tree/ray_engine.hpp"
 #include "exact/core/window.hpp"
 
@@ -86,6 +87,7 @@ std::string params_text(const ExperimentParams& p) {
   // Keep in step with run_scene: every choice it makes is a line here.
   return "# psp experiment: how every row of the scenes*.csv files here was built.\n"
          "# A resume or a merge with other values is refused (use another --out).\n"
+         "version " + std::string(kVersion) + "\n"
          "columns " + csv_header() + "\n"
          "size " + std::to_string(p.size) + "\n"
          "scenes SPEC-7 random_scene(n, seed, size)\n"

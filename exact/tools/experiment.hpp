@@ -32,7 +32,8 @@ SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size,
 // they are written to DIR/params.txt ("key value" lines) and a resume or a
 // merge with other values is refused. run_scene's fixed choices (window,
 // arithmetic, cut test, leaf analysis, trims) are listed too, so that a
-// future option changing one of them changes the text.
+// future option changing one of them changes the text. The psp version is a
+// line too: rows of two versions are never mixed (resumed or merged).
 struct ExperimentParams {
   std::int64_t size = 65536;
 };
