@@ -9,7 +9,8 @@
 // (byte 1), its seed (bytes 2..9, little endian) and 1..3 triangles (byte 0
 // / 2). Byte 0 odd: up to 3 triangles of the following bytes, 9 per
 // triangle (x, y in 0..255, z in 1..64, above the default window); invalid
-// triangles and triangles that touch an earlier one are left out.
+// triangles and triangles that touch an earlier one are left out. Scenes of
+// more than 24 vertices are skipped (a fuzz target must be fast).
 #include "exact/core/random_scene.hpp"
 #include "exact/core/window.hpp"
 #include "fuzz/differential.hpp"
@@ -55,6 +56,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s = from_bytes(data, size);
   }
   if (s.scene.polygons.empty()) return 0;
+  // Many inputs per second: scenes of at most 24 vertices (the polygon
+  // families reach 200 per polygon; psp fuzz runs those).
+  std::size_t vertices = 0;
+  for (const auto& p : s.scene.polygons) vertices += p.vertices.size();
+  if (vertices > 24) return 0;
   psp::fuzz::DiffOptions o;
   o.oracle_lines = 20;  // fewer than psp fuzz's 200: many inputs per second
   const psp::fuzz::Outcome r = psp::fuzz::run_scene(s, o);
