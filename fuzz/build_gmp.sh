@@ -8,9 +8,11 @@
 # fetches GNU's release there), else Debian's source package, fetched into
 # PREFIX.src with `apt-get source gmp` (needs a deb-src entry in apt's
 # sources, e.g. Types: deb deb-src in /etc/apt/sources.list.d/debian.sources).
-# No assembly: the sanitizers instrument C only.
+# No assembly: the sanitizers instrument C only. Needs m4 (and, for Debian's
+# source, autoconf, automake and libtool).
 set -euo pipefail
 prefix=${1:?usage: fuzz/build_gmp.sh PREFIX}
+command -v m4 >/dev/null || { echo "fuzz/build_gmp.sh: GMP's configure needs m4 (Debian: apt-get install m4)" >&2; exit 1; }
 mkdir -p "$prefix"; prefix=$(cd "$prefix" && pwd)
 src=${GMP_SOURCE:-}
 if [ -z "$src" ]; then
@@ -25,6 +27,14 @@ if [ -z "$src" ]; then
   src=$(ls -d "$prefix.src"/gmp-*/ | head -1)
 fi
 src=$(cd "$src" && pwd)
+# Debian's source (+dfsg) has no doc/ and patches only configure.ac and
+# Makefile.am: regenerate the build files, as its package build does
+# (dh_autoreconf; needs autoconf, automake, libtool).
+if [ ! -f "$src/doc/Makefile.in" ] && grep -q doc/Makefile "$src/configure"; then
+  command -v autoreconf >/dev/null ||
+    { echo "fuzz/build_gmp.sh: $src needs autoreconf (Debian: apt-get install autoconf automake libtool)" >&2; exit 1; }
+  (cd "$src" && autoreconf -fi >&2)
+fi
 build=$prefix.build; rm -rf "$build"; mkdir -p "$build"
 echo "fuzz/build_gmp.sh: GMP from $src with CFLAGS=$CFLAGS into $prefix" >&2
 (cd "$build" && "$src/configure" --prefix="$prefix" --disable-shared --enable-static --enable-cxx \
