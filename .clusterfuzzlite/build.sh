@@ -4,4 +4,4 @@
 # $OUT $WORK; fuzz/build.sh builds GMP from $GMP_SOURCE with them (static),
 # then the targets, their dictionaries and seed corpora into $OUT.
 cd "$SRC/psp-exact"
-WORK="$WORK/psp-exact" fuzz/build.sh
+WORK="$WORK/psp-exact" PSP_GMP_CACHE="$WORK/gmp" fuzz/build.sh

@@ -14,7 +14,8 @@
 #   GMP_PREFIX          a static GMP built with these flags (include/,
 #                       lib/libgmp.a, lib/libgmpxx.a). Default: Debian's
 #                       libgmp.a when the flags allow it (libstdc++, no MSan),
-#                       else fuzz/build_gmp.sh builds one into $WORK.
+#                       else fuzz/build_gmp.sh builds one, kept in
+#                       ${PSP_GMP_CACHE:-~/.cache/psp-fuzz}/gmp-HASH.
 #
 # GMP, zlib and the C++ library (libstdc++) are linked statically: the
 # targets run on machines without libgmp (ClusterFuzz's runners).
@@ -35,7 +36,10 @@ jobs=$(nproc)
 if [ -z "${GMP_PREFIX:-}" ]; then
   case " $CXXFLAGS " in
     *-fsanitize=memory*|*-stdlib=libc++*)
-      GMP_PREFIX=$WORK/gmp-$(printf '%s\n' "$CC" "$CXX" "$CFLAGS" "$CXXFLAGS" | sha256sum | cut -c1-12)
+      # Outside the source tree (CMake refuses include paths in it for the
+      # installed targets), one per compiler and flags.
+      cache=${PSP_GMP_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/psp-fuzz}
+      GMP_PREFIX=$cache/gmp-$(printf '%s\n' "$CC" "$CXX" "$CFLAGS" "$CXXFLAGS" | sha256sum | cut -c1-12)
       [ -f "$GMP_PREFIX/lib/libgmp.a" ] || "$here/build_gmp.sh" "$GMP_PREFIX" ;;
   esac
 fi
