@@ -17,7 +17,7 @@
 #                       else fuzz/build_gmp.sh builds one, kept in
 #                       ${PSP_GMP_CACHE:-~/.cache/psp-fuzz}/gmp-HASH.
 #
-# GMP, zlib and the C++ library (libstdc++) are linked statically: the
+# GMP, zlib and (but under MSan) libstdc++ are linked statically: the
 # targets run on machines without libgmp (ClusterFuzz's runners).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd); root=$(dirname "$here")
@@ -55,8 +55,14 @@ done
 cmake_args=(-DGMP_INCLUDE_DIR="$gmp_include" -DGMP_LIBRARY="$gmp" -DGMPXX_LIBRARY="$gmpxx")
 zlib=$($CXX -print-file-name=libz.a)
 [ -f "$zlib" ] && cmake_args+=(-DZLIB_LIBRARY="$zlib")
-link_flags=""
-case " $CXXFLAGS " in *-stdlib=libc++*) ;; *) link_flags="-static-libstdc++ -static-libgcc" ;; esac
+# libstdc++ statically too, except under MSan (its runtime defines operator
+# new and delete, which libstdc++.a defines again: "multiple definition of
+# operator delete[](void*)") and with libc++ (the builder's choice).
+link_flags="" dynamic='libgmp|libz\.'
+case " $CXXFLAGS " in
+  *-stdlib=libc++*|*-fsanitize=memory*) ;;
+  *) link_flags="-static-libstdc++ -static-libgcc" dynamic="$dynamic|libstdc\+\+" ;;
+esac
 
 cmake -S "$root" -B "$WORK/cmake" -DPSP_BUILD_FUZZERS=ON -DPSP_BUILD_TESTS=OFF -DPSP_WITH_PYTHON=OFF \
   -DPSP_WITH_CGAL=OFF -DPSP_WITH_CDD=OFF -DPSP_WITH_PPL=OFF -DCMAKE_BUILD_TYPE=None \
@@ -65,7 +71,7 @@ cmake -S "$root" -B "$WORK/cmake" -DPSP_BUILD_FUZZERS=ON -DPSP_BUILD_TESTS=OFF -
 cmake --build "$WORK/cmake" -j "$jobs" --target "${TARGETS[@]}"
 for t in "${TARGETS[@]}"; do
   cp "$WORK/cmake/fuzz/$t" "$OUT/"
-  if ldd "$OUT/$t" 2>/dev/null | grep -E 'libgmp|libz\.|libstdc\+\+' >&2; then
+  if ldd "$OUT/$t" 2>/dev/null | grep -E "$dynamic" >&2; then
     echo "fuzz/build.sh: $t links the libraries above dynamically" >&2; exit 1
   fi
   [ -f "$here/$t.dict" ] && cp "$here/$t.dict" "$OUT/"
