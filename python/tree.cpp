@@ -24,8 +24,8 @@ py::dict stats(const psp::Tree& t) {
   return d;
 }
 
-psp::Tree build(const psp::Scene& scene, const psp::Window& window, const std::string& trim,
-                const std::string& arithmetic, bool certify, long max_nodes, double time_limit) {
+psp::BuildOptions build_options(const std::string& trim, const std::string& arithmetic, bool certify, long max_nodes,
+                                double time_limit) {
   psp::BuildOptions o;
   o.trim = psp::parse_trim(trim);
   o.arithmetic = psp::parse_arith(arithmetic);
@@ -33,6 +33,12 @@ psp::Tree build(const psp::Scene& scene, const psp::Window& window, const std::s
   if (max_nodes < 0 || time_limit < 0) throw std::invalid_argument("max_nodes and time_limit must be >= 0");
   o.max_nodes = max_nodes;
   o.time_limit = time_limit;
+  return o;
+}
+
+psp::Tree build(const psp::Scene& scene, const psp::Window& window, const std::string& trim,
+                const std::string& arithmetic, bool certify, long max_nodes, double time_limit) {
+  const psp::BuildOptions o = build_options(trim, arithmetic, certify, max_nodes, time_limit);
   py::gil_scoped_release release;
   return psp::build(scene, window, o);
 }
@@ -40,13 +46,7 @@ psp::Tree build(const psp::Scene& scene, const psp::Window& window, const std::s
 psp::Tree build_source(const psp::Scene& scene, const std::string& source, const std::string& trim,
                        const std::string& arithmetic, bool certify, long max_nodes, double time_limit) {
   const psp::Source s = psp::parse_source(source);  // std::invalid_argument becomes ValueError
-  psp::BuildOptions o;
-  o.trim = psp::parse_trim(trim);
-  o.arithmetic = psp::parse_arith(arithmetic);
-  o.certify = certify;
-  if (max_nodes < 0 || time_limit < 0) throw std::invalid_argument("max_nodes and time_limit must be >= 0");
-  o.max_nodes = max_nodes;
-  o.time_limit = time_limit;
+  const psp::BuildOptions o = build_options(trim, arithmetic, certify, max_nodes, time_limit);
   py::gil_scoped_release release;
   return psp::build(scene, s, o);
 }

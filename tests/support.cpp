@@ -108,4 +108,20 @@ std::vector<int> cgv_visible_faces(const Scene& scene, const Source& source) {
   return seen;
 }
 
+std::vector<Frame> all_frames() {
+  std::vector<Frame> frames;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& p : perms)
+    for (int signs = 0; signs < 8; ++signs)
+      frames.push_back({{p[0], p[1], p[2]}, {signs & 1 ? -1 : 1, signs & 2 ? -1 : 1, signs & 4 ? -1 : 1}});
+  return frames;
+}
+
+std::vector<Point3> mapped(const Frame& f, const std::vector<Point3>& v) {
+  std::vector<Point3> out;
+  for (const auto& p : v) out.push_back(f(p));
+  if (f.mirrors()) std::reverse(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace psp::test

@@ -62,6 +62,25 @@ Polygon polygon_of(const std::vector<Point3>& vertices);
 
 // The faces some non-empty leaf of the CGV tree of the window sees: the
 // full visibility map's answer to SPEC §8's question for that window.
+// One of the 48 exact orthogonal maps of space: permute the axes, flip signs.
+struct Frame {
+  int axis[3];
+  int sign[3];
+  Point3 operator()(const Point3& p) const {
+    const Rat* c[3] = {&p.x, &p.y, &p.z};
+    return {*c[axis[0]] * sign[0], *c[axis[1]] * sign[1], *c[axis[2]] * sign[2]};
+  }
+  bool mirrors() const {
+    const int parity = (axis[0] > axis[1]) + (axis[0] > axis[2]) + (axis[1] > axis[2]);
+    return (parity % 2 == 1) != (sign[0] * sign[1] * sign[2] < 0);
+  }
+};
+// All 48, the identity first.
+std::vector<Frame> all_frames();
+// A polygon's vertices mapped, their order reversed by a mirror so that the
+// image of n_S is the image's normal.
+std::vector<Point3> mapped(const Frame& f, const std::vector<Point3>& v);
+
 std::vector<int> cgv_visible_faces(const Scene& scene, const Window& window);
 // The same for any source polygon (the tree's header, SPEC §8).
 std::vector<int> cgv_visible_faces(const Scene& scene, const Source& source);

@@ -59,28 +59,8 @@ Scene scene_of_seed(std::uint64_t seed, int n) {
   return s;
 }
 
-// One of the 48 exact orthogonal maps of space: permute the axes, flip signs.
-struct Frame {
-  int axis[3];
-  int sign[3];
-  Point3 operator()(const Point3& p) const {
-    const Rat* c[3] = {&p.x, &p.y, &p.z};
-    return {*c[axis[0]] * sign[0], *c[axis[1]] * sign[1], *c[axis[2]] * sign[2]};
-  }
-  bool mirrors() const {
-    const int parity = (axis[0] > axis[1]) + (axis[0] > axis[2]) + (axis[1] > axis[2]);
-    return (parity % 2 == 1) != (sign[0] * sign[1] * sign[2] < 0);
-  }
-};
-
-std::vector<Frame> all_frames() {
-  std::vector<Frame> frames;
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (const auto& p : perms)
-    for (int signs = 0; signs < 8; ++signs)
-      frames.push_back({{p[0], p[1], p[2]}, {signs & 1 ? -1 : 1, signs & 2 ? -1 : 1, signs & 4 ? -1 : 1}});
-  return frames;
-}
+using test::all_frames;
+using test::Frame;
 
 // The leaf labels of a tree as a multiset, directions multiplied by `flip`.
 std::map<std::vector<std::pair<int, int>>, long> labels(const PspTree& t, int flip) {

@@ -43,26 +43,8 @@ void check_witness(const Scene& scene, const Source& source, const std::vector<i
   CHECK_FALSE(hit.tie);
 }
 
-// One of the 48 exact orthogonal maps of space: permute the axes, flip signs.
-struct Frame {
-  int axis[3];
-  int sign[3];
-  Point3 operator()(const Point3& p) const {
-    const Rat* c[3] = {&p.x, &p.y, &p.z};
-    return {*c[axis[0]] * sign[0], *c[axis[1]] * sign[1], *c[axis[2]] * sign[2]};
-  }
-  bool mirrors() const {
-    const int parity = (axis[0] > axis[1]) + (axis[0] > axis[2]) + (axis[1] > axis[2]);
-    return (parity % 2 == 1) != (sign[0] * sign[1] * sign[2] < 0);
-  }
-};
-
-std::vector<Point3> mapped(const Frame& f, const std::vector<Point3>& v) {
-  std::vector<Point3> out;
-  for (const auto& p : v) out.push_back(f(p));
-  if (f.mirrors()) std::reverse(out.begin(), out.end());  // keep n_S the image of n_S
-  return out;
-}
+using test::Frame;
+using test::mapped;
 
 }  // namespace
 
@@ -184,11 +166,7 @@ TEST_CASE("visible: every aperture in every pose, from its own source", "[visibl
 TEST_CASE("visible: answers do not depend on the frame (exact rigid maps)", "[visible][source]") {
   // A small square window under random triangles and a blocking square,
   // mapped by all 48 axis permutations and sign flips.
-  std::vector<Frame> frames;
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (const auto& p : perms)
-    for (int signs = 0; signs < 8; ++signs)
-      frames.push_back({{p[0], p[1], p[2]}, {signs & 1 ? -1 : 1, signs & 2 ? -1 : 1, signs & 4 ? -1 : 1}});
+  const std::vector<Frame> frames = test::all_frames();
   long checked = 0, seen = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     Scene s = random_scene(5, seed, 64);
