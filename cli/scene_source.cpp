@@ -66,11 +66,6 @@ Window choose_window(const Args& args, const Scene& scene) {
   }
 }
 
-std::string scene_off_with_header(const Scene& scene, const Source& source) {
-  if (const auto w = window_of(source)) return to_off(scene, &*w);
-  Scene copy = scene;
-  copy.source_hint = to_string(source);
-  return to_off(copy);
-}
+std::string scene_off_with_header(const Scene& scene, const Source& source) { return to_off(scene, source); }
 
 }  // namespace psp::cli

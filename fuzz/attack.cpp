@@ -208,6 +208,14 @@ const std::vector<std::pair<std::string, Operator>>& operators() {
   return ops;
 }
 
+// A hexagon inscribed in the window, in its plane and counter-clockwise
+// from +z like it: a header that only a `source` line states.
+Source inscribed_hexagon(const Window& w) {
+  const Rat qx = (w.x1 - w.x0) / 4, my = (w.y0 + w.y1) / 2;
+  return make_source({{w.x0 + qx, w.y0, w.z}, {w.x1 - qx, w.y0, w.z}, {w.x1, my, w.z},
+                      {w.x1 - qx, w.y1, w.z}, {w.x0 + qx, w.y1, w.z}, {w.x0, my, w.z}});
+}
+
 std::vector<Trim> all_trims() { return {Trim::None, Trim::C, Trim::G, Trim::CG, Trim::V, Trim::CGV}; }
 
 // The oracle in general: a VERIFIED file must mean the solver's tree of the
@@ -242,14 +250,14 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
   const std::vector<Trim> trims = o.trims.empty() ? all_trims() : o.trims;
   SplitMix64 g(o.seed * 0x9E3779B97F4A7C15ull + 3);
   double next_report = 10;
-  auto save = [&](const std::string& tag, const Scene& scene, const Window& w, const std::string& tree,
+  auto save = [&](const std::string& tag, const Scene& scene, const Source& w, const std::string& tree,
                   const std::string& cert, const std::string& note) {
     r.failure_notes.push_back(tag + ": " + note);
     ++r.failures;
     if (o.out.empty()) return;
     const std::string dir = o.out + "/" + tag;
     make_directories(dir);
-    write_file_atomically(dir + "/scene.off", to_off(scene, &w));
+    write_file_atomically(dir + "/scene.off", to_off(scene, w));
     write_file_atomically(dir + "/tree.psptree", tree);
     write_file_atomically(dir + "/certificate.pspcert", cert);
     write_file_atomically(dir + "/note.txt", note + "\n");
@@ -261,12 +269,17 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
     const FuzzScene fs = make_scene(family, seed, o.size);
     if (fs.scene.polygons.empty()) continue;
     ++r.scenes;
+    // Every other scene's header is a general source (the checker's
+    // `source K ...` line): a hexagon inscribed in the window.
+    const bool general = (k + k / static_cast<long>(families.size())) % 2 == 1;  // alternate within each family too
+    const Source source = general ? inscribed_hexagon(fs.window) : source_of(fs.window);
+    r.source_headers += general;
     // The solver's tree of every trim first: the oracle compares a VERIFIED
     // mutation with the solver's tree of the trim the mutated file names.
     std::map<std::string, CertifiedTree> solver;
     std::map<std::string, std::pair<std::optional<std::string>, std::optional<std::string>>> meanings;
     for (const Trim t : all_trims()) {
-      CertifiedTree c = certified_tree(fs.scene, fs.window, t);
+      CertifiedTree c = certified_tree(fs.scene, source, t);
       if (!c.ok) continue;
       meanings[to_string(t)] = {tree_meaning(c.tree), tree_meaning(c.tree, false)};
       solver.emplace(to_string(t), std::move(c));
@@ -287,7 +300,7 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
         return check::check(fs.scene, t, "tree", &k2, "cert");
       };
       if (!check(c.tree, c.cert).verified) {
-        save(tag + "-original", fs.scene, fs.window, c.tree, c.cert, "the solver's own tree is not VERIFIED");
+        save(tag + "-original", fs.scene, source, c.tree, c.cert, "the solver's own tree is not VERIFIED");
         continue;
       }
       const Mutant original{split_text(c.tree), split_text(c.cert)};
@@ -322,7 +335,7 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
           ++r.verified_same;
           continue;
         }
-        save(tag + "-" + std::to_string(j), fs.scene, fs.window, tree, cert,
+        save(tag + "-" + std::to_string(j), fs.scene, source, tree, cert,
              "VERIFIED although the mutation (" + name + ") changed the tree's meaning");
       }
       if (progress && elapsed() > next_report) {
@@ -339,7 +352,8 @@ AttackReport run_attack(const AttackOptions& o, std::ostream* progress, const vo
 
 void print_report(std::ostream& out, const AttackReport& r) {
   out << "attack: " << r.mutations << " mutations of " << r.trees << " certified trees (" << r.scenes
-      << " scenes, " << r.unsupported << " scene/trim pairs unsupported), " << r.rejected << " REJECTED, "
+      << " scenes, " << r.source_headers << " with a source header, " << r.unsupported
+      << " scene/trim pairs unsupported), " << r.rejected << " REJECTED, "
       << r.verified_same << " VERIFIED with the same meaning, " << r.failures << " failures, " << r.seconds
       << " s\n";
   out << "slowest check: " << r.max_check_seconds << " s (" << r.slowest << ")\n";

@@ -33,6 +33,7 @@ struct AttackOptions {
 
 struct AttackReport {
   long scenes = 0, trees = 0, unsupported = 0, mutations = 0, rejected = 0;
+  long source_headers = 0;  // scenes whose header is a general source (a `source` line), not a window
   long verified_same = 0;  // meaning-preserving mutations (comments, order, ...)
   long failures = 0;       // VERIFIED with another meaning, or an original not VERIFIED
   std::map<std::string, long> by_operator, by_family, by_trim;

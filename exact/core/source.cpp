@@ -160,4 +160,11 @@ std::optional<Polygon> clip_to_halfspace(const Polygon& polygon, const Vec3& n, 
   return out;
 }
 
+std::string to_off(const Scene& scene, const Source& source) {
+  if (const auto w = window_of(source)) return to_off(scene, &*w);
+  Scene copy = scene;
+  copy.source_hint = to_string(source);
+  return to_off(copy);
+}
+
 }  // namespace psp

@@ -57,6 +57,10 @@ bool strictly_inside(const Polygon& polygon, const Point3& x);
 // only there); nullopt otherwise. The polygon itself when wholly above.
 std::optional<Polygon> beyond_source(const Source& source, const Polygon& polygon);
 
+// The scene as OFF with its header as a comment: `# psp-window:` when the
+// source is a window's four corners, else `# psp-source:`.
+std::string to_off(const Scene& scene, const Source& source);
+
 // The part of a convex polygon where n . x >= offset, when some of it has
 // n . x > offset (exact Sutherland-Hodgman against one plane); nullopt
 // otherwise; the polygon itself when it is wholly there.
