@@ -2,6 +2,7 @@
 #include "psp/psp.hpp"
 
 #include "checker/checker.hpp"
+#include "checker/pvs_check.hpp"
 #include "checker/visible_check.hpp"
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/mesh_scene.hpp"
@@ -199,6 +200,21 @@ VisibleCheck check_visible(const std::string& scene_off, const std::string& quer
   r.malformed = v.malformed;
   r.message = v.message;
   r.answer = v.answer;
+  r.seconds = v.seconds;
+  return r;
+}
+
+PvsCheck check_pvs(const std::string& dir, double time_limit) {
+  const check::PvsVerdict v = check::check_pvs_dir(dir, time_limit);
+  PvsCheck r;
+  r.verified = v.verified;
+  r.malformed = v.malformed;
+  r.limit_exceeded = v.limit_exceeded;
+  r.message = v.message;
+  r.visible = v.visible;
+  r.hidden = v.hidden;
+  for (const auto& x : v.rejected) r.rejected.push_back({x.file, x.message});
+  for (const auto& c : v.cells) r.cells.push_back({c.cell, c.visible, c.hidden, c.rejected});
   r.seconds = v.seconds;
   return r;
 }

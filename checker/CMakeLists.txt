@@ -5,6 +5,8 @@ add_library(psp_checker checker.cpp cone_check.cpp header.cpp linalg.cpp report.
 target_sources(psp_checker PRIVATE visible_check.cpp visible_geometry.cpp visible_leaves.cpp)
 # psp check --pvs DIR: a certified PVS, object by object.
 target_sources(psp_checker PRIVATE pvs_check.cpp)
+# ... and of view cells: DIR/cells/C/cell.pspcell and each face's files.
+target_sources(psp_checker PRIVATE pvs_cells_check.cpp cell_file.cpp)
 target_link_libraries(psp_checker PUBLIC psp_core)
 add_executable(psp-check main.cpp)
 target_link_libraries(psp-check PRIVATE psp_checker)

@@ -1,6 +1,7 @@
 #include "checker/pvs_check.hpp"
 
 #include "checker/input.hpp"
+#include "checker/pvs_cells_check.hpp"
 #include "checker/visible_check.hpp"
 
 #include <algorithm>
@@ -15,6 +16,18 @@
 namespace psp::check {
 
 namespace {
+
+// The summary line of a verdict with rejections and counts in place.
+void summarize(PvsVerdict& v) {
+  const std::string counts = std::to_string(v.visible) + " VISIBLE, " + std::to_string(v.hidden) + " HIDDEN, " +
+                             std::to_string(v.rejected.size()) + " rejected";
+  const std::string what = v.cells.empty() ? " objects" : " answers of " + std::to_string(v.cells.size()) + " cells";
+  v.verified = v.rejected.empty();
+  v.message = v.verified ? "VERIFIED: " + std::to_string(v.visible + v.hidden) + what + " (" + counts + ")"
+                         : "REJECTED: " + std::to_string(v.rejected.size()) + " of " +
+                               std::to_string(v.visible + v.hidden + static_cast<long>(v.rejected.size())) + what +
+                               " (" + counts + ")";
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -67,6 +80,14 @@ PvsVerdict check_pvs_dir(const std::string& dir, double time_limit) {
       return malformed(e.what());
     }
     const std::string objects_dir = base + kPvsObjects;
+    struct stat st;
+    if (::stat((base + kPvsCells).c_str(), &st) == 0) {
+      if (::stat(objects_dir.c_str(), &st) == 0)
+        return malformed(base + ": holds both objects/ (the PVS of one source) and cells/ (of view cells)");
+      check_pvs_cells(scene, base, v, time_limit, start);
+      if (!v.malformed && !v.limit_exceeded && !v.internal_error) summarize(v);
+      return finish(v);
+    }
     DIR* d = ::opendir(objects_dir.c_str());
     if (!d) return malformed(objects_dir + "/: cannot open the directory of the objects");
     std::map<std::string, int> names;  // K -> 1 query, 2 certificate, 3 both
@@ -138,13 +159,7 @@ PvsVerdict check_pvs_dir(const std::string& dir, double time_limit) {
       else v.rejected.push_back({qname, one.message});
     }
     if (queries == 0 && v.rejected.empty()) return malformed(objects_dir + "/: no object's query (*.pspquery)");
-    const std::string counts = std::to_string(v.visible) + " VISIBLE, " + std::to_string(v.hidden) + " HIDDEN, " +
-                               std::to_string(v.rejected.size()) + " rejected";
-    v.verified = v.rejected.empty();
-    v.message = v.verified ? "VERIFIED: " + std::to_string(v.visible + v.hidden) + " objects (" + counts + ")"
-                           : "REJECTED: " + std::to_string(v.rejected.size()) + " of " +
-                                 std::to_string(v.visible + v.hidden + static_cast<long>(v.rejected.size())) +
-                                 " objects (" + counts + ")";
+    summarize(v);
     return finish(v);
   } catch (const std::bad_alloc&) {
     v.limit_exceeded = true;

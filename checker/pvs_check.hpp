@@ -2,7 +2,9 @@
 // DIR` reads DIR/scene.off once, then verifies every DIR/objects/K.pspquery
 // with its DIR/objects/K.pspvcert (written by `psp pvs --certify DIR`;
 // docs/visible-certificate-format.md, "The PVS directory") by check_visible,
-// one object at a time. Every query must be from one source.
+// one object at a time. Every query must be from one source. A DIR of view
+// cells (`psp pvs --cells ... --certify DIR`: DIR/cells/ instead of
+// DIR/objects/) is checked cell by cell (checker/pvs_cells_check.hpp).
 #pragma once
 
 #include "checker/checker.hpp"
@@ -13,6 +15,7 @@
 namespace psp::check {
 
 constexpr const char* kPvsObjects = "objects";
+constexpr const char* kPvsCells = "cells";
 
 struct PvsVerdict {
   bool verified = false;        // every object verified, and there is one at least
@@ -26,6 +29,13 @@ struct PvsVerdict {
     std::string message;  // check_visible's verdict line (REJECTED: FILE:LINE: reason)
   };
   std::vector<Rejection> rejected;
+  // A DIR of view cells (DIR/cells/, checker/pvs_cells_check.hpp): per cell,
+  // in order, its verified and rejected answers; empty for one source.
+  struct Cell {
+    long cell = 0;
+    long visible = 0, hidden = 0, rejected = 0;
+  };
+  std::vector<Cell> cells;
   std::int64_t work = 0, certificate_bytes = 0;
   double seconds = 0;
 };

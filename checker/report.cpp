@@ -120,6 +120,16 @@ std::string pvs_json(const PvsVerdict& v) {
     rejected += (i ? ", " : "") + r.str();
   }
   rejected += "]";
+  std::string cells = "[";
+  for (size_t i = 0; i < v.cells.size(); ++i) {
+    JsonObject c;
+    c.add("cell", v.cells[i].cell)
+        .add("visible", v.cells[i].visible)
+        .add("hidden", v.cells[i].hidden)
+        .add("rejected", v.cells[i].rejected);
+    cells += (i ? ", " : "") + c.str();
+  }
+  cells += "]";
   JsonObject j;
   j.add("version", kVersion)
       .add("command", "check --pvs")
@@ -129,8 +139,9 @@ std::string pvs_json(const PvsVerdict& v) {
       .add("objects", v.visible + v.hidden + static_cast<long>(v.rejected.size()))
       .add("visible", v.visible)
       .add("hidden", v.hidden)
-      .raw("rejected", rejected)
-      .add("work", static_cast<long long>(v.work))
+      .raw("rejected", rejected);
+  if (!v.cells.empty()) j.raw("cells", cells);
+  j.add("work", static_cast<long long>(v.work))
       .add("certificate_bytes", static_cast<long long>(v.certificate_bytes))
       .add("seconds", v.seconds);
   return j.str();
@@ -170,7 +181,9 @@ const char* kHelp =
     "DIR/scene.off, DIR/query.pspquery, DIR/certificate.pspvcert.\n"
     "--pvs DIR checks every object's answer of `psp pvs --certify DIR`: DIR/scene.off, read once, and each\n"
     "DIR/objects/K.pspquery with K.pspvcert; VERIFIED when each one is (at least one), else a line per\n"
-    "rejected object and REJECTED, with the counts of VISIBLE, HIDDEN and rejected.\n"
+    "rejected object and REJECTED, with the counts of VISIBLE, HIDDEN and rejected. A DIR of view cells\n"
+    "(psp pvs --cells ... --certify DIR) has DIR/cells/C/cell.pspcell and, per object, the files of the one\n"
+    "face that sees it (VISIBLE) or of all six (HIDDEN), each checked against the face derived from the cell.\n"
     "--json prints one JSON object (docs/schemas/check.schema.json) instead of the verdict line.\n"
     "Exit (docs/exit-codes.md): 0 VERIFIED, 1 REJECTED (a claim refuted or not proven),\n"
     "2 a usage error or an input that is malformed or unreadable (FILE:LINE: reason),\n"

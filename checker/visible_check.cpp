@@ -237,6 +237,11 @@ class Body {
 
 Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
                       const std::string& certificate_name, double time_limit) {
+  return check_visible(scene, query, query_name, certificate, certificate_name, time_limit, nullptr);
+}
+
+Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
+                      const std::string& certificate_name, double time_limit, VisibleQuery* read_query_out) {
   const auto start = Clock::now();
   Verdict v;
   guarded(v, time_limit, certificate_name, [&] {
@@ -244,6 +249,7 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
     version(ql, "PSPQUERY");
     const Query q = read_query(ql, scene);
     expect_end(ql);
+    if (read_query_out) *read_query_out = VisibleQuery{q.source, q.target, q.visible};
     Lines cl(certificate, certificate_name);
     version(cl, "PSPVCERT");
     const Query c = read_query(cl, scene);

@@ -11,6 +11,7 @@
 
 #include <istream>
 #include <string>
+#include <vector>
 
 namespace psp::check {
 
@@ -23,6 +24,17 @@ constexpr const char* kVisibleCertificate = "certificate.pspvcert";
 // bad input: a malformed file is a rejection (Verdict::malformed).
 Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
                       const std::string& certificate_name, double time_limit = 0);
+
+// What the query file states, as the checker read it.
+struct VisibleQuery {
+  Source source;
+  std::vector<int> target;
+  bool visible = false;
+};
+// The same, also handing back the query once it is read (*query is set
+// before the certificate is read; the caller takes it only when verified).
+Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
+                      const std::string& certificate_name, double time_limit, VisibleQuery* read_query);
 
 // The same from a directory (a missing or unreadable file: malformed).
 Verdict check_visible_dir(const std::string& dir, double time_limit = 0);

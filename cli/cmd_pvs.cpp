@@ -3,7 +3,8 @@
 //   [--certify DIR]:
 // every object's answer from the source (SPEC §8's PVS), or from each view
 // cell of a grid, with its witness; --certify DIR writes each object's proof
-// for `psp check --pvs DIR` (source mode only).
+// for `psp check --pvs DIR` (with --cells: per cell, the proof of each face
+// an answer needs; exact/query/pvs_cell_files.hpp).
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
@@ -16,6 +17,7 @@
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/query_hints.hpp"
 #include "exact/query/pvs.hpp"
+#include "exact/query/pvs_cell_files.hpp"
 #include "exact/query/visible_files.hpp"
 
 #include <algorithm>
@@ -121,7 +123,8 @@ int cmd_pvs(int argc, char** argv) {
       {"shard", true, "i/N: answer every N-th object, from the i-th (for batch schedulers)"},
       {"jobs", true, "J threads (default 1)"},
       {"certify", true,
-       "DIR: write DIR/scene.off and each object's proof DIR/objects/K.pspquery, K.pspvcert (psp check --pvs DIR)"},
+       "DIR: write DIR/scene.off and each object's proof DIR/objects/K.pspquery, K.pspvcert (psp check --pvs DIR);\n"
+       "with --cells DIR/cells/C/cell.pspcell and DIR/cells/C/objects/K.face-F.pspquery, .pspvcert"},
       {"quiet", false, "no progress on stderr"},
   });
   const auto skips = skip_options(), limits = query_limit_options();
@@ -136,10 +139,12 @@ int cmd_pvs(int argc, char** argv) {
                  "source (SPEC §8: the potentially visible set); with --cells, from each view cell of the\n"
                  "grid (an object is VISIBLE from a cell iff from one of its six faces, each facing out).\n"
                  "A summary goes to stderr. Exit 0 whatever the answers.\n"
-                 "--certify DIR (not with --cells) writes DIR/scene.off once and, per answered object K,\n"
+                 "--certify DIR writes DIR/scene.off once and, per answered object K,\n"
                  "DIR/objects/K.pspquery and K.pspvcert (docs/visible-certificate-format.md), each atomically,\n"
-                 "as it is answered; shards may share one DIR. An object whose proof has a fact that could\n"
-                 "not be made gets no files (exit 1, naming it).\n"
+                 "as it is answered; shards may share one DIR. With --cells: per cell C DIR/cells/C/cell.pspcell\n"
+                 "(its corners) and, per object, the files K.face-F.pspquery, .pspvcert of the face F (0..5:\n"
+                 "-x,+x,-y,+y,-z,+z) that sees it, or of all six faces when it is HIDDEN. An object whose\n"
+                 "proof has a fact that could not be made gets no files (exit 1, naming it).\n"
               << Args::usage(specs) << kExitCodesHelp;
     return kExitOk;
   }
@@ -160,8 +165,6 @@ int cmd_pvs(int argc, char** argv) {
   if (args.has("cells")) {
     if (args.has("source") || args.has("source-face") || args.has("window"))
       throw UsageError("psp pvs: give --cells or a source, not both");
-    if (args.has("certify"))
-      throw UsageError("psp pvs: --certify takes a source (--source, --source-face, --window), not --cells");
     cells = parse_cells(args.get("cells"));
   } else {
     source = choose_source(args, scene);
@@ -170,22 +173,27 @@ int cmd_pvs(int argc, char** argv) {
   // --certify: each proof is written as soon as it is answered, and dropped.
   const std::string cert_dir = args.get("certify");
   std::mutex cert_lock;
-  std::vector<int> uncertified;  // objects whose proof misses a fact: no files
+  std::vector<std::pair<int, int>> uncertified;  // (cell or -1, object) whose proof misses a fact: no files
   long written = 0;
+  size_t cell = 0;  // the cell being answered (--cells)
   if (!cert_dir.empty()) {
     o.visible.certify = true;
     write_pvs_scene(cert_dir, visible_certificate_scene(scene));
     o.answered = [&](PvsEntry& e) {
+      const int c = source ? -1 : static_cast<int>(cell);
       if (e.answer.uncertified == 0) {
-        write_pvs_object(cert_dir, e.object, visible_query_files(*source, e.faces, e.answer));
+        if (source) write_pvs_object(cert_dir, e.object, visible_query_files(*source, e.faces, e.answer));
+        else write_pvs_cell_object(cert_dir, c, e.object, pvs_cell_object_files(cells[cell], e));
         std::lock_guard<std::mutex> g(cert_lock);
         ++written;
       } else {
-        remove_pvs_object(cert_dir, e.object);
+        if (source) remove_pvs_object(cert_dir, e.object);
+        else remove_pvs_cell_object(cert_dir, c, e.object);
         std::lock_guard<std::mutex> g(cert_lock);
-        uncertified.push_back(e.object);
+        uncertified.emplace_back(c, e.object);
       }
       std::string().swap(e.answer.certificate);
+      std::vector<VisibleAnswer>().swap(e.face_answers);
     };
   }
   Writer out(args, scene);
@@ -195,6 +203,8 @@ int cmd_pvs(int argc, char** argv) {
   long visible = 0, hidden = 0;
   double seconds = 0;
   for (size_t c = 0; c < runs; ++c) {
+    cell = c;
+    if (!cert_dir.empty() && !source) write_pvs_cell(cert_dir, static_cast<int>(c), cells[c]);
     auto tick = [&](size_t done, size_t total) {
       progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(runs),
@@ -220,7 +230,9 @@ int cmd_pvs(int argc, char** argv) {
       std::sort(uncertified.begin(), uncertified.end());
       std::cout.flush();
       std::cerr << "psp pvs: " << uncertified.size() << " object(s) with a fact that could not be certified, no files:";
-      for (const int k : uncertified) std::cerr << ' ' << k << " (" << object_name(scene, static_cast<size_t>(k)) << ')';
+      for (const auto& [c, k] : uncertified)
+        std::cerr << ' ' << (c >= 0 ? "cell " + std::to_string(c) + " object " : std::string()) << k << " ("
+                  << object_name(scene, static_cast<size_t>(k)) << ')';
       std::cerr << '\n';
       return kExitRejected;
     }

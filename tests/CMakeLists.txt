@@ -35,7 +35,7 @@ add_executable(psp_tests
 # Certified from-region answers (issue 12): psp visible --certify, psp check --visible.
 target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.cpp)
 # psp pvs --certify DIR, psp check --pvs DIR.
-target_sources(psp_tests PRIVATE test_pvs_cert.cpp)
+target_sources(psp_tests PRIVATE test_pvs_cert.cpp test_pvs_cells_cert.cpp)
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.
 target_sources(psp_tests PRIVATE mesh_files.cpp test_mesh_input.cpp test_mesh_scene.cpp)
 find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks

@@ -22,6 +22,7 @@
 #include "exact/tools/audit.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/query/pvs.hpp"
+#include "exact/query/pvs_cell_files.hpp"
 #include "exact/query/visible.hpp"
 #include "exact/query/visible_files.hpp"
 #include "exact/tools/pictures/render.hpp"
@@ -196,6 +197,27 @@ struct VisibleCheck {
 };
 VisibleCheck check_visible(const std::string& scene_off, const std::string& query_text,
                            const std::string& certificate_text);
+
+/// Checks a certified PVS directory with the independent checker: what
+/// `psp pvs --certify DIR` writes for one source (write_pvs_scene,
+/// write_pvs_object) or, with --cells, for view cells (write_pvs_cell,
+/// write_pvs_cell_object of pvs_cell_object_files(cell, entry); each face
+/// derived by the checker from cell.pspcell). docs/visible-certificate-format.md.
+struct PvsCheck {
+  bool verified = false, malformed = false, limit_exceeded = false;
+  std::string message;          ///< the summary line: VERIFIED ... or REJECTED: ...
+  long visible = 0, hidden = 0;  ///< verified answers (per cell and object with cells)
+  struct Rejection {
+    std::string file, message;  ///< which file, and why (naming cell, object and face)
+  };
+  std::vector<Rejection> rejected;
+  struct Cell {
+    long cell = 0, visible = 0, hidden = 0, rejected = 0;
+  };
+  std::vector<Cell> cells;  ///< a DIR of view cells: per cell, in order
+  double seconds = 0;
+};
+PvsCheck check_pvs(const std::string& dir, double time_limit = 0);
 
 /// Audits a tree that comes without a certificate (e.g. from a float
 /// implementation) against the exact tree: every wrong node, with the exact

@@ -116,15 +116,20 @@ PvsResult pvs(std::shared_ptr<const SceneGeometry> geometry, const ViewCell& cel
   for (const auto& f : view_cell_faces(cell)) faces.emplace_back(geometry, make_source(f), options.visible);
   answer_all(entries, options.jobs, progress, options.answered, [&](PvsEntry& e) {
     VisibleStats total;
+    long uncertified = 0;
     for (size_t i = 0; i < faces.size(); ++i) {
       VisibleAnswer a = faces[i].answer(e.faces);
       accumulate(total, a.stats);
       if (a.visible) {
         e.answer = std::move(a);
         e.source_face = static_cast<int>(i);
+        e.face_answers.clear();  // the witness alone proves it
         break;
       }
+      uncertified += a.uncertified;
+      if (options.visible.certify) e.face_answers.push_back(std::move(a));  // a HIDDEN cell's proof is all six
     }
+    if (e.source_face < 0) e.answer.uncertified = uncertified;
     e.answer.stats = total;
   });
   return finish(std::move(entries), start);

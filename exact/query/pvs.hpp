@@ -32,6 +32,11 @@ struct PvsEntry {
   std::vector<int> faces;  // the object's polygons
   VisibleAnswer answer;    // answer.witness: from the source (or the cell's face `source_face`)
   int source_face = -1;    // view cells: which of the six faces saw it (-1: a single source)
+  // View cells with options.visible.certify, a HIDDEN answer: each face's
+  // answer in face order (-x, +x, -y, +y, -z, +z), its proof in
+  // .certificate (answer.uncertified is their sum); empty otherwise. The
+  // answered hook may release them.
+  std::vector<VisibleAnswer> face_answers;
 };
 
 struct PvsResult {
