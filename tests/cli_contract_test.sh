@@ -91,7 +91,27 @@ check "pvs --shard 2/2: one line" test "$(wc -l <"$TMP/out")" -eq 1
 exits $OK "pvs --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,4" --quiet
 # pvs --certify DIR and check --pvs DIR
 exits $OK "pvs --certify" "$PSP" pvs "$H" --source "$SQ" --certify "$TMP/pc" --quiet
-exits $USAGE "pvs --certify with --cells" "$PSP" pvs "$H" --cells "1,1,1;9,9,4" --certify "$TMP/pc2" --quiet
+# pvs --cells --certify DIR: per cell its corners and each object's face files
+exits $OK "pvs --cells --certify" "$PSP" pvs "$H" --cells "1,1,1;9,9,4;2,1,1" --certify "$TMP/pcc" --quiet
+check "pvs --cells --certify: a HIDDEN object's six faces" test "$(ls "$TMP/pcc/cells/1/objects" | grep -c '^1\.face-[0-5]\.pspvcert$')" -eq 6
+check "pvs --cells --certify: a VISIBLE object's one face" test "$(ls "$TMP/pcc/cells/1/objects" | grep -c '^0\.face-')" -eq 2
+exits $OK "check --pvs: cells VERIFIED" "$PSP" check --pvs "$TMP/pcc"
+check "check --pvs: cells counts" grep -q '^VERIFIED: 4 answers of 2 cells (2 VISIBLE, 2 HIDDEN, 0 rejected)' "$TMP/out"
+exits $OK "pvs --cells --certify: shard 2/2 into the DIR again" "$PSP" pvs "$H" --cells "1,1,1;9,9,4;2,1,1" --shard 2/2 --certify "$TMP/pcc" --quiet
+exits $OK "check --pvs: cells still VERIFIED" "$PSP" check --pvs "$TMP/pcc"
+exits $USAGE "pvs --cells --certify: a DIR of another grid" "$PSP" pvs "$H" --cells "1,1,1;9,9,3;2,1,1" --certify "$TMP/pcc" --quiet
+check "pvs --cells --certify: another grid: names the cell file" grep -q 'cells/0/cell.pspcell: holds another cell' "$TMP/err"
+cp -r "$TMP/pcc" "$TMP/pcc-bad" && rm "$TMP/pcc-bad/cells/0/objects/1.face-3.pspquery" "$TMP/pcc-bad/cells/0/objects/1.face-3.pspvcert"
+exits $REJECTED "check --pvs: cells: a HIDDEN face removed" "$PSP" check --pvs "$TMP/pcc-bad"
+check "check --pvs: cells: names cell, object and face" grep -q '^cells/0/objects/1.face-3.pspquery: REJECTED: cell 0, object 1, face 3 (+y): no files' "$TMP/out"
+rm -rf "$TMP/pcc-bad" && cp -r "$TMP/pcc" "$TMP/pcc-bad" && sed -i 's/^hi 5 9 4/hi 5 9 7/' "$TMP/pcc-bad/cells/0/cell.pspcell"
+exits $REJECTED "check --pvs: cells: the cell moved" "$PSP" check --pvs "$TMP/pcc-bad"
+check "check --pvs: cells: the faces not the cell's" grep -q "^cells/0/objects/1.face-0.pspquery: REJECTED: cell 0, object 1, face 0 (-x): the query's source .* is not the cell's face 0" "$TMP/out"
+printf 'PSPCELL 1.0\nlo 1 1 1\nhi 5 9\nend\n' >"$TMP/pcc-bad/cells/0/cell.pspcell"
+exits $REJECTED "check --pvs: cells: a malformed cell file" "$PSP" check --pvs "$TMP/pcc-bad"
+check "check --pvs: cells: names the cell file" grep -q "^cells/0/cell.pspcell: REJECTED: cells/0/cell.pspcell:3: 'hi' needs 3 values" "$TMP/out"
+mkdir "$TMP/pcc-bad/objects"
+exits $USAGE "check --pvs: objects/ and cells/" "$PSP" check --pvs "$TMP/pcc-bad"
 exits $USAGE "pvs --certify: a DIR of another scene" "$PSP" pvs "$S" --source "$SQ" --certify "$TMP/pc" --quiet
 exits $INTERNAL "pvs --certify into a file" "$PSP" pvs "$H" --source "$SQ" --certify "$TMP/a-file" --quiet
 exits $OK "check --pvs: VERIFIED" "$PSP" check --pvs "$TMP/pc"

@@ -55,6 +55,12 @@ check "check_pvs: counts both objects" grep -q '"objects": 2' "$TMP/check_pvs.js
 sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/pc/objects/1.pspquery"
 run check_pvs_rejected check-pvs 1 check --pvs "$TMP/pc" --json
 check "check_pvs_rejected: names the object" grep -q '"file": "objects/1.pspquery"' "$TMP/check_pvs_rejected.json"
+"$PSP" pvs "$DATA/hidden_square.off" --cells "1,1,1;9,9,4;2,1,1" --certify "$TMP/pcc" --quiet >/dev/null
+run check_pvs_cells check-pvs 0 check --pvs "$TMP/pcc" --json
+check "check_pvs_cells: per-cell counts" grep -q '"cells": \[{"cell": 0, "visible": 1, "hidden": 1, "rejected": 0}, {"cell": 1,' "$TMP/check_pvs_cells.json"
+rm "$TMP/pcc/cells/1/objects/1.face-4.pspquery"
+run check_pvs_cells_rejected check-pvs 1 check --pvs "$TMP/pcc" --json
+check "check_pvs_cells_rejected: names cell, object and face" grep -q '"file": "cells/1/objects/1.face-4.pspquery", "message": "REJECTED: cell 1, object 1, face 4 (-z): ' "$TMP/check_pvs_cells_rejected.json"
 "$PSP" build --random 3 --seed 2 --trim cgv --certify "$TMP/certv" --quiet >/dev/null
 run build build 0 build --random 3 --seed 2 --json --quiet
 run build_cgv_certify build 0 build --random 3 --seed 2 --trim cgv --certify "$TMP/c2" --json --quiet

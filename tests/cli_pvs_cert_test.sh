@@ -3,7 +3,8 @@
 # small city, `psp check --pvs DIR` verifies every object; a tampered object
 # (its answer flipped, a leaf line deleted) is rejected by name; two shards
 # written into one DIR verify together; DIR's scene is the one of every
-# shard (docs/visible-certificate-format.md, "The PVS directory").
+# shard (docs/visible-certificate-format.md, "The PVS directory"); the same
+# for view cells (--cells: per cell its corners and each object's face files).
 set -u
 PSP="$1"
 . "$(dirname "$0")/cli_lib.sh"
@@ -95,9 +96,46 @@ check "city 100: every face" grep -q '^VERIFIED: 501 objects' "$TMP/out"
 rc 3 "city 100: --time-limit" "$PSP" check --pvs "$TMP/c100" --time-limit 0.000001
 check "city 100: --time-limit: says so" grep -q '^STOPPED: the time limit of 0.000001 s was reached at objects/' "$TMP/out"
 
+# View cells: the city's street-level cell cut in two, every face its own
+# object (back faces HIDDEN), in two shards into one DIR.
+cell=$(sed -n 's/^# psp-view-cell: //p' "$TMP/city.off")
+V="$TMP/cells"
+rc 0 "cells: shard 1/2" "$PSP" pvs "$TMP/city.off" --objects faces --cells "$cell;2,1,1" --certify "$V" --shard 1/2 --json --quiet
+n1=$(wc -l <"$TMP/out")
+rc 0 "cells: shard 2/2" "$PSP" pvs "$TMP/city.off" --objects faces --cells "$cell;2,1,1" --certify "$V" --shard 2/2 --jobs 2 --json --quiet
+n=$((n1 + $(wc -l <"$TMP/out")))
+check "cells: no temporaries left" test -z "$(find "$V" -name '*.tmp.*')"
+rc 0 "cells: check --pvs" "$PSP" check --pvs "$V"
+check "cells: the counts" grep -q "^VERIFIED: $n answers of 2 cells (" "$TMP/out"
+# A HIDDEN object with a blocked leaf, a VISIBLE one seen from the same face index in both cells.
+hf=$(grep -l '^answer HIDDEN' "$V"/cells/0/objects/*.pspvcert | xargs grep -l '^blocked' | head -1)
+hk=$(basename "$hf" | cut -d. -f1)
+vf=$(grep -l '^answer VISIBLE' "$V"/cells/0/objects/*.pspvcert | while read -r f; do
+  [ -e "$V/cells/1/objects/$(basename "$f")" ] && echo "$f"; done | head -1)
+vname=$(basename "$vf" .pspvcert)
+cells_tamper() {  # cells_tamper NAME GREP COMMAND...: on a copy $TMP/t of the DIR, exit 1 and the line GREP
+  local name="$1" want="$2"; shift 2
+  rm -rf "$TMP/t" && cp -r "$V" "$TMP/t" && (cd "$TMP/t" && "$@")
+  rc 1 "cells: $name" "$PSP" check --pvs "$TMP/t"
+  check "cells: $name: named" grep -q "$want" "$TMP/out"
+  check "cells: $name: one rejected" grep -q "^REJECTED: 1 of [0-9]* answers of 2 cells (.*, 1 rejected)" "$TMP/out"
+}
+cells_tamper "a HIDDEN face removed" "^cells/0/objects/$hk.face-2.pspquery: REJECTED: cell 0, object $hk, face 2 (-y): no files" \
+  rm "cells/0/objects/$hk.face-2.pspquery" "cells/0/objects/$hk.face-2.pspvcert"
+cells_tamper "a leaf line deleted" "^cells/0/objects/$(basename "$hf" .pspvcert).pspquery: REJECTED: cell 0, object $hk, face " \
+  sed -i '0,/^blocked /{/^blocked /d}' "cells/0/objects/$(basename "$hf")"
+cells_tamper "a witness of the other cell" "^cells/0/objects/$vname.pspquery: REJECTED: cell 0, .* is not the cell's face" \
+  cp "cells/1/objects/$vname.pspquery" "cells/1/objects/$vname.pspvcert" cells/0/objects/
+cells_tamper "a face's source shifted" "REJECTED: cell 0, object $hk, face 4 (-z): " \
+  sed -i 's/^source \([-0-9/]*\),/source \1.5,/' "cells/0/objects/$hk.face-4.pspquery" "cells/0/objects/$hk.face-4.pspvcert"
+cells_tamper "the cell's corners huge" "^cells/0/cell.pspcell: REJECTED: cells/0/cell.pspcell:3: lo: a number of more than 10000" \
+  sh -c 'sed -i "s/^lo \([-0-9]*\)/lo \1$(printf "%010000d" 0)/" cells/0/cell.pspcell'
+rc 2 "cells: another grid into the DIR" "$PSP" pvs "$TMP/city.off" --objects faces --cells "$cell;1,1,1" --certify "$V" --quiet
+check "cells: another grid: the cell file kept" grep -q "^hi 74 " "$V/cells/0/cell.pspcell"
+rc 0 "cells: still verified" "$PSP" check --pvs "$V"
+
 # Usage and malformed directories.
-rc 2 "pvs: --certify with --cells" "$PSP" pvs "$TMP/city.off" --cells "0,0,0;1,1,1" --certify "$TMP/x"
-check "--certify with --cells: nothing written" test ! -e "$TMP/x"
+rc 2 "pvs --cells --certify: a DIR of one source's PVS" "$PSP" pvs "$TMP/city.off" --cells "0,0,0;1,1,1" --certify "$D"
 rc 2 "check --pvs: a missing DIR" "$PSP" check --pvs "$TMP/none"
 mkdir -p "$TMP/empty/objects" && cp "$TMP/city.off" "$TMP/empty/scene.off"
 rc 2 "check --pvs: no object" "$PSP" check --pvs "$TMP/empty"
