@@ -35,7 +35,7 @@ add_executable(psp_tests
 # Certified from-region answers (issue 12): psp visible --certify, psp check --visible.
 target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.cpp)
 # psp pvs --certify DIR, psp check --pvs DIR.
-target_sources(psp_tests PRIVATE test_pvs_cert.cpp)
+target_sources(psp_tests PRIVATE test_pvs_cert.cpp test_pvs_cells_cert.cpp)
 # Issue 14: the default of every --jobs.
 target_sources(psp_tests PRIVATE test_cpus.cpp)
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.
