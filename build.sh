@@ -51,6 +51,16 @@ case "${1:-run}" in
     (cd build && ctest --output-on-failure -j "$(nproc)")
     if command -v clang++ >/dev/null 2>&1 && [ "${PSP_SKIP_LIBFUZZER:-0}" != 1 ]; then
       fuzz_seconds=${PSP_LIBFUZZER_SECONDS:-20}
+      # A clang without libFuzzer's runtime skips the smoke run; with it, a
+      # fuzz build that fails is a failure (a target that no longer compiles).
+      probe=$(mktemp -d)
+      printf '#include <stddef.h>\n#include <stdint.h>\nint LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n' >"$probe/p.cc"
+      if ! clang++ -fsanitize=fuzzer,address "$probe/p.cc" -o "$probe/p" >/dev/null 2>&1; then
+        rm -rf "$probe"
+        echo "build.sh: clang++ has no libFuzzer runtime here: libFuzzer smoke run skipped" >&2
+        exit 0
+      fi
+      rm -rf "$probe"
       if OUT="$PWD/build-fuzz/out" fuzz/build.sh >build-fuzz.log 2>&1; then
         for t in fuzz_scene_parser fuzz_tree_reader fuzz_checker fuzz_differential; do
           work=$(mktemp -d)
@@ -62,7 +72,9 @@ case "${1:-run}" in
           rm -rf "$work"
         done
       else
-        echo "build.sh: clang cannot build the libFuzzer targets here (see build-fuzz.log); skipped" >&2
+        tail -20 build-fuzz.log >&2
+        echo "build.sh: the libFuzzer targets failed to build (build-fuzz.log)" >&2
+        exit 1
       fi
     else
       echo "build.sh: no clang++: libFuzzer smoke run skipped" >&2

@@ -35,10 +35,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto m = psp::fuzz::tree_meaning(tree_text);
     bool right = want_case && m &&
                  *m == (psp::fuzz::has_records(tree_text) ? want_case->meaning : want_case->meaning_bare);
-    if (!right && m) {  // another window, stated in both files: the solver's tree for it
+    if (!right && m) {  // another header, stated in both files: the solver's tree for it
       std::istringstream in(tree_text);
       const auto f = psp::check::read_tree_file(in, "tree");
-      const auto c = psp::fuzz::certified_tree(c0.scene, f.window, psp::parse_trim(f.trim));
+      const auto c = psp::fuzz::certified_tree(c0.scene, f.source, psp::parse_trim(f.trim));
       right = c.ok && *m == psp::fuzz::tree_meaning(c.tree, f.has_records);
     }
     if (!right) {
