@@ -54,7 +54,7 @@ case "${1:-run}" in
       # A clang without libFuzzer's runtime skips the smoke run; with it, a
       # fuzz build that fails is a failure (a target that no longer compiles).
       probe=$(mktemp -d)
-      printf '#include <stddef.h>\n#include <stdint.h>\nint LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n' >"$probe/p.cc"
+      printf '#include <stddef.h>\n#include <stdint.h>\nextern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n' >"$probe/p.cc"
       if ! clang++ -fsanitize=fuzzer,address "$probe/p.cc" -o "$probe/p" >/dev/null 2>&1; then
         rm -rf "$probe"
         echo "build.sh: clang++ has no libFuzzer runtime here: libFuzzer smoke run skipped" >&2
