@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <unistd.h>
 
 namespace psp::test {
 
@@ -122,6 +124,37 @@ std::vector<Point3> mapped(const Frame& f, const std::vector<Point3>& v) {
   for (const auto& p : v) out.push_back(f(p));
   if (f.mirrors()) std::reverse(out.begin(), out.end());
   return out;
+}
+
+std::string temporary_directory(const std::string& stem) {
+  std::string name = "/tmp/" + stem + "-XXXXXX";
+  if (::mkdtemp(name.data()) == nullptr) throw std::runtime_error("cannot make a directory like " + name);
+  return name;
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Scene walled_box() {
+  Scene s;
+  auto quad = [&](Point3 a, Point3 b, Point3 c, Point3 d) { s.polygons.push_back(polygon_of({a, b, c, d})); };
+  quad({0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0});
+  quad({0, 0, 0}, {0, 4, 0}, {0, 4, 4}, {0, 0, 4});
+  quad({4, 0, 0}, {4, 0, 4}, {4, 4, 4}, {4, 4, 0});
+  quad({0, 0, 0}, {0, 0, 4}, {4, 0, 4}, {4, 0, 0});
+  quad({0, 4, 0}, {4, 4, 0}, {4, 4, 4}, {0, 4, 4});
+  // The roof, around the hole [1,3]^2.
+  quad({0, 0, 4}, {4, 0, 4}, {4, 1, 4}, {0, 1, 4});
+  quad({0, 3, 4}, {4, 3, 4}, {4, 4, 4}, {0, 4, 4});
+  quad({0, 1, 4}, {1, 1, 4}, {1, 3, 4}, {0, 3, 4});
+  quad({3, 1, 4}, {4, 1, 4}, {4, 3, 4}, {3, 3, 4});
+  quad({1, 1, 8}, {3, 1, 8}, {3, 3, 8}, {1, 3, 8});    // 9: above the hole
+  quad({10, 0, 1}, {11, 0, 1}, {11, 1, 1}, {10, 1, 1});  // 10: beside the box
+  return s;
 }
 
 }  // namespace psp::test

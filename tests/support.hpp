@@ -62,6 +62,15 @@ Polygon polygon_of(const std::vector<Point3>& vertices);
 
 // The faces some non-empty leaf of the CGV tree of the window sees: the
 // full visibility map's answer to SPEC §8's question for that window.
+// A new empty directory /tmp/STEM-XXXXXX (mkdtemp); throws when it cannot be made.
+std::string temporary_directory(const std::string& stem);
+// A file's bytes ("" when it cannot be read).
+std::string file_text(const std::string& path);
+
+// Walls around [0,4]^3 with a hole over [1,3]^2 in the roof (z = 4), as 9
+// quads (objects 0..8); object 9 above the hole, object 10 beside the box.
+Scene walled_box();
+
 // One of the 48 exact orthogonal maps of space: permute the axes, flip signs.
 struct Frame {
   int axis[3];

@@ -37,23 +37,7 @@ std::vector<bool> answers(const PvsResult& r) {
 // Walls around the box [0,4]^3 facing in, one of them (z = 4) with a square
 // hole over [1,3]^2 made of four quads; outside, one square above the hole
 // and one beside the box.
-Scene walled_box() {
-  Scene s;
-  auto quad = [&](Point3 a, Point3 b, Point3 c, Point3 d) { s.polygons.push_back(poly({a, b, c, d})); };
-  quad({0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0});
-  quad({0, 0, 0}, {0, 4, 0}, {0, 4, 4}, {0, 0, 4});
-  quad({4, 0, 0}, {4, 0, 4}, {4, 4, 4}, {4, 4, 0});
-  quad({0, 0, 0}, {0, 0, 4}, {4, 0, 4}, {4, 0, 0});
-  quad({0, 4, 0}, {4, 4, 0}, {4, 4, 4}, {0, 4, 4});
-  // The roof, around the hole [1,3]^2.
-  quad({0, 0, 4}, {4, 0, 4}, {4, 1, 4}, {0, 1, 4});
-  quad({0, 3, 4}, {4, 3, 4}, {4, 4, 4}, {0, 4, 4});
-  quad({0, 1, 4}, {1, 1, 4}, {1, 3, 4}, {0, 3, 4});
-  quad({3, 1, 4}, {4, 1, 4}, {4, 3, 4}, {3, 3, 4});
-  quad({1, 1, 8}, {3, 1, 8}, {3, 3, 8}, {1, 3, 8});    // 9: above the hole
-  quad({10, 0, 1}, {11, 0, 1}, {11, 1, 1}, {10, 1, 1});  // 10: beside the box
-  return s;
-}
+using test::walled_box;
 
 }  // namespace
 

@@ -29,41 +29,14 @@ using namespace psp;
 
 namespace {
 
-std::string temporary_directory() {
-  char name[] = "/tmp/psp-pvs-cells-XXXXXX";
-  REQUIRE(::mkdtemp(name) != nullptr);
-  return name;
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string temporary_directory() { return test::temporary_directory("psp-pvs-cells"); }
+using test::file_text;
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 bool exists(const std::string& path) { return static_cast<bool>(std::ifstream(path)); }
 
-// Walls around [0,4]^3 with a hole over [1,3]^2 in the roof (z = 4);
-// object 9 above the hole, object 10 beside the box (tests/test_pvs.cpp).
-Scene walled_box() {
-  Scene s;
-  auto quad = [&](Point3 a, Point3 b, Point3 c, Point3 d) { s.polygons.push_back(test::polygon_of({a, b, c, d})); };
-  quad({0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0});
-  quad({0, 0, 0}, {0, 4, 0}, {0, 4, 4}, {0, 0, 4});
-  quad({4, 0, 0}, {4, 0, 4}, {4, 4, 4}, {4, 4, 0});
-  quad({0, 0, 0}, {0, 0, 4}, {4, 0, 4}, {4, 0, 0});
-  quad({0, 4, 0}, {4, 4, 0}, {4, 4, 4}, {0, 4, 4});
-  quad({0, 0, 4}, {4, 0, 4}, {4, 1, 4}, {0, 1, 4});
-  quad({0, 3, 4}, {4, 3, 4}, {4, 4, 4}, {0, 4, 4});
-  quad({0, 1, 4}, {1, 1, 4}, {1, 3, 4}, {0, 3, 4});
-  quad({3, 1, 4}, {4, 1, 4}, {4, 3, 4}, {3, 3, 4});
-  quad({1, 1, 8}, {3, 1, 8}, {3, 3, 8}, {1, 3, 8});    // 9: above the hole
-  quad({10, 0, 1}, {11, 0, 1}, {11, 1, 1}, {10, 1, 1});  // 10: beside the box
-  return s;
-}
+using test::walled_box;
 
 // Certifies the shard's objects of every cell into dir as `psp pvs --cells
 // --certify` does; the number of files written.

@@ -4,6 +4,8 @@
 // psp visible's; shards share one scene.off and a DIR of another scene is
 // refused; check_pvs_dir verifies the whole, names a tampered object and
 // calls a directory without objects malformed.
+#include "support.hpp"
+
 #include "checker/pvs_check.hpp"
 #include "exact/core/query_scenes.hpp"
 #include "exact/core/source.hpp"
@@ -23,18 +25,8 @@ using namespace psp;
 
 namespace {
 
-std::string temporary_directory() {
-  char name[] = "/tmp/psp-pvs-cert-XXXXXX";
-  REQUIRE(::mkdtemp(name) != nullptr);
-  return name;
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string temporary_directory() { return test::temporary_directory("psp-pvs-cert"); }
+using test::file_text;
 
 // Certifies the shard's objects into dir as `psp pvs --certify` does.
 long certify_into(const std::string& dir, const QueryScene& q, int shard, int shards, int jobs) {
