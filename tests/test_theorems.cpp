@@ -1,6 +1,8 @@
 // The theorem checker (issue 6): the kept counterexample to the paper's
 // 1-skeleton lemma, and every claim run on a small budget with the verdict
 // its proof note proves.
+#include "support.hpp"
+
 #include "checker/cone_check.hpp"
 #include "exact/polyhedra/cone.hpp"
 #include "exact/polyhedra/grassmann.hpp"
@@ -104,7 +106,7 @@ TEST_CASE("every claim gives the verdict its note proves on a small budget", "[t
   o.max_n = 3;
   o.lines = 60;
   o.trials = 40000;
-  o.out = "theorem-test-output";
+  o.out = test::temporary_directory("psp-theorem");  // never the source tree
   for (const auto& info : theorems()) {
     CAPTURE(info.name);
     const TheoremResult r = run_theorem(info.name, o);
@@ -129,7 +131,7 @@ TEST_CASE("one cell of the untrimmed tree holds real lines that see different po
   o.max_n = 2;
   o.scenes = 1;
   o.seed = 1;
-  o.out = "theorem-test-output/cell";
+  o.out = test::temporary_directory("psp-theorem-cell");
   const TheoremResult r = run_theorem("visible-polygon-per-cell", o);
   REQUIRE_FALSE(r.holds);
   REQUIRE(r.counterexample_verified);
