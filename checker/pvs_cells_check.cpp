@@ -176,23 +176,13 @@ void check_pvs_cells(const Scene& scene, const std::string& base, PvsVerdict& v,
           ok = false;
           break;
         }
-        double left = 0;
-        if (time_limit > 0) {
-          left = time_limit - std::chrono::duration<double>(Clock::now() - start).count();
-          if (left <= 0) left = 1e-9;
-        }
         VisibleQuery read;
-        const Verdict one = check_visible(scene, qf, base + qname(f), cf, base + cname(f), left, &read);
+        const Verdict one = check_visible(scene, qf, base + qname(f), cf, base + cname(f),
+                                          seconds_left(time_limit, start), &read);
         v.work += one.work;
         v.certificate_bytes += one.certificate_bytes;
         if (one.limit_exceeded || one.internal_error) {
-          v.limit_exceeded = one.limit_exceeded;
-          v.internal_error = one.internal_error;
-          const bool time = one.limit_exceeded && one.message.rfind("STOPPED: the time limit", 0) == 0;
-          v.message = time ? "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached at " +
-                                 qname(f) + " (" + std::to_string(v.visible + v.hidden) +
-                                 " answers verified before it); the PVS is not verified"
-                           : one.message + " (at " + qname(f) + ")";
+          stopped_at(v, one, time_limit, qname(f), "answers");
           return;
         }
         if (!one.verified) {

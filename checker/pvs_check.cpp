@@ -57,6 +57,23 @@ std::string source_line(const std::string& query) {
 
 }  // namespace
 
+double seconds_left(double time_limit, std::chrono::steady_clock::time_point start) {
+  if (time_limit <= 0) return 0;
+  const double left = time_limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return left <= 0 ? 1e-9 : left;
+}
+
+void stopped_at(PvsVerdict& v, const Verdict& one, double time_limit, const std::string& where,
+                const std::string& counted) {
+  v.limit_exceeded = one.limit_exceeded;
+  v.internal_error = one.internal_error;
+  const bool time = one.limit_exceeded && one.message.rfind("STOPPED: the time limit", 0) == 0;
+  v.message = time ? "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached at " + where +
+                         " (" + std::to_string(v.visible + v.hidden) + " " + counted +
+                         " verified before it); the PVS is not verified"
+                   : one.message + " (at " + where + ")";
+}
+
 PvsVerdict check_pvs_dir(const std::string& dir, double time_limit) {
   const auto start = Clock::now();
   PvsVerdict v;
@@ -137,22 +154,13 @@ PvsVerdict check_pvs_dir(const std::string& dir, double time_limit) {
         v.rejected.push_back({qname, "REJECTED: " + cname + ": cannot open the certificate"});
         continue;
       }
-      double left = 0;
-      if (time_limit > 0) {
-        left = time_limit - std::chrono::duration<double>(Clock::now() - start).count();
-        if (left <= 0) left = 1e-9;
-      }
       std::istringstream qin(qtext.str());
-      const Verdict one = check_visible(scene, qin, base + qname, cf, base + cname, left);
+      const Verdict one =
+          check_visible(scene, qin, base + qname, cf, base + cname, seconds_left(time_limit, start));
       v.work += one.work;
       v.certificate_bytes += one.certificate_bytes;
       if (one.limit_exceeded || one.internal_error) {
-        v.limit_exceeded = one.limit_exceeded;
-        v.internal_error = one.internal_error;
-        const bool time = one.limit_exceeded && one.message.rfind("STOPPED: the time limit", 0) == 0;
-        v.message = time ? "STOPPED: the time limit of " + std::to_string(time_limit) + " s was reached at " + qname +
-                               " (" + std::to_string(v.visible + v.hidden) + " objects verified before it); the PVS is not verified"
-                         : one.message + " (at " + qname + ")";
+        stopped_at(v, one, time_limit, qname, "objects");
         return finish(v);
       }
       if (one.verified) (one.answer == "VISIBLE" ? v.visible : v.hidden) += 1;

@@ -9,6 +9,7 @@
 
 #include "checker/checker.hpp"
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,14 @@ struct PvsVerdict {
 
 // Never throws on bad input.
 PvsVerdict check_pvs_dir(const std::string& dir, double time_limit = 0);
+
+// Shared by the single-source and the view-cell checks:
+// The seconds left of time_limit (0: no limit) since start, for the next
+// check_visible; a limit that ran out still gives it a moment, so it stops.
+double seconds_left(double time_limit, std::chrono::steady_clock::time_point start);
+// check_visible stopped at `where` (a limit, or an internal error): v says
+// so, counting the answers verified before it (`counted`: "objects", ...).
+void stopped_at(PvsVerdict& v, const Verdict& one, double time_limit, const std::string& where,
+                const std::string& counted);
 
 }  // namespace psp::check
