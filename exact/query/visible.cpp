@@ -36,14 +36,6 @@ Point3 along(const Point3& p, const Point3& q, const Rat& t) {
   return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z)};
 }
 
-std::vector<Vec6<Int>> edge_normals(const Polygon& poly) {
-  std::vector<Vec6<Int>> out;
-  const size_t m = poly.vertices.size();
-  for (size_t i = 0; i < m; ++i)
-    out.push_back(hyperplane_normal(plucker_integer(poly.vertices[i], poly.vertices[(i + 1) % m])));
-  return out;
-}
-
 // Affine coordinates in a polygon's plane: x = a + u e1 + v e2, over a
 // spanning corner, so that rounding u, v keeps the point in the plane.
 struct PlaneFrame {
@@ -106,7 +98,8 @@ class Search {
  public:
   Search(const Source& source, const Polygon& face, int face_index, const VisibleOptions& o, VisibleStats& st,
          VisibleRecorder* rec)
-      : source_(source), face_(face), face_index_(face_index), o_(o), st_(st), rec_(rec) {}
+      : source_(source), face_(face), face_edges_(edge_hyperplanes(face)), face_index_(face_index), o_(o), st_(st),
+        rec_(rec) {}
 
   // An occluder (its part beyond the source, with its edges' hyperplanes)
   // that shaft culling kept; not coplanar with the face (a line crossing
@@ -120,7 +113,7 @@ class Search {
   bool run(int sigma, VisibleAnswer& answer) {
     Cone<Int> root = whole_space<Int>();
     std::vector<Vec6<Int>> rows = source_header_normals(source_);
-    for (const auto& h : edge_normals(face_)) rows.push_back(sigma > 0 ? h : negated(h));
+    for (const auto& h : face_edges_) rows.push_back(sigma > 0 ? h.normal : negated(h.normal));
     if (rec_) rec_->begin_tree(face_index_, sigma);
     try {
       for (const auto& h : rows) add_halfspace(root, h);
@@ -252,6 +245,7 @@ class Search {
 
   const Source& source_;
   const Polygon& face_;
+  const std::vector<Hyperplane<Int>> face_edges_;  // made once for both crossing directions
   int face_index_;
   const VisibleOptions& o_;
   VisibleStats& st_;
