@@ -40,7 +40,6 @@ SceneGeometry::SceneGeometry(const Scene& scene)
   const size_t n = scene.polygons.size();
   vertices_.resize(n);
   normal_.resize(n);
-  offset_.resize(n);
   box_.resize(n);
   // A mesh's polygons share a vertex table: each entry is converted once.
   struct TableIntervals {
@@ -79,7 +78,6 @@ SceneGeometry::SceneGeometry(const Scene& scene)
       nn[2] += (a[0] - c[0]) * (a[1] + c[1]);
     }
     normal_[k] = nn;
-    offset_[k] = nn[0] * iv[0][0] + nn[1] * iv[0][1] + nn[2] * iv[0][2];
   }
   boxes_ = BoxTree(box_);
 }

@@ -74,7 +74,6 @@ class SceneGeometry {
   const Scene& scene_;
   std::vector<std::vector<Interval3>> vertices_;
   std::vector<Interval3> normal_;  // Newell's, in intervals
-  std::vector<Interval> offset_;   // normal . v_0, in intervals
   std::vector<Box> box_;
   BoxTree boxes_;
   mutable std::unique_ptr<std::once_flag[]> plane_once_, edges_once_;
