@@ -27,6 +27,15 @@ COLOURS = {"VISIBLE": "tab:green", "HIDDEN": "tab:red", "TIMEOUT": "tab:gray", "
 MARKERS = {"mesh": "o", "city": "s"}
 
 
+def save(fig, out, name, written):
+    """Lays the figure out, writes DIR/name at 120 dpi and notes the path."""
+    fig.tight_layout()
+    path = os.path.join(out, name)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    written.append(path)
+
+
 def rows(path):
     if not os.path.exists(path):
         return []
@@ -78,11 +87,7 @@ def visible_plots(out, r, written):
     a.set_ylabel("median time per query (ms)")
     a.legend(fontsize=7, loc="lower right")
     fig.suptitle("psp visible: time against scene size (2 shared cores)")
-    fig.tight_layout()
-    path = os.path.join(out, "visible_time_vs_triangles.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    written.append(path)
+    save(fig, out, "visible_time_vs_triangles.png", written)
 
     # Queries stopped at the budget: their time so far (at least the budget),
     # against what culling keeps (the benchmark counts it for them).
@@ -99,11 +104,7 @@ def visible_plots(out, r, written):
     b.set_xlabel("occluders after shaft culling")
     b.set_ylabel("cells of the search")
     b.set_title("Search cells against occluders after culling")
-    fig.tight_layout()
-    path = os.path.join(out, "visible_time_vs_culled.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    written.append(path)
+    save(fig, out, "visible_time_vs_culled.png", written)
 
 
 def pvs_plot(out, r, written):
@@ -137,11 +138,7 @@ def pvs_plot(out, r, written):
         ax.set_xticklabels(scenes)
         ax.grid(True, axis="y", which="both", alpha=0.3)
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = os.path.join(out, "pvs.png")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    written.append(path)
+    save(fig, out, "pvs.png", written)
 
 
 def table(r, columns):
