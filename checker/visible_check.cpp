@@ -58,10 +58,15 @@ Query read_query(Lines& in, const Scene& scene) {
   return q;
 }
 
-void version(Lines& in, const char* magic) {
+// The magic line, `MAGIC 1.x`: the minor version x (0 when it has no digits).
+int version(Lines& in, const char* magic) {
   Tokens tok;
   in.expect(tok, magic, 2);
   if (tok[1].rfind("1.", 0) != 0) in.malformed("unsupported " + std::string(magic) + " version '" + tok[1] + "' (1.x)");
+  int minor = 0;
+  for (size_t i = 2; i < tok[1].size() && i < 6 && tok[1][i] >= '0' && tok[1][i] <= '9'; ++i)
+    minor = minor * 10 + (tok[1][i] - '0');
+  return minor;
 }
 
 void expect_end(Lines& in) {
@@ -80,26 +85,30 @@ class Body {
       : scene_(scene), q_(q), in_(in), deadline_(deadline) {}
 
   void hidden(Verdict& v) {
-    const std::vector<Vec6<Int>> header = source_header_normals(q_.source);
     for (const int f : q_.target) {
       const Polygon* face = beyond(f);
       if (!face) continue;  // no line from the source reaches it: no tree
-      for (const int sigma : {1, -1}) {
-        const std::string name = std::to_string(f) + (sigma > 0 ? " +" : " -");
+      // F+, or the pieces cuts make of it, depth first: a cut's first piece
+      // (n . x >= c), all of it, before its second.
+      std::vector<Piece> pieces = {{*face, 0}};
+      while (!pieces.empty()) {
+        Piece piece = std::move(pieces.back());
+        pieces.pop_back();
         Tokens tok;
-        if (!visible::next_fact(in_, tok)) in_.malformed("file ends; expected 'tree " + name + "'");
-        if (tok[0] != "tree" || tok.size() != 3 || tok[1] != std::to_string(f) || tok[2] != (sigma > 0 ? "+" : "-"))
-          in_.fail("expected 'tree " + name + "' (each target face beyond the source, + then -), found '" + tok[0] +
-                   (tok.size() > 1 ? " " + tok[1] : std::string()) + "'");
-        Rows root = header;
-        for (const auto& h : visible::edge_hyperplanes(*face)) root.push_back(sigma > 0 ? h : rules::negated(h));
-        tree(root, f, *face, name);
-        ++facts_["tree"];
+        if (!visible::next_fact(in_, tok)) in_.malformed("file ends; expected 'tree " + std::to_string(f) + " +'");
+        if (tok[0] == "cut") {
+          cut(tok, f, piece, pieces);
+          continue;
+        }
+        trees(tok, f, piece.polygon);
       }
     }
     expect_end(in_);
     finish(v);
   }
+
+  void set_minor_version(int minor) { minor_ = minor; }
+  long cuts() const { return cuts_; }
 
   void witness(Verdict& v) {
     Tokens tok;
@@ -131,6 +140,64 @@ class Body {
   }
 
  private:
+  struct Piece {
+    Polygon polygon;
+    size_t depth;  // cuts above it
+  };
+
+  // The two trees of one piece (F+ itself when no cut): `tok` is the first
+  // one's opening line.
+  void trees(Tokens tok, int f, const Polygon& piece) {
+    const std::vector<Vec6<Int>> header = source_header_normals(q_.source);
+    for (const int sigma : {1, -1}) {
+      const std::string name = std::to_string(f) + (sigma > 0 ? " +" : " -");
+      if (sigma < 0 && !visible::next_fact(in_, tok)) in_.malformed("file ends; expected 'tree " + name + "'");
+      if (tok[0] != "tree" || tok.size() != 3 || tok[1] != std::to_string(f) || tok[2] != (sigma > 0 ? "+" : "-"))
+        in_.fail("expected 'tree " + name + "' (each target face beyond the source, + then -), found '" + tok[0] +
+                 (tok.size() > 1 ? " " + tok[1] : std::string()) + "'");
+      Rows root = header;
+      for (const auto& h : visible::edge_hyperplanes(piece)) root.push_back(sigma > 0 ? h : rules::negated(h));
+      tree(root, f, piece, name);
+      ++facts_["tree"];
+    }
+  }
+
+  // "cut f O n0 n1 n2 c": the piece is cut by polygon O's plane n . x = c
+  // into its parts n . x >= c and n . x <= c, each with interior, made
+  // here (part_above_plane); they go onto `pieces`, the first on top.
+  static constexpr size_t kMaxCutDepth = 1000;
+  static constexpr long kMaxCuts = 100000;
+  void cut(const Tokens& tok, int f, const Piece& piece, std::vector<Piece>& pieces) {
+    check_deadline();
+    if (minor_ < 1) in_.fail("'cut' is a fact of format 1.1; the file is PSPVCERT 1." + std::to_string(minor_));
+    if (tok.size() != 7) in_.malformed("'cut f O n0 n1 n2 c' needs 6 values");
+    if (tok[1] != std::to_string(f))
+      in_.fail("expected a piece of face " + std::to_string(f) + ", found 'cut " + tok[1] + "'");
+    if (piece.depth >= kMaxCutDepth) in_.fail("cuts are nested deeper than " + std::to_string(kMaxCutDepth));
+    if (++cuts_ > kMaxCuts) in_.fail("more than " + std::to_string(kMaxCuts) + " cuts");
+    const long o = in_.small(tok[2], 0, static_cast<long>(scene_.polygons.size()) - 1);
+    const std::string who = "cut by polygon " + tok[2];
+    if (o == f) in_.fail(who + ": it is the face itself");
+    const Rat n[3] = {Rat(in_.integer(tok[3])), Rat(in_.integer(tok[4])), Rat(in_.integer(tok[5]))};
+    const Rat c = in_.rational(tok[6]);
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) in_.fail(who + ": the plane's normal is zero");
+    const Polygon& occluder = scene_.polygons[static_cast<size_t>(o)];
+    for (size_t i = 0; i < occluder.vertices.size(); ++i) {
+      const Point3& x = occluder.vertices[i];
+      if (n[0] * x.x + n[1] * x.y + n[2] * x.z != c)
+        in_.fail(who + ": the plane is not the polygon's (its vertex " + std::to_string(i) + " is off it)");
+    }
+    if (!beyond(static_cast<int>(o))) in_.fail(who + ": it has no part beyond the source's plane");
+    const Rat m[3] = {-n[0], -n[1], -n[2]};
+    auto first = part_above_plane(piece.polygon, n, c), second = part_above_plane(piece.polygon, m, -c);
+    if (!first || !second)
+      in_.fail(who + ": its plane does not cut the piece (no vertex strictly on its " +
+               std::string(first ? "negative" : "positive") + " side)");
+    pieces.push_back({std::move(*second), piece.depth + 1});
+    pieces.push_back({std::move(*first), piece.depth + 1});
+    ++facts_["cut"];
+  }
+
   // P+ (core's clipping), nullptr when P has no point beyond the source.
   const Polygon* beyond(int k) {
     auto it = beyond_.find(k);
@@ -229,6 +296,8 @@ class Body {
   std::map<int, std::optional<Polygon>> beyond_;
   std::map<std::string, long> facts_;
   long nodes_ = 0, leaves_ = 0;
+  int minor_ = 0;  // PSPVCERT 1.minor: cuts from 1.1
+  long cuts_ = 0;
   WorkBudget budget_{0};
   std::int64_t granted_ = 0;
 };
@@ -246,12 +315,12 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
   Verdict v;
   guarded(v, time_limit, certificate_name, [&] {
     Lines ql(query, query_name);
-    version(ql, "PSPQUERY");
+    (void)version(ql, "PSPQUERY");
     const Query q = read_query(ql, scene);
     expect_end(ql);
     if (read_query_out) *read_query_out = VisibleQuery{q.source, q.target, q.visible};
     Lines cl(certificate, certificate_name);
-    version(cl, "PSPVCERT");
+    const int minor = version(cl, "PSPVCERT");
     const Query c = read_query(cl, scene);
     if (!same_corners(c.source, q.source)) cl.fail("the certificate's source is not the query's");
     if (c.target != q.target) cl.fail("the certificate's target is not the query's");
@@ -262,6 +331,7 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
     if (time_limit > 0)
       deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit));
     Body body(scene, q, cl, deadline);
+    body.set_minor_version(minor);
     v.answer = q.visible ? "VISIBLE" : "HIDDEN";
     if (q.visible) {
       body.witness(v);
@@ -274,6 +344,9 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
                   " leaves (" + std::to_string(v.facts["blocked"]) + " blocked, " + std::to_string(v.facts["empty"]) +
                   " empty, " + std::to_string(v.facts["infeasible"]) +
                   " infeasible) cover every line from the source to the target";
+      if (body.cuts() > 0)
+        v.message += " (" + std::to_string(body.cuts()) + " cuts by occluders' planes, " +
+                     std::to_string(v.facts["tree"] / 2) + " pieces)";
     }
     v.verified = true;
   });

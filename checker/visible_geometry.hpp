@@ -23,4 +23,11 @@ bool segment_meets_polygon(const Polygon& polygon, const Point3& p, const Point3
 // interiors strictly apart (not both inside the plane), or nullopt.
 std::optional<std::string> plane_defect(const Polygon& first, const Polygon& second, const Rat n[3], const Rat& c);
 
+// The part of the convex polygon where n . x >= c, when some vertex has
+// n . x > c; nullopt otherwise. Its vertices, in this order (the format's:
+// docs/visible-certificate-format.md, "Cut target faces"): each vertex v_i
+// with n . v_i >= c, followed, when v_i and v_{i+1} lie strictly on
+// opposite sides, by the point where that edge crosses the plane.
+std::optional<Polygon> part_above_plane(const Polygon& polygon, const Rat n[3], const Rat& c);
+
 }  // namespace psp::check

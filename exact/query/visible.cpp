@@ -395,27 +395,46 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
   std::vector<int> candidates;
   std::optional<VisibleRecorder> recorder;
   if (options_.certify) recorder.emplace();
-  long crossed = 0;
+  long crossed = 0;  // cuts nested deeper than a certificate may hold them: not certified
   for (const int face : target) {
     if (!beyond_[static_cast<size_t>(face)]) continue;  // no part of the face beyond the source: no line reaches it
     // The face, or the pieces an occluder crossing it cuts it into: lines
-    // through the cut are a null set, so the pieces' answers are the face's.
-    std::vector<Polygon> pieces = {beyond(face)};
+    // through the cut are a null set, so the pieces' answers are the face's
+    // (proofs-notes/visible-certificates.md, "Cut target faces"). Searched
+    // depth first, the first piece of a cut before the second, as the
+    // certificate lists them.
+    struct Piece {
+      Polygon polygon;
+      int depth;  // cuts above it
+    };
+    std::vector<Piece> pieces = {{beyond(face), 0}};
     while (!pieces.empty() && !(answer.visible && options_.early_exit)) {
-      const Polygon piece = std::move(pieces.back());
+      const Piece piece = std::move(pieces.back());
       pieces.pop_back();
+      if (recorder) recorder->begin_piece();
       try {
-        search_piece(face, piece, drop_back_faces, candidates, answer, recorder ? &*recorder : nullptr);
+        search_piece(face, piece.polygon, drop_back_faces, candidates, answer, recorder ? &*recorder : nullptr);
       } catch (const CrossingOccluder& c) {
         if (answer.visible) break;  // a witness already: nothing to redo
-        if (recorder) ++crossed;    // the recorded trees are for the whole face: no certificate
+        // The occluder's plane u . x = offset, u a primitive integer normal
+        // (the certificate's; the opposite of the polygon's own, so that its
+        // first piece, u . x >= offset, is the one searched first as ever).
         const Polygon& o = beyond(c.polygon);
         const Normal3 nn = newell_normal(o);
-        const Vec3 n{nn.x, nn.y, nn.z}, m{-nn.x, -nn.y, -nn.z};
-        const Rat offset = dot(n, o.vertices[0]);
-        if (++st.target_pieces > 100000) throw std::invalid_argument("visible: too many occluders cross the target");
-        for (auto part : {clip_to_halfspace(piece, n, offset), clip_to_halfspace(piece, m, -offset)})
-          if (part) pieces.push_back(std::move(*part));
+        const Vec6<Int> un = primitive_integer_multiple(Vec6<Rat>{-nn.x, -nn.y, -nn.z, 0, 0, 0});
+        const Vec3 u{Rat(un[0]), Rat(un[1]), Rat(un[2])}, m{Rat(-un[0]), Rat(-un[1]), Rat(-un[2])};
+        const Rat offset = dot(u, o.vertices[0]);
+        if (++st.target_pieces > kMaxVisibleCuts) throw std::invalid_argument("visible: too many occluders cross the target");
+        auto first = clip_to_halfspace(piece.polygon, u, offset), second = clip_to_halfspace(piece.polygon, m, -offset);
+        if (recorder) {
+          recorder->discard_piece();  // its trees were for the whole piece
+          recorder->cut(face, c.polygon, u, offset);
+          // Past the checker's bounds, or a plane that does not cut the
+          // piece in two (never, as the occluder crosses it): no certificate.
+          if (piece.depth + 1 > kMaxVisibleCutDepth || !first || !second) ++crossed;
+        }
+        if (second) pieces.push_back({std::move(*second), piece.depth + 1});
+        if (first) pieces.push_back({std::move(*first), piece.depth + 1});
       }
     }
     if (answer.visible && options_.early_exit) break;

@@ -23,6 +23,9 @@ std::string header(const Source& source, const std::vector<int>& target, bool vi
   return out.str();
 }
 
+// A body with a cut target face is format 1.1; one without, 1.0 as ever.
+bool has_cuts(const std::string& body) { return body.rfind("cut ", 0) == 0 || body.find("\ncut ") != std::string::npos; }
+
 std::string point(const Point3& p) { return to_string(p.x) + ' ' + to_string(p.y) + ' ' + to_string(p.z); }
 
 }  // namespace
@@ -43,7 +46,8 @@ VisibleCertificateFiles visible_query_files(const Source& source, const std::vec
   VisibleCertificateFiles f;
   const std::string h = header(source, target, answer.visible);
   f.query = std::string("PSPQUERY 1.0\n") + kProducerComment + h + "end\n";
-  f.certificate = std::string("PSPVCERT 1.0\n") + kProducerComment + h;
+  const bool cuts = !answer.visible && has_cuts(answer.certificate);
+  f.certificate = std::string(cuts ? "PSPVCERT 1.1\n" : "PSPVCERT 1.0\n") + kProducerComment + h;
   if (answer.visible) {
     if (!answer.witness) throw std::logic_error("visible certificate: a VISIBLE answer without a witness");
     f.certificate += "witness " + std::to_string(answer.witness_face) + ' ' + point(answer.witness->first) + ' ' +

@@ -4,6 +4,28 @@
 
 namespace psp {
 
+void VisibleRecorder::begin_piece() {
+  done_ += out_.str();
+  out_.str("");
+  out_.clear();
+  at_piece_ = cells_.stats;
+}
+
+void VisibleRecorder::discard_piece() {
+  out_.str("");
+  out_.clear();
+  cells_.stats = at_piece_;
+}
+
+void VisibleRecorder::cut(int face, int polygon, const Vec3& n, const Rat& c) {
+  done_ += out_.str();
+  out_.str("");
+  out_.clear();
+  done_ += "cut " + std::to_string(face) + ' ' + std::to_string(polygon) + ' ' + to_string(n.x) + ' ' +
+           to_string(n.y) + ' ' + to_string(n.z) + ' ' + to_string(c) + '\n';
+  at_piece_ = cells_.stats;
+}
+
 void VisibleRecorder::begin_tree(int face, int sigma) {
   out_ << "tree " << face << ' ' << (sigma > 0 ? '+' : '-') << '\n';
 }
