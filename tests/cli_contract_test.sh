@@ -117,9 +117,9 @@ exits $INTERNAL "pvs --certify into a file" "$PSP" pvs "$H" --source "$SQ" --cer
 exits $OK "check --pvs: VERIFIED" "$PSP" check --pvs "$TMP/pc"
 check "check --pvs: the counts" grep -q '^VERIFIED: 2 objects (1 VISIBLE, 1 HIDDEN, 0 rejected)' "$TMP/out"
 exits $OK "psp-check --pvs" "$PSP_CHECK" --pvs "$TMP/pc"
-exits $REJECTED "pvs --certify: proofs that could not be made" "$PSP" pvs "$DATA/crossing_target.off" --window 20,0,30,10,0 --certify "$TMP/px" --quiet
-check "pvs --certify: names the uncertified objects" grep -q '1 object(s) with a fact that could not be certified, no files: 0 (face 0)$' "$TMP/err"
-check "pvs --certify: no files for them" test ! -e "$TMP/px/objects/0.pspquery" -a ! -e "$TMP/px/objects/0.pspvcert" -a -e "$TMP/px/objects/2.pspvcert"
+exits $OK "pvs --certify: a target an occluder crosses" "$PSP" pvs "$DATA/crossing_target.off" --window 20,0,30,10,0 --certify "$TMP/px" --quiet
+check "pvs --certify: crossing: every object's files" test -e "$TMP/px/objects/0.pspquery" -a -e "$TMP/px/objects/0.pspvcert" -a -e "$TMP/px/objects/2.pspvcert"
+exits $OK "check --pvs: crossing: VERIFIED" "$PSP" check --pvs "$TMP/px"
 cp -r "$TMP/pc" "$TMP/pc-bad" && sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/pc-bad/objects/1.pspvcert"
 exits $REJECTED "check --pvs: a tampered object" "$PSP" check --pvs "$TMP/pc-bad"
 check "check --pvs: names it" grep -q '^objects/1.pspquery: REJECTED' "$TMP/out"
@@ -145,6 +145,16 @@ exits $OK "visible --certify: HIDDEN" "$PSP" visible "$H" --source "$SQ" --targe
 check "visible --certify: the three files" test -s "$TMP/vh/scene.off" -a -s "$TMP/vh/query.pspquery" -a -s "$TMP/vh/certificate.pspvcert"
 exits $OK "visible --certify: VISIBLE" "$PSP" visible "$H" --source "$SQ" --target-face 0 --certify "$TMP/vv"
 exits $INTERNAL "visible --certify into a file" "$PSP" visible "$H" --source "$SQ" --target-face 1 --certify "$TMP/a-file/x"
+# A wall piercing the target: HIDDEN, certified with a cut (format 1.1), verified; JSON says written.
+exits $OK "visible --certify: a crossing occluder" "$PSP" visible "$DATA/crossing_target.off" --window 20,0,30,10,0 --target-face 0 --certify "$TMP/vx" --json
+check "visible --certify: crossing: written, nothing uncertified" grep -q '"certificate": {"dir": "[^"]*", "written": true, "uncertified": 0}' "$TMP/out"
+check "visible --certify: crossing: format 1.1 with the cut" grep -q '^cut 0 1 -1 0 0 -5$' "$TMP/vx/certificate.pspvcert"
+exits $OK "check --visible: crossing: VERIFIED" "$PSP" check --visible "$TMP/vx"
+check "check --visible: crossing: says the cuts" grep -q '(1 cuts by occluders. planes, 2 pieces)' "$TMP/out"
+exits $OK "psp-check --visible: crossing" "$PSP_CHECK" --visible "$TMP/vx"
+mkdir -p "$TMP/vxbad" && cp "$TMP/vx/"* "$TMP/vxbad/" && sed -i 's/^cut 0 1 -1 0 0 -5$/cut 0 1 -1 0 0 -6/' "$TMP/vxbad/certificate.pspvcert"
+exits $REJECTED "check --visible: crossing: the cut plane moved" "$PSP" check --visible "$TMP/vxbad"
+check "check --visible: crossing: the cut plane moved: named" grep -q 'certificate.pspvcert:6: cut by polygon 1: the plane is not the polygon.s' "$TMP/out"
 mkdir -p "$TMP/vbad" "$TMP/vtrunc" "$TMP/vhuge"
 cp "$TMP/vh/"* "$TMP/vbad/"; cp "$TMP/vh/"* "$TMP/vtrunc/"; cp "$TMP/vh/"* "$TMP/vhuge/"
 sed -i 's/^answer HIDDEN/answer VISIBLE/' "$TMP/vbad/query.pspquery"

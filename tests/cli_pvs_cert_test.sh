@@ -4,7 +4,8 @@
 # (its answer flipped, a leaf line deleted) is rejected by name; two shards
 # written into one DIR verify together; DIR's scene is the one of every
 # shard (docs/visible-certificate-format.md, "The PVS directory"); the same
-# for view cells (--cells: per cell its corners and each object's face files).
+# for view cells (--cells: per cell its corners and each object's face files);
+# an object a wall crosses is certified with cuts (format 1.1).
 set -u
 PSP="$1"
 . "$(dirname "$0")/cli_lib.sh"
@@ -77,16 +78,35 @@ check "another scene: nothing added" diff -r "$S" "$TMP/city"
 rc 0 "a rerun over the DIR" "$PSP" pvs "$TMP/city.off" --certify "$S" --quiet
 check "a rerun: the same files" diff -r "$S" "$TMP/city"
 
-# An object whose proof could not be made (an occluder crossing it): no files,
-# an earlier run's removed, exit 1 naming it; the others are written.
+# An object an occluder crosses (the wall piercing face 0): its proof cuts
+# the face into pieces (format 1.1), certified like any other; an earlier
+# run's files for it are replaced, and check --pvs verifies the whole.
 X="$TMP/crossing"
 mkdir -p "$X/objects" && echo stale >"$X/objects/0.pspquery" && echo stale >"$X/objects/0.pspvcert"
 cp "$(dirname "$0")/data/crossing_target.off" "$TMP/crossing.off"
-rc 1 "uncertified objects" "$PSP" pvs "$TMP/crossing.off" --window 20,0,30,10,0 --certify "$X" --quiet
-check "uncertified objects: named" grep -q "could not be certified, no files: 0 (face 0)$" "$TMP/err"
-check "uncertified objects: the stale files removed" test ! -e "$X/objects/0.pspquery" -a ! -e "$X/objects/0.pspvcert"
-check "uncertified objects: the others written" test -e "$X/objects/1.pspquery" -a -e "$X/objects/2.pspvcert"
-rc 0 "uncertified objects: the rest verifies" "$PSP" check --pvs "$X"
+rc 0 "crossing target: pvs --certify" "$PSP" pvs "$TMP/crossing.off" --window 20,0,30,10,0 --certify "$X" --quiet
+check "crossing target: every object written" test -e "$X/objects/0.pspquery" -a -e "$X/objects/1.pspquery" -a -e "$X/objects/2.pspvcert"
+check "crossing target: the stale files replaced" grep -q "^answer HIDDEN$" "$X/objects/0.pspquery"
+check "crossing target: its certificate cuts the face (1.1)" grep -q "^PSPVCERT 1.1$" "$X/objects/0.pspvcert"
+check "crossing target: by the wall's plane" grep -q "^cut 0 1 -1 0 0 -5$" "$X/objects/0.pspvcert"
+check "crossing target: the others 1.0" grep -q "^PSPVCERT 1.0$" "$X/objects/1.pspvcert"
+rc 0 "crossing target: check --pvs" "$PSP" check --pvs "$X"
+check "crossing target: every object verified" grep -q "^VERIFIED: 3 objects (2 VISIBLE, 1 HIDDEN, 0 rejected)" "$TMP/out"
+# The cut moved to another polygon's index, or a piece's trees dropped: rejected by name.
+cp -r "$X" "$TMP/crossing-bad" && sed -i 's/^cut 0 1 /cut 0 2 /' "$TMP/crossing-bad/objects/0.pspvcert"
+rc 1 "crossing target: the cut names the ledge" "$PSP" check --pvs "$TMP/crossing-bad"
+check "crossing target: the ledge: named" grep -q "^objects/0.pspquery: REJECTED: .*cut by polygon 2: the plane is not the polygon's" "$TMP/out"
+rm -rf "$TMP/crossing-bad" && cp -r "$X" "$TMP/crossing-bad"
+awk '/^tree 0 \+$/ { n++ } n == 2 && !/^end$/ { next } { print }' "$X/objects/0.pspvcert" >"$TMP/crossing-bad/objects/0.pspvcert"
+check "crossing target: the second piece dropped" sh -c '! diff -q "$0" "$1" >/dev/null' "$X/objects/0.pspvcert" "$TMP/crossing-bad/objects/0.pspvcert"
+rc 1 "crossing target: a piece dropped" "$PSP" check --pvs "$TMP/crossing-bad"
+check "crossing target: a piece dropped: named" grep -q "^objects/0.pspquery: REJECTED: .*expected 'tree 0 +'.*found 'end'" "$TMP/out"
+# View cells: a box under the window; the square's HIDDEN answer from each
+# face that sees the wall cross it is certified with cuts.
+rc 0 "crossing target: pvs --cells --certify" "$PSP" pvs "$TMP/crossing.off" --cells "20,0,-2;30,10,0" --certify "$TMP/crossing-cells" --quiet
+rc 0 "crossing target: cells: check --pvs" "$PSP" check --pvs "$TMP/crossing-cells"
+check "crossing target: cells: verified" grep -q "^VERIFIED: 3 answers of 1 cells" "$TMP/out"
+check "crossing target: cells: the square's +z face cuts it" grep -q "^PSPVCERT 1.1$" "$TMP/crossing-cells/cells/0/objects/0.face-5.pspvcert"
 
 # A bigger PVS (every face of a 100-box city) verifies; --time-limit counts over all objects.
 "$PSP" gen --city 100 -o "$TMP/city100.off"
