@@ -116,6 +116,61 @@ Case city_case(SplitMix64& g) {
   return c;
 }
 
+// Walls that pierce a target square (and one another), seen from a window
+// off a corner, with ledges under the square: HIDDEN answers whose proofs
+// cut the target faces, again and again (format 1.1's cut facts), and
+// VISIBLE ones past the walls. Every face is a target: each wall is crossed
+// by the square and by the walls across it. No two polygons share a plane
+// (distinct wall positions and ledge heights: no coplanar overlaps).
+Case crossing_case(SplitMix64& g) {
+  Case c;
+  // The square [0,16]^2 at z = 10, the window beyond its corner (16, 16),
+  // mirrored in x and y at random.
+  const bool fx = g.uniform(0, 1) == 1, fy = g.uniform(0, 1) == 1;
+  auto at = [&](const Rat& x, const Rat& y, const Rat& z) { return Point3{fx ? 16 - x : x, fy ? 16 - y : y, z}; };
+  auto quad = [&](const Point3& a, const Point3& b, const Point3& c2, const Point3& d) {
+    Polygon p;
+    p.vertices = {a, b, c2, d};
+    return p;
+  };
+  c.scene.polygons.push_back(quad(at(0, 0, 10), at(16, 0, 10), at(16, 16, 10), at(0, 16, 10)));
+  const int walls = static_cast<int>(g.uniform(1, 4));
+  std::vector<std::int64_t> used[2];
+  std::string what;
+  for (int w = 0; w < walls; ++w) {
+    const int kind = static_cast<int>(g.uniform(0, 1));  // the plane x = a or y = a
+    const std::int64_t a = g.uniform(1, 15);
+    if (std::find(used[kind].begin(), used[kind].end(), a) != used[kind].end()) continue;
+    used[kind].push_back(a);
+    // Low and high enough that every line from the window to the square
+    // crosses the wall's plane inside it.
+    const Rat lo(g.uniform(1, 2)), hi(g.uniform(50, 80)), A(a);
+    c.scene.polygons.push_back(kind == 0 ? quad(at(A, -40, lo), at(A, 60, lo), at(A, 60, hi), at(A, -40, hi))
+                                         : quad(at(-40, A, lo), at(-40, A, hi), at(60, A, hi), at(60, A, lo)));
+    what += std::string(what.empty() ? "" : ",") + (kind == 0 ? "x=" : "y=") + std::to_string(a);
+  }
+  // The ledges: the first one aimed at the corner no wall covers (beyond
+  // the last wall of each kind, give or take: sometimes a gap, VISIBLE).
+  const int ledges = static_cast<int>(g.uniform(1, 2));
+  std::int64_t h = g.uniform(5, 7);
+  auto last = [](const std::vector<std::int64_t>& v) { return v.empty() ? std::int64_t{0} : *std::max_element(v.begin(), v.end()); };
+  for (int l = 0; l < ledges; ++l, h += g.uniform(1, 2)) {  // distinct heights below the square
+    const bool aimed = l == 0;
+    const Rat lx(aimed ? last(used[0]) + g.uniform(-1, 6) : g.uniform(0, 16)),
+        ly(aimed ? last(used[1]) + g.uniform(-1, 6) : g.uniform(0, 16)), w(aimed ? 60 : g.uniform(4, 40)),
+        d(aimed ? 60 : g.uniform(4, 40)), H(h);
+    c.scene.polygons.push_back(quad(at(lx, ly, H), at(lx + w, ly, H), at(lx + w, ly + d, H), at(lx, ly + d, H)));
+  }
+  const Rat sx(g.uniform(18, 40)), sy(g.uniform(18, 40)), size(g.uniform(1, 10));
+  std::vector<Point3> window = {at(sx, sy, 0), at(sx + size, sy, 0), at(sx + size, sy + size, 0), at(sx, sy + size, 0)};
+  if (fx != fy) std::reverse(window.begin(), window.end());  // a mirror turns it over: n_S stays +z
+  c.source = make_source(window);
+  for (int f = 0; f < static_cast<int>(c.scene.polygons.size()); ++f) c.targets.push_back({f});
+  c.name = "crossing walls " + what + ", " + std::to_string(ledges) + " ledges, mirrored " + std::to_string(fx) +
+           std::to_string(fy) + ", source " + to_string(c.source);
+  return c;
+}
+
 // Is [p, q] clear: the first closed polygon from p towards q is the face
 // at q itself, touching nothing else there? (Exact ray shooting.)
 bool clear(const Scene& scene, const Point3& p, const Point3& q, int face) {
@@ -226,6 +281,7 @@ class Runner {
     const check::Verdict v = check::check_visible(scene, query, "query.pspquery", cert, "certificate.pspvcert");
     ++r_.certificates;
     r_.certificate_bytes += static_cast<long>(f.certificate.size());
+    if (f.certificate.rfind("PSPVCERT 1.1\n", 0) == 0) ++r_.cut_certificates;
     if (!v.verified)
       finding("certificate", where + ": the checker rejects the certificate: " + v.message);
     else if (v.answer != (a.visible ? "VISIBLE" : "HIDDEN"))
@@ -251,7 +307,8 @@ QueryFuzzReport query_fuzz(const QueryFuzzOptions& options, const std::function<
     try {
       switch (i % 8) {
         case 0: case 2: case 4: c = aperture_case(g); break;
-        case 1: case 3: case 5: c = random_case(g); break;
+        case 1: case 3: c = random_case(g); break;
+        case 5: c = crossing_case(g); break;
         case 6: c = terrain_case(g); break;
         default: c = city_case(g); break;
       }

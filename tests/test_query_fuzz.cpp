@@ -18,6 +18,8 @@ TEST_CASE("query fuzz: no findings, and the sampler confirms VISIBLE answers", "
   CHECK(r.visible > 20);
   CHECK(r.hidden > 10);
   CHECK(r.known >= 12);
+  // The crossing walls' family: certificates that cut target faces, verified.
+  CHECK(r.cut_certificates > 0);
   // A HIDDEN answer is contradicted when a sample is clear; on VISIBLE
   // answers the same sampler finds one nearly always.
   CHECK(r.visible_sampled * 10 >= r.visible * 8);
