@@ -188,6 +188,10 @@ class Body {
         in_.fail(who + ": the plane is not the polygon's (its vertex " + std::to_string(i) + " is off it)");
     }
     if (!beyond(static_cast<int>(o))) in_.fail(who + ": it has no part beyond the source's plane");
+    // Clipping costs a step per vertex and side, charged like an empty
+    // fact's enumeration (a piece has at most |F+| + depth vertices).
+    refill();
+    budget_.charge(2 * static_cast<std::int64_t>(piece.polygon.vertices.size()));
     const Rat m[3] = {-n[0], -n[1], -n[2]};
     auto first = part_above_plane(piece.polygon, n, c), second = part_above_plane(piece.polygon, m, -c);
     if (!first || !second)
