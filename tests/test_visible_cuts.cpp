@@ -275,6 +275,21 @@ TEST_CASE("visible cuts: tampered cuts are rejected, each for its reason", "[vis
     t[cut] = "cut 0 1 -1 0 0";
     rejected(with_lines(c.files, t), "'cut f O n0 n1 n2 c' needs 6 values", true);
   }
+  SECTION("the plane turned over: the same cut, its pieces in the other order, so the trees are not theirs") {
+    auto t = l, x = w;
+    for (int i = 3; i <= 6; ++i) x[static_cast<size_t>(i)] = to_string(-Rat(parse_rational(x[static_cast<size_t>(i)]).value));
+    t[cut] = joined(x);
+    const check::Verdict v = check_files(with_lines(c.files, t));
+    INFO(v.message);
+    CHECK_FALSE(v.verified);
+    CHECK(v.message.find("REJECTED") != std::string::npos);
+  }
+  SECTION("the plane scaled by 3: the same pieces in the same order, still a proof") {
+    auto t = l, x = w;
+    for (int i = 3; i <= 6; ++i) x[static_cast<size_t>(i)] = to_string(3 * Rat(parse_rational(x[static_cast<size_t>(i)]).value));
+    t[cut] = joined(x);
+    verified(with_lines(c.files, t));
+  }
   SECTION("a cut in a 1.0 file") {
     auto t = l;
     t[0] = "PSPVCERT 1.0";
