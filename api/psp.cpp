@@ -3,6 +3,7 @@
 
 #include "checker/checker.hpp"
 #include "checker/pvs_check.hpp"
+#include "exact/query/pvs_certify.hpp"
 #include "checker/visible_check.hpp"
 #include "exact/core/atomic_file.hpp"
 #include "exact/core/mesh_scene.hpp"
@@ -140,6 +141,30 @@ PvsResult pvs(const Scene& scene, const Source& source, const PvsOptions& option
 
 PvsResult pvs(const Scene& scene, const ViewCell& cell, const PvsOptions& options) {
   return pvs(scene, cell, scene_objects(scene), options);
+}
+
+namespace {
+CertifiedPvs certified(PvsCertifier& certifier, PvsResult result) {
+  CertifiedPvs out;
+  out.result = std::move(result);
+  out.written = certifier.written();
+  out.uncertified = certifier.uncertified();
+  return out;
+}
+}  // namespace
+
+CertifiedPvs pvs_certified(const Scene& scene, const Source& source, const std::string& dir, PvsOptions options) {
+  PvsCertifier certifier(dir, scene);
+  options.visible.certify = true;
+  options.answered = certifier.for_source(source);
+  return certified(certifier, pvs(scene, source, scene_objects(scene), options));
+}
+
+CertifiedPvs pvs_certified(const Scene& scene, const ViewCell& cell, const std::string& dir, PvsOptions options) {
+  PvsCertifier certifier(dir, scene);
+  options.visible.certify = true;
+  options.answered = certifier.for_cell(0, cell);
+  return certified(certifier, pvs(scene, cell, scene_objects(scene), options));
 }
 
 View render(const Tree& tree, const ViewOptions& options) {

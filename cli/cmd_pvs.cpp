@@ -20,7 +20,7 @@
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/query_hints.hpp"
 #include "exact/query/pvs.hpp"
-#include "exact/query/pvs_cell_files.hpp"
+#include "exact/query/pvs_certify.hpp"
 #include "exact/query/visible_files.hpp"
 #include "exact/core/version.hpp"
 
@@ -28,11 +28,11 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <set>
-#include <mutex>
 #include <sstream>
 
 namespace psp::cli {
@@ -301,29 +301,11 @@ int cmd_pvs(int argc, char** argv) {
   }
   // --certify: each proof is written as soon as it is answered, and dropped.
   const std::string cert_dir = args.get("certify");
-  std::mutex cert_lock;
-  std::vector<std::pair<int, int>> uncertified;  // (cell or -1, object) whose proof misses a fact: no files
-  long written = 0;
-  size_t cell = 0;  // the cell being answered (--cells)
+  std::optional<PvsCertifier> certifier;
   if (!cert_dir.empty()) {
     o.visible.certify = true;
-    write_pvs_scene(cert_dir, visible_certificate_scene(scene));
-    o.answered = [&](PvsEntry& e) {
-      const int c = source ? -1 : static_cast<int>(cell);
-      if (e.answer.uncertified == 0) {
-        if (source) write_pvs_object(cert_dir, e.object, visible_query_files(*source, e.faces, e.answer));
-        else write_pvs_cell_object(cert_dir, c, e.object, pvs_cell_object_files(cells[cell], e));
-        std::lock_guard<std::mutex> g(cert_lock);
-        ++written;
-      } else {
-        if (source) remove_pvs_object(cert_dir, e.object);
-        else remove_pvs_cell_object(cert_dir, c, e.object);
-        std::lock_guard<std::mutex> g(cert_lock);
-        uncertified.emplace_back(c, e.object);
-      }
-      std::string().swap(e.answer.certificate);
-      std::vector<VisibleAnswer>().swap(e.face_answers);
-    };
+    certifier.emplace(cert_dir, scene);
+    if (source) o.answered = certifier->for_source(*source);
   }
   std::ostringstream buffer;  // --out: written at once when complete
   Writer out(args, scene, out_dir.empty() ? std::cout : buffer);
@@ -334,8 +316,7 @@ int cmd_pvs(int argc, char** argv) {
   long visible = 0, hidden = 0;
   double seconds = 0;
   for (size_t c = 0; c < runs; ++c) {
-    cell = c;
-    if (!cert_dir.empty() && !source) write_pvs_cell(cert_dir, static_cast<int>(c), cells[c]);
+    if (certifier && !source) o.answered = certifier->for_cell(static_cast<int>(c), cells[c]);
     auto tick = [&](size_t done, size_t total) {
       progress.update((static_cast<double>(c) + static_cast<double>(done) / static_cast<double>(total)) /
                           static_cast<double>(runs),
@@ -362,11 +343,11 @@ int cmd_pvs(int argc, char** argv) {
               << " answers (" << objects.size() << " objects" << (runs > 1 ? ", " + std::to_string(runs) + " cells" : "")
               << (o.shards > 1 ? ", shard " + std::to_string(o.shard + 1) + "/" + std::to_string(o.shards) : "")
               << ") in " << seconds << " s\n";
-  if (!cert_dir.empty()) {
+  if (certifier) {
     if (!args.has("quiet"))
-      std::cerr << "psp pvs: certify " << cert_dir << "/: " << written << " object(s) written\n";
+      std::cerr << "psp pvs: certify " << cert_dir << "/: " << certifier->written() << " object(s) written\n";
+    const auto uncertified = certifier->uncertified();
     if (!uncertified.empty()) {
-      std::sort(uncertified.begin(), uncertified.end());
       std::cout.flush();
       std::cerr << "psp pvs: " << uncertified.size() << " object(s) with a fact that could not be certified, no files:";
       for (const auto& [c, k] : uncertified)

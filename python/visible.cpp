@@ -5,6 +5,8 @@
 #include <psp/psp.hpp>
 #include <pybind11/stl.h>
 
+#include <set>
+
 namespace psp_python {
 
 namespace {
@@ -49,12 +51,16 @@ psp::VisibleAnswer visible_source(const psp::Scene& scene, const std::string& so
   return psp::visible(scene, s, target, o);
 }
 
-// Every object's (object, faces, answer, source_face) as a list.
-py::list entries(const psp::PvsResult& r) {
+// Every object's (object, faces, answer, source_face, certified) as a
+// list; certified is None unless the PVS was certified.
+py::list entries(const psp::PvsResult& r, const std::set<int>* uncertified = nullptr) {
   py::list out;
-  for (const auto& e : r.entries)
-    out.append(py::make_tuple(e.object, e.faces, e.answer, e.source_face < 0 ? py::object(py::none())
-                                                                             : py::object(py::int_(e.source_face))));
+  for (const auto& e : r.entries) {
+    const py::object source_face = e.source_face < 0 ? py::object(py::none()) : py::object(py::int_(e.source_face));
+    const py::object certified =
+        uncertified ? py::object(py::bool_(uncertified->count(e.object) == 0)) : py::object(py::none());
+    out.append(py::make_tuple(e.object, e.faces, e.answer, source_face, certified));
+  }
   return out;
 }
 
@@ -66,26 +72,39 @@ psp::PvsOptions pvs_options(int jobs, int shard, int shards) {
   return o;
 }
 
-py::list pvs_source(const psp::Scene& scene, const std::string& source, int jobs, int shard, int shards) {
-  const psp::Source s = psp::parse_source(source);
-  psp::PvsResult r;
+// The PVS, certified into `dir` unless it is empty (psp::pvs_certified).
+template <class From>
+py::list pvs_from(const psp::Scene& scene, const From& from, int jobs, int shard, int shards, const std::string& dir) {
+  const psp::PvsOptions o = pvs_options(jobs, shard, shards);
+  if (dir.empty()) {
+    psp::PvsResult r;
+    {
+      py::gil_scoped_release release;
+      r = psp::pvs(scene, from, o);
+    }
+    return entries(r);
+  }
+  psp::CertifiedPvs c;
   {
     py::gil_scoped_release release;
-    r = psp::pvs(scene, s, pvs_options(jobs, shard, shards));
+    c = psp::pvs_certified(scene, from, dir, o);
   }
-  return entries(r);
+  std::set<int> uncertified;
+  for (const auto& [cell, object] : c.uncertified) uncertified.insert(object);
+  return entries(c.result, &uncertified);
 }
 
-py::list pvs_cell(const psp::Scene& scene, py::handle lo, py::handle hi, int jobs, int shard, int shards) {
+py::list pvs_source(const psp::Scene& scene, const std::string& source, int jobs, int shard, int shards,
+                    const std::string& dir) {
+  return pvs_from(scene, psp::parse_source(source), jobs, shard, shards, dir);
+}
+
+py::list pvs_cell(const psp::Scene& scene, py::handle lo, py::handle hi, int jobs, int shard, int shards,
+                  const std::string& dir) {
   const psp::ViewCell cell{to_point(lo, "cell corner"), to_point(hi, "cell corner")};
   if (!(cell.lo.x < cell.hi.x && cell.lo.y < cell.hi.y && cell.lo.z < cell.hi.z))
     throw py::value_error("the view cell's first corner must be below the second on every axis");
-  psp::PvsResult r;
-  {
-    py::gil_scoped_release release;
-    r = psp::pvs(scene, cell, pvs_options(jobs, shard, shards));
-  }
-  return entries(r);
+  return pvs_from(scene, cell, jobs, shard, shards, dir);
 }
 
 }  // namespace
@@ -112,9 +131,9 @@ void bind_visible(py::module_& m) {
       });
   m.def("_visible", &visible, py::arg("scene"), py::arg("window"), py::arg("target"), py::arg("early_exit"));
   m.def("_pvs_source", &pvs_source, py::arg("scene"), py::arg("source"), py::arg("jobs"), py::arg("shard"),
-        py::arg("shards"));
+        py::arg("shards"), py::arg("certify_dir") = "");
   m.def("_pvs_cell", &pvs_cell, py::arg("scene"), py::arg("lo"), py::arg("hi"), py::arg("jobs"), py::arg("shard"),
-        py::arg("shards"));
+        py::arg("shards"), py::arg("certify_dir") = "");
   m.def(
       "_certificate_files",
       [](const psp::Scene& scene, const std::string& source, const std::vector<int>& target,
@@ -136,6 +155,25 @@ void bind_visible(py::module_& m) {
       .def_readonly("seconds", &psp::VisibleCheck::seconds)
       .def("__bool__", [](const psp::VisibleCheck& r) { return r.verified; })
       .def("__repr__", [](const psp::VisibleCheck& r) { return "<psp.VisibleCheck " + r.message + ">"; });
+  py::class_<psp::PvsCheck>(m, "PvsCheck", "The independent checker's verdict on a certified PVS directory.")
+      .def_readonly("verified", &psp::PvsCheck::verified)
+      .def_readonly("malformed", &psp::PvsCheck::malformed)
+      .def_readonly("limit_exceeded", &psp::PvsCheck::limit_exceeded)
+      .def_readonly("message", &psp::PvsCheck::message)
+      .def_readonly("visible", &psp::PvsCheck::visible, "verified VISIBLE answers")
+      .def_readonly("hidden", &psp::PvsCheck::hidden, "verified HIDDEN answers")
+      .def_property_readonly("rejected",
+                             [](const psp::PvsCheck& r) {
+                               py::list out;
+                               for (const auto& x : r.rejected) out.append(py::make_tuple(x.file, x.message));
+                               return out;
+                             },
+                             "(file, why) of every rejected answer")
+      .def_readonly("seconds", &psp::PvsCheck::seconds)
+      .def("__bool__", [](const psp::PvsCheck& r) { return r.verified; })
+      .def("__repr__", [](const psp::PvsCheck& r) { return "<psp.PvsCheck " + r.message + ">"; });
+  m.def("_check_pvs", &psp::check_pvs, py::arg("dir"), py::arg("time_limit") = 0.0,
+        py::call_guard<py::gil_scoped_release>());
   m.def("_check_visible", &psp::check_visible, py::arg("scene_off"), py::arg("query"), py::arg("certificate"),
         py::call_guard<py::gil_scoped_release>());
   m.def("_visible_source", &visible_source, py::arg("scene"), py::arg("source"), py::arg("target"),

@@ -10,6 +10,7 @@
 #include "exact/core/query_scenes.hpp"
 #include "exact/core/source.hpp"
 #include "exact/query/pvs.hpp"
+#include "exact/query/pvs_certify.hpp"
 #include "exact/query/visible_files.hpp"
 
 #include <catch2/catch.hpp>
@@ -28,26 +29,20 @@ namespace {
 std::string temporary_directory() { return test::temporary_directory("psp-pvs-cert"); }
 using test::file_text;
 
-// Certifies the shard's objects into dir as `psp pvs --certify` does.
+// Certifies the shard's objects into dir as `psp pvs --certify` does (the
+// one PvsCertifier of the command, the API and Python).
 long certify_into(const std::string& dir, const QueryScene& q, int shard, int shards, int jobs) {
   const Source s = make_source(q.source);
   PvsOptions o;
   o.visible.certify = true;
   o.shard = shard, o.shards = shards, o.jobs = jobs;
-  write_pvs_scene(dir, visible_certificate_scene(q.scene));
-  std::mutex lock;
-  long written = 0;
-  o.answered = [&](PvsEntry& e) {
-    REQUIRE(e.answer.uncertified == 0);
-    write_pvs_object(dir, e.object, visible_query_files(s, e.faces, e.answer));
-    std::string().swap(e.answer.certificate);
-    std::lock_guard<std::mutex> g(lock);
-    ++written;
-  };
+  PvsCertifier certifier(dir, q.scene);
+  o.answered = certifier.for_source(s);
   const PvsResult r = pvs(q.scene, s, scene_objects(q.scene), o);
   for (const auto& e : r.entries) CHECK(e.answer.certificate.empty());
-  CHECK(written == static_cast<long>(r.entries.size()));
-  return written;
+  CHECK(certifier.uncertified().empty());
+  CHECK(certifier.written() == static_cast<long>(r.entries.size()));
+  return certifier.written();
 }
 
 }  // namespace

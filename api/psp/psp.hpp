@@ -152,6 +152,22 @@ VisibleAnswer visible(const Scene& scene, const Source& source, const std::vecto
 PvsResult pvs(const Scene& scene, const Source& source, const PvsOptions& options = {});
 PvsResult pvs(const Scene& scene, const ViewCell& cell, const PvsOptions& options = {});
 
+/// The same, every object's proof written into `dir` as it is answered:
+/// the directory `psp pvs --certify DIR` writes (a view cell as cell 0 of
+/// --cells), which check_pvs(dir) verifies. The entries no longer hold the
+/// proofs. An object with a fact that could not be certified gets no files
+/// and is listed in `uncertified` as (cell, object), cell -1 for a source.
+/// Throws std::invalid_argument when `dir` holds another scene's PVS.
+struct CertifiedPvs {
+  PvsResult result;
+  long written = 0;
+  std::vector<std::pair<int, int>> uncertified;
+};
+CertifiedPvs pvs_certified(const Scene& scene, const Source& source, const std::string& dir,
+                           PvsOptions options = {});
+CertifiedPvs pvs_certified(const Scene& scene, const ViewCell& cell, const std::string& dir,
+                           PvsOptions options = {});
+
 // ------------------------------------------------------------ pictures ---
 
 /// The view from a point of the window (docs/render.md): a pinhole camera at

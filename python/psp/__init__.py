@@ -29,6 +29,7 @@ from ._psp import (  # noqa: F401  (re-exported)
     View,
     VisibleAnswer,
     VisibleCheck,
+    PvsCheck,
     Window,
     default_window,
 )
@@ -37,7 +38,7 @@ __version__ = _psp.version()
 
 __all__ = [
     "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryResult", "Scene", "Tree",
-    "PvsEntry", "View", "VisibleAnswer", "VisibleCheck", "Window", "audit", "build", "check", "check_visible", "default_window", "load_scene", "pvs", "render", "visible", "scene_from_arrays",
+    "PvsCheck", "PvsEntry", "View", "VisibleAnswer", "VisibleCheck", "Window", "audit", "build", "check", "check_pvs", "check_visible", "default_window", "load_scene", "pvs", "render", "visible", "scene_from_arrays",
     "scene_from_off", "scene_from_polygons", "__version__",
 ]
 
@@ -191,7 +192,7 @@ def check_visible(files_or_dir):
     return _psp._check_visible(files["scene.off"], files["query.pspquery"], files["certificate.pspvcert"])
 
 
-def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None):
+def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None, certify=None):
     """The potentially visible set (SPEC §8): a list of PvsEntry, one per
     object of the scene (each face unless the scene was read with objects),
     each with .object, .faces, .answer (a VisibleAnswer: .visible, .witness
@@ -199,13 +200,20 @@ def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None):
     faces, -x +x -y +y -z +z, saw it; else None).
     source: as for visible(); cell: (lo, hi), two corners of a box whose
     faces look out (VISIBLE iff from one of them); neither: the window.
-    jobs: threads; shard: (i, n) answers objects i, i+n, ... (0 <= i < n)."""
+    jobs: threads; shard: (i, n) answers objects i, i+n, ... (0 <= i < n).
+    certify: a directory: every object's proof is written there as it is
+    answered, as `psp pvs --certify DIR` does (a cell as cell 0 of --cells);
+    check_pvs(DIR) verifies it. Each entry's .certified then says whether
+    its files were written (False: a fact could not be certified)."""
     i, n = (0, 1) if shard is None else (int(shard[0]), int(shard[1]))
+    certify_dir = "" if certify is None else _os.fspath(certify)
+    if certify is not None and not certify_dir:
+        raise ValueError("certify: give the directory to write the proofs into")
     if cell is not None:
         if source is not None or window is not None:
             raise ValueError("give a cell or a source, not both")
         lo, hi = cell
-        rows = _psp._pvs_cell(scene, lo, hi, int(jobs), i, n)
+        rows = _psp._pvs_cell(scene, lo, hi, int(jobs), i, n, certify_dir)
     else:
         if source is None and window is None and scene.source_hint is not None:
             source = scene.source_hint  # the file's '# psp-source:' comment
@@ -214,17 +222,26 @@ def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None):
             source = [(w.x0, w.y0, w.z), (w.x1, w.y0, w.z), (w.x1, w.y1, w.z), (w.x0, w.y1, w.z)]
         elif window is not None:
             raise ValueError("give a source or a window, not both")
-        rows = _psp._pvs_source(scene, _source_text(source), int(jobs), i, n)
+        rows = _psp._pvs_source(scene, _source_text(source), int(jobs), i, n, certify_dir)
     return [PvsEntry(*row) for row in rows]
+
+
+def check_pvs(directory, time_limit=0):
+    """The independent checker's verdict (a PvsCheck: .verified, .message,
+    .visible, .hidden, .rejected as (file, why) pairs) on a certified PVS
+    directory: pvs(..., certify=DIR) or `psp pvs --certify DIR`, with or
+    without --cells. time_limit: seconds, 0 for none."""
+    return _psp._check_pvs(_os.fspath(directory), float(time_limit))
 
 
 class PvsEntry:
     """One object's answer in a PVS (see pvs())."""
 
-    __slots__ = ("object", "faces", "answer", "source_face")
+    __slots__ = ("object", "faces", "answer", "source_face", "certified")
 
-    def __init__(self, obj, faces, answer, source_face):
+    def __init__(self, obj, faces, answer, source_face, certified=None):
         self.object, self.faces, self.answer, self.source_face = obj, list(faces), answer, source_face
+        self.certified = certified
 
     @property
     def visible(self):

@@ -106,3 +106,35 @@ def test_certified_answers_and_the_independent_checker(tmp_path):
     (tmp_path / "query.pspquery").write_text(hidden.files["query.pspquery"].replace("HIDDEN", "VISIBLE"))
     refused = psp.check_visible(tmp_path)
     assert not refused.verified and "REJECTED" in refused.message
+
+
+def test_a_certified_pvs_is_verified_and_a_tampered_one_refused(tmp_path):
+    scene = psp.load_scene(ROOT / "tests" / "data" / "hidden_square.off")
+    under = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    one = tmp_path / "source"
+    entries = psp.pvs(scene, source=under, certify=one)
+    assert [e.visible for e in entries] == [True, False] and all(e.certified for e in entries)
+    assert sorted(p.name for p in (one / "objects").iterdir()) == [
+        "0.pspquery", "0.pspvcert", "1.pspquery", "1.pspvcert"]
+    verdict = psp.check_pvs(one)
+    assert verdict and (verdict.visible, verdict.hidden) == (1, 1), verdict.message
+    # Uncertified PVS: no .certified, nothing written.
+    assert psp.pvs(scene, source=under)[0].certified is None
+    # A view cell: cell 0 of the --cells layout; the HIDDEN square needs all six faces.
+    cells = tmp_path / "cell"
+    seen = psp.pvs(scene, cell=((1, 1, 1), (9, 9, 4)), certify=str(cells))
+    assert [e.visible for e in seen] == [True, False]
+    faces = sorted(p.name for p in (cells / "cells" / "0" / "objects").iterdir() if p.name.startswith("1."))
+    assert len(faces) == 12
+    assert psp.check_pvs(cells).verified
+    # The checker is independent: a proof claimed for the wrong answer is refused, naming the file.
+    q = one / "objects" / "1.pspquery"
+    q.write_text(q.read_text().replace("HIDDEN", "VISIBLE"))
+    refused = psp.check_pvs(one)
+    assert not refused and refused.rejected and "1.pspquery" in refused.rejected[0][0] + refused.message
+    # Another scene's PVS is not overwritten.
+    other = psp.scene_from_polygons([[(0, 0, 5), (10, 0, 5), (0, 10, 5)]])
+    with pytest.raises(ValueError):
+        psp.pvs(other, source=under, certify=one)
+    with pytest.raises(ValueError):
+        psp.pvs(scene, source=under, certify="")
