@@ -7,7 +7,7 @@ namespace psp_python {
 
 namespace py = pybind11;
 
-void bind_errors(py::module_& m);  // psp.InputError, psp.BuildLimitExceeded
+void bind_errors(py::module_& m);  // psp.InputError, psp.BuildLimitExceeded, psp.QueryLimitExceeded
 void bind_scene(py::module_& m);   // Scene, Window and their readers
 void bind_tree(py::module_& m);    // build, Tree, queries
 void bind_check(py::module_& m);   // the independent checker, audit

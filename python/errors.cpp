@@ -18,7 +18,10 @@ void bind_errors(py::module_& m) {
   static PyObject* limit = PyErr_NewExceptionWithDoc(
       "psp.BuildLimitExceeded", "psp.build stopped at max_nodes or time_limit.", PyExc_RuntimeError, nullptr);
   m.attr("InputError") = py::handle(input_error);
+  static PyObject* query_limit = PyErr_NewExceptionWithDoc(
+      "psp.QueryLimitExceeded", "psp.visible or psp.pvs stopped at its time_limit.", PyExc_RuntimeError, nullptr);
   m.attr("BuildLimitExceeded") = py::handle(limit);
+  m.attr("QueryLimitExceeded") = py::handle(query_limit);
   py::register_exception_translator([](std::exception_ptr p) {
     auto raise_input = [](const char* what, const std::string& file, int line) {
       py::object e = py::reinterpret_borrow<py::object>(input_error)(what);
@@ -40,6 +43,8 @@ void bind_errors(py::module_& m) {
       raise_input(e.what(), line ? what.substr(0, colon) : "", line);
     } catch (const psp::BuildLimitExceeded& e) {
       PyErr_SetString(limit, e.what());
+    } catch (const psp::VisibleStopped& e) {
+      PyErr_SetString(query_limit, e.what());
     }
   });
 }

@@ -5,6 +5,10 @@
 #include <psp/psp.hpp>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <future>
 #include <set>
 
 namespace psp_python {
@@ -33,22 +37,59 @@ py::dict stats(const psp::VisibleStats& s) {
   return d;
 }
 
+// time_limit seconds (0: none) as a deadline, and a cancel flag.
+psp::VisibleOptions limited(psp::VisibleOptions o, double time_limit, const std::atomic<bool>& cancel) {
+  if (!(time_limit >= 0) || !std::isfinite(time_limit) || time_limit > 1e9)
+    throw py::value_error("time_limit must be a number of seconds >= 0 (0: none)");
+  if (time_limit > 0)
+    o.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                        std::chrono::duration<double>(time_limit));
+  o.cancel = &cancel;
+  return o;
+}
+
+// Runs `work` (which must not touch Python objects) on another thread while
+// this one, without the GIL, waits -- taking the GIL every 50 ms to let
+// Python look at its signals: Ctrl-C sets `cancel`, the search stops at its
+// next cell (VisibleOptions::cancel) and KeyboardInterrupt is raised.
+template <class Work>
+auto interruptible(Work work, std::atomic<bool>& cancel) -> decltype(work()) {
+  auto result = std::async(std::launch::async, std::move(work));
+  for (;;) {
+    {
+      py::gil_scoped_release release;
+      if (result.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready) break;
+    }
+    if (PyErr_CheckSignals() != 0) {
+      cancel = true;
+      {
+        py::gil_scoped_release release;
+        result.wait();
+      }
+      throw py::error_already_set();
+    }
+  }
+  return result.get();  // its exception (VisibleStopped, ...) is raised here
+}
+
 psp::VisibleAnswer visible(const psp::Scene& scene, const psp::Window& window, const std::vector<int>& target,
-                           bool early_exit) {
+                           bool early_exit, double time_limit) {
+  std::atomic<bool> cancel{false};
   psp::VisibleOptions o;
   o.early_exit = early_exit;
-  py::gil_scoped_release release;
-  return psp::visible(scene, window, target, o);
+  o = limited(o, time_limit, cancel);
+  return interruptible([&] { return psp::visible(scene, window, target, o); }, cancel);
 }
 
 psp::VisibleAnswer visible_source(const psp::Scene& scene, const std::string& source, const std::vector<int>& target,
-                                  bool early_exit, bool certify) {
+                                  bool early_exit, bool certify, double time_limit) {
+  std::atomic<bool> cancel{false};
   psp::VisibleOptions o;
   o.early_exit = early_exit;
   o.certify = certify;
+  o = limited(o, time_limit, cancel);
   const psp::Source s = psp::parse_source(source);  // std::invalid_argument becomes ValueError
-  py::gil_scoped_release release;
-  return psp::visible(scene, s, target, o);
+  return interruptible([&] { return psp::visible(scene, s, target, o); }, cancel);
 }
 
 // Every object's (object, faces, answer, source_face, certified) as a
@@ -64,47 +105,39 @@ py::list entries(const psp::PvsResult& r, const std::set<int>* uncertified = nul
   return out;
 }
 
-psp::PvsOptions pvs_options(int jobs, int shard, int shards) {
+psp::PvsOptions pvs_options(int jobs, int shard, int shards, double time_limit, const std::atomic<bool>& cancel) {
   psp::PvsOptions o;
   o.jobs = jobs;
   o.shard = shard;
   o.shards = shards;
+  o.visible = limited(o.visible, time_limit, cancel);
   return o;
 }
 
 // The PVS, certified into `dir` unless it is empty (psp::pvs_certified).
 template <class From>
-py::list pvs_from(const psp::Scene& scene, const From& from, int jobs, int shard, int shards, const std::string& dir) {
-  const psp::PvsOptions o = pvs_options(jobs, shard, shards);
-  if (dir.empty()) {
-    psp::PvsResult r;
-    {
-      py::gil_scoped_release release;
-      r = psp::pvs(scene, from, o);
-    }
-    return entries(r);
-  }
-  psp::CertifiedPvs c;
-  {
-    py::gil_scoped_release release;
-    c = psp::pvs_certified(scene, from, dir, o);
-  }
+py::list pvs_from(const psp::Scene& scene, const From& from, int jobs, int shard, int shards, const std::string& dir,
+                  double time_limit) {
+  std::atomic<bool> cancel{false};
+  const psp::PvsOptions o = pvs_options(jobs, shard, shards, time_limit, cancel);
+  if (dir.empty()) return entries(interruptible([&] { return psp::pvs(scene, from, o); }, cancel));
+  const psp::CertifiedPvs c = interruptible([&] { return psp::pvs_certified(scene, from, dir, o); }, cancel);
   std::set<int> uncertified;
   for (const auto& [cell, object] : c.uncertified) uncertified.insert(object);
   return entries(c.result, &uncertified);
 }
 
 py::list pvs_source(const psp::Scene& scene, const std::string& source, int jobs, int shard, int shards,
-                    const std::string& dir) {
-  return pvs_from(scene, psp::parse_source(source), jobs, shard, shards, dir);
+                    const std::string& dir, double time_limit) {
+  return pvs_from(scene, psp::parse_source(source), jobs, shard, shards, dir, time_limit);
 }
 
 py::list pvs_cell(const psp::Scene& scene, py::handle lo, py::handle hi, int jobs, int shard, int shards,
-                  const std::string& dir) {
+                  const std::string& dir, double time_limit) {
   const psp::ViewCell cell{to_point(lo, "cell corner"), to_point(hi, "cell corner")};
   if (!(cell.lo.x < cell.hi.x && cell.lo.y < cell.hi.y && cell.lo.z < cell.hi.z))
     throw py::value_error("the view cell's first corner must be below the second on every axis");
-  return pvs_from(scene, cell, jobs, shard, shards, dir);
+  return pvs_from(scene, cell, jobs, shard, shards, dir, time_limit);
 }
 
 }  // namespace
@@ -129,11 +162,12 @@ void bind_visible(py::module_& m) {
       .def("__repr__", [](const psp::VisibleAnswer& a) {
         return std::string("<psp.VisibleAnswer ") + (a.visible ? "VISIBLE" : "HIDDEN") + ">";
       });
-  m.def("_visible", &visible, py::arg("scene"), py::arg("window"), py::arg("target"), py::arg("early_exit"));
+  m.def("_visible", &visible, py::arg("scene"), py::arg("window"), py::arg("target"), py::arg("early_exit"),
+        py::arg("time_limit") = 0.0);
   m.def("_pvs_source", &pvs_source, py::arg("scene"), py::arg("source"), py::arg("jobs"), py::arg("shard"),
-        py::arg("shards"), py::arg("certify_dir") = "");
+        py::arg("shards"), py::arg("certify_dir") = "", py::arg("time_limit") = 0.0);
   m.def("_pvs_cell", &pvs_cell, py::arg("scene"), py::arg("lo"), py::arg("hi"), py::arg("jobs"), py::arg("shard"),
-        py::arg("shards"), py::arg("certify_dir") = "");
+        py::arg("shards"), py::arg("certify_dir") = "", py::arg("time_limit") = 0.0);
   m.def(
       "_certificate_files",
       [](const psp::Scene& scene, const std::string& source, const std::vector<int>& target,
@@ -177,7 +211,7 @@ void bind_visible(py::module_& m) {
   m.def("_check_visible", &psp::check_visible, py::arg("scene_off"), py::arg("query"), py::arg("certificate"),
         py::call_guard<py::gil_scoped_release>());
   m.def("_visible_source", &visible_source, py::arg("scene"), py::arg("source"), py::arg("target"),
-        py::arg("early_exit"), py::arg("certify") = false);
+        py::arg("early_exit"), py::arg("certify") = false, py::arg("time_limit") = 0.0);
 }
 
 }  // namespace psp_python

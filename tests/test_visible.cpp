@@ -8,10 +8,13 @@
 #include "exact/core/random_scene.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/tools/ray_shoot.hpp"
+#include "exact/query/pvs.hpp"
 #include "exact/query/visible.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <chrono>
 #include <set>
 
 using namespace psp;
@@ -140,4 +143,32 @@ TEST_CASE("visible: an object is visible when one of its faces is", "[visible]")
   CHECK(a.witness_face == 2);
   CHECK_THROWS_AS(visible_from_window(s, w, {}), std::invalid_argument);
   CHECK_THROWS_AS(visible_from_window(s, w, {3}), std::invalid_argument);
+}
+
+TEST_CASE("visible: a deadline or a cancel flag stops the search with VisibleStopped, not an answer",
+          "[visible][limits]") {
+  const Window w = parse_window("0,0,10,10,0");
+  Scene s;
+  s.polygons = {quad(-100, -100, 5, 100, 5), quad(5, -100, 100, 100, 5), quad(1, 1, 9, 9, 10)};
+  VisibleOptions o;
+  CHECK_FALSE(visible_from_window(s, w, {2}, o).visible);  // the crack: HIDDEN after a search of several cells
+  o.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  CHECK_THROWS_AS(visible_from_window(s, w, {2}, o), VisibleStopped);
+  o.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);  // a far deadline changes nothing
+  const VisibleAnswer far = visible_from_window(s, w, {2}, o);
+  CHECK_FALSE(far.visible);
+  std::atomic<bool> cancel{true};
+  o.cancel = &cancel;
+  CHECK_THROWS_AS(visible_from_window(s, w, {2}, o), VisibleStopped);
+  cancel = false;
+  const VisibleAnswer again = visible_from_window(s, w, {2}, o);
+  CHECK(again.stats.cells == far.stats.cells);
+  // A PVS stops with its first stopped query.
+  TerrainOptions t;
+  t.cells = 3;
+  const QueryScene q = terrain_scene(t);
+  PvsOptions po;
+  po.jobs = 2;
+  po.visible.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  CHECK_THROWS_AS(pvs(q.scene, make_source(q.source), scene_objects(q.scene), po), VisibleStopped);
 }

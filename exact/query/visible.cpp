@@ -162,6 +162,7 @@ class Search {
   }
 
   bool cell(const Cone<Int>& c, const std::vector<int>& in_play, bool root, VisibleAnswer& answer) {
+    check_stop();
     std::vector<int> still;
     const Hyperplane<Int>* split = nullptr;
     int fewest = 1 << 30;
@@ -226,6 +227,12 @@ class Search {
     answer.witness = endpoints(line->first, line->second);
     answer.witness_face = face_index_;
     return true;
+  }
+
+  void check_stop() const {
+    if (o_.cancel && o_.cancel->load(std::memory_order_relaxed)) throw VisibleStopped("visible: cancelled");
+    if (o_.deadline != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() > o_.deadline)
+      throw VisibleStopped("visible: the time limit ran out after " + std::to_string(st_.cells) + " cells");
   }
 
   // The certificate's facts for a blocked cell (judge found them to hold).

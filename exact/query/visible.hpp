@@ -31,9 +31,12 @@
 #include "exact/query/scene_geometry.hpp"
 #include "exact/query/shaft.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -49,6 +52,18 @@ struct VisibleOptions {
   // Record the proof of a HIDDEN answer (VisibleAnswer::certificate;
   // visible_record.hpp). Off, the search records nothing.
   bool certify = false;
+  // Stop a long query (the API's and Python's --time-limit): past the
+  // deadline, or once *cancel is true (set from another thread), the search
+  // throws VisibleStopped at the next cell it visits -- a cell's tests are
+  // the unit of work, so it stops soon after. A PVS stops with it.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Thrown when VisibleOptions::deadline or ::cancel stopped a query: no answer.
+class VisibleStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct VisibleStats {

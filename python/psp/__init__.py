@@ -20,6 +20,7 @@ from . import _psp
 from ._psp import (  # noqa: F401  (re-exported)
     AuditIssue,
     BuildLimitExceeded,
+    QueryLimitExceeded,
     CheckResult,
     Hit,
     InputError,
@@ -37,7 +38,7 @@ from ._psp import (  # noqa: F401  (re-exported)
 __version__ = _psp.version()
 
 __all__ = [
-    "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryResult", "Scene", "Tree",
+    "AuditIssue", "BuildLimitExceeded", "CheckResult", "Hit", "InputError", "QueryLimitExceeded", "QueryResult", "Scene", "Tree",
     "PvsCheck", "PvsEntry", "View", "VisibleAnswer", "VisibleCheck", "Window", "audit", "build", "check", "check_pvs", "check_visible", "default_window", "load_scene", "pvs", "render", "visible", "scene_from_arrays",
     "scene_from_off", "scene_from_polygons", "__version__",
 ]
@@ -128,7 +129,7 @@ def build(scene, window=None, trim="cg", arithmetic="filtered", certify=False, m
                        int(max_nodes), float(time_limit))
 
 
-def visible(scene, target, window=None, source=None, early_exit=True, certify=False):
+def visible(scene, target, window=None, source=None, early_exit=True, certify=False, time_limit=0):
     """Is `target` (a face index, or a list of them: an object) VISIBLE from
     the source (SPEC §8)? Returns a VisibleAnswer: .visible, .answer
     ("VISIBLE" / "HIDDEN"), .witness ((p, q) of Fractions: p strictly inside
@@ -141,7 +142,9 @@ def visible(scene, target, window=None, source=None, early_exit=True, certify=Fa
     "x0,y0,x1,y1,z", five numbers, or None for default_window(scene).
     certify: the answer also carries .files, the texts of psp visible
     --certify (the proof of HIDDEN, or the witness), which check_visible()
-    verifies with the independent checker."""
+    verifies with the independent checker.
+    time_limit: seconds (0: none); past it QueryLimitExceeded is raised.
+    Ctrl-C stops the search too (KeyboardInterrupt); it runs without the GIL."""
     faces = [int(target)] if isinstance(target, int) else [int(f) for f in target]
     if source is None and window is None and scene.source_hint is not None:
         source = scene.source_hint  # the file's '# psp-source:' comment
@@ -152,13 +155,13 @@ def visible(scene, target, window=None, source=None, early_exit=True, certify=Fa
         if window is not None:
             raise ValueError("give a source or a window, not both")
         text = _source_text(source)
-        answer = _psp._visible_source(scene, text, faces, bool(early_exit), bool(certify))
+        answer = _psp._visible_source(scene, text, faces, bool(early_exit), bool(certify), float(time_limit))
         if certify:
             # The three texts psp visible --certify writes; check_visible() verifies them.
             answer_files = _psp._certificate_files(scene, text, faces, answer)
             return _Certified(answer, answer_files)
         return answer
-    return _psp._visible(scene, _window(scene, window), faces, bool(early_exit))
+    return _psp._visible(scene, _window(scene, window), faces, bool(early_exit), float(time_limit))
 
 
 class _Certified:
@@ -192,7 +195,7 @@ def check_visible(files_or_dir):
     return _psp._check_visible(files["scene.off"], files["query.pspquery"], files["certificate.pspvcert"])
 
 
-def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None, certify=None):
+def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None, certify=None, time_limit=0):
     """The potentially visible set (SPEC §8): a list of PvsEntry, one per
     object of the scene (each face unless the scene was read with objects),
     each with .object, .faces, .answer (a VisibleAnswer: .visible, .witness
@@ -204,7 +207,10 @@ def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None, certify=
     certify: a directory: every object's proof is written there as it is
     answered, as `psp pvs --certify DIR` does (a cell as cell 0 of --cells);
     check_pvs(DIR) verifies it. Each entry's .certified then says whether
-    its files were written (False: a fact could not be certified)."""
+    its files were written (False: a fact could not be certified).
+    time_limit: seconds for the whole PVS (0: none); past it
+    QueryLimitExceeded is raised (proofs already written stay valid).
+    Ctrl-C stops it too (KeyboardInterrupt)."""
     i, n = (0, 1) if shard is None else (int(shard[0]), int(shard[1]))
     certify_dir = "" if certify is None else _os.fspath(certify)
     if certify is not None and not certify_dir:
@@ -213,7 +219,7 @@ def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None, certify=
         if source is not None or window is not None:
             raise ValueError("give a cell or a source, not both")
         lo, hi = cell
-        rows = _psp._pvs_cell(scene, lo, hi, int(jobs), i, n, certify_dir)
+        rows = _psp._pvs_cell(scene, lo, hi, int(jobs), i, n, certify_dir, float(time_limit))
     else:
         if source is None and window is None and scene.source_hint is not None:
             source = scene.source_hint  # the file's '# psp-source:' comment
@@ -222,7 +228,7 @@ def pvs(scene, source=None, cell=None, window=None, jobs=1, shard=None, certify=
             source = [(w.x0, w.y0, w.z), (w.x1, w.y0, w.z), (w.x1, w.y1, w.z), (w.x0, w.y1, w.z)]
         elif window is not None:
             raise ValueError("give a source or a window, not both")
-        rows = _psp._pvs_source(scene, _source_text(source), int(jobs), i, n, certify_dir)
+        rows = _psp._pvs_source(scene, _source_text(source), int(jobs), i, n, certify_dir, float(time_limit))
     return [PvsEntry(*row) for row in rows]
 
 

@@ -138,3 +138,52 @@ def test_a_certified_pvs_is_verified_and_a_tampered_one_refused(tmp_path):
         psp.pvs(other, source=under, certify=one)
     with pytest.raises(ValueError):
         psp.pvs(scene, source=under, certify="")
+
+
+def test_a_time_limit_stops_visible_and_pvs(tmp_path):
+    scene = psp.load_scene(ROOT / "tests" / "data" / "hidden_square.off")
+    under = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    # A deadline already gone by the search's first cell stops it: no answer.
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.visible(scene, 1, source=under, time_limit=1e-12)
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.visible(scene, 1, window="0,0,10,10,0", time_limit=1e-12)
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.pvs(scene, source=under, time_limit=1e-12, jobs=2)
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.pvs(scene, cell=((1, 1, 1), (9, 9, 4)), time_limit=1e-12)
+    # A generous one changes nothing.
+    assert not psp.visible(scene, 1, source=under, time_limit=60).visible
+    assert [e.visible for e in psp.pvs(scene, source=under, time_limit=60)] == [True, False]
+    for bad in (-1, float("nan"), float("inf")):
+        with pytest.raises(ValueError):
+            psp.visible(scene, 1, source=under, time_limit=bad)
+
+
+def test_ctrl_c_interrupts_a_long_pvs(tmp_path):
+    # A 1,000-box city's PVS runs for many seconds; SIGINT after 0.3 s must
+    # raise KeyboardInterrupt within a second or so, not after the PVS.
+    import signal
+    import subprocess
+    import sys
+    import time
+    city = tmp_path / "city.off"
+    subprocess.run([__import__("os").environ.get("PSP_CLI", "psp"), "gen", "--city", "1000", "-o", str(city)],
+                   check=True)
+    script = ("import psp, sys, time\n"
+              "s = psp.load_scene(sys.argv[1])\n"
+              "print('ready', flush=True)\n"
+              "t = time.monotonic()\n"
+              "try:\n"
+              "    psp.pvs(s)\n"
+              "    print('finished')\n"
+              "except KeyboardInterrupt:\n"
+              "    print('interrupted %.3f' % (time.monotonic() - t))\n")
+    p = subprocess.Popen([sys.executable, "-c", script, str(city)], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(0.3)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert out.startswith("interrupted"), out
+    assert time.monotonic() - sent < 10
