@@ -286,6 +286,53 @@ TEST_CASE("shaft: the box tree finds every overlapping box, and culling is exact
   CHECK_FALSE(slant.misses(poly({{3, 0, 3}, {4, 0, 3}, {3, 1, 3}})));
 }
 
+TEST_CASE("shaft: a box beyond a hull plane holds only missed polygons, and pruning the box tree keeps the rest",
+          "[visible][shaft]") {
+  // Two unit squares 10 apart: the hull is a box, six facets, each found
+  // once although several triples of points span it.
+  const Source s = make_source({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  CHECK(Shaft(s, poly({{0, 0, 10}, {1, 0, 10}, {1, 1, 10}, {0, 1, 10}})).planes() == 6);
+  SplitMix64 g(5);
+  auto coordinate = [&] { return Rat(static_cast<long>(g.uniform(0, 90)) - 30, static_cast<long>(g.uniform(1, 3))); };
+  int culled = 0, kept = 0;
+  for (int shaft_no = 0; shaft_no < 20; ++shaft_no) {
+    // A slanted face above the source, at rational positions.
+    const Rat x = coordinate(), y = coordinate(), z = Rat(static_cast<long>(g.uniform(5, 40)), 3);
+    const Shaft shaft(s, poly({{x, y, z}, {x + 2, y, z + 1}, {x + 2, y + 2, z + 1}, {x, y + 2, z}}));
+    std::vector<Polygon> polygons;
+    std::vector<Box> boxes;
+    for (int i = 0; i < 200; ++i) {
+      const Point3 a{coordinate(), coordinate(), coordinate()};
+      polygons.push_back(poly({a, {a.x + 1, a.y, a.z + Rat(1, 3)}, {a.x, a.y + 1, a.z}}));
+      boxes.push_back(outward_box(polygons.back().vertices));
+    }
+    // Polygons touching a hull plane: the plane through the source's edge
+    // y = 0 and the face's edge: never "beyond".
+    polygons.push_back(poly({{0, 0, 0}, {Rat(1, 2), 0, 0}, {0, -1, 0}}));
+    boxes.push_back(outward_box(polygons.back().vertices));
+    const BoxTree tree(boxes);
+    std::vector<int> all, pruned;
+    const Box everywhere{{-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9}};
+    tree.overlapping(everywhere, all);
+    tree.overlapping(everywhere, pruned, [&](const Box& b) { return shaft.box_beyond(b); });
+    std::sort(all.begin(), all.end());
+    std::sort(pruned.begin(), pruned.end());
+    REQUIRE(all.size() == polygons.size());
+    for (const int k : all) {
+      const bool beyond = shaft.box_beyond(boxes[static_cast<size_t>(k)]);
+      const bool in_pruned = std::binary_search(pruned.begin(), pruned.end(), k);
+      INFO("shaft " << shaft_no << " polygon " << k);
+      if (beyond) CHECK(shaft.misses(polygons[static_cast<size_t>(k)]));  // sound
+      if (!shaft.misses(polygons[static_cast<size_t>(k)])) CHECK(in_pruned);  // nothing wanted is lost
+      CHECK(in_pruned == !beyond);  // a subtree is culled only when each of its boxes would be
+      (in_pruned ? kept : culled) += 1;
+    }
+    CHECK_FALSE(shaft.box_beyond(boxes.back()));
+  }
+  CHECK(culled > 1000);  // the test culls something
+  CHECK(kept > 0);
+}
+
 TEST_CASE("visible: an occluder crossing the target cuts it into pieces searched alone", "[visible][source][degenerate]") {
   // A wall in the plane x = 5 pierces the target square at z = 10.
   Scene s;

@@ -90,16 +90,21 @@ int BoxTree::build(int first, int count) {
 }
 
 void BoxTree::overlapping(const Box& query, std::vector<int>& out) const {
+  overlapping(query, out, [](const Box&) { return false; });
+}
+
+void BoxTree::overlapping(const Box& query, std::vector<int>& out, const std::function<bool(const Box&)>& skip) const {
   if (nodes_.empty()) return;
   std::vector<int> stack{0};
   while (!stack.empty()) {
     const Node& n = nodes_[static_cast<size_t>(stack.back())];
     stack.pop_back();
-    if (!overlap(n.box, query)) continue;
+    if (!overlap(n.box, query) || skip(n.box)) continue;
     if (n.left < 0) {
       for (int i = 0; i < n.count; ++i) {
         const int k = order_[static_cast<size_t>(n.first + i)];
-        if (overlap(boxes_[static_cast<size_t>(k)], query)) out.push_back(k);
+        const Box& b = boxes_[static_cast<size_t>(k)];
+        if (overlap(b, query) && !skip(b)) out.push_back(k);
       }
     } else {
       stack.push_back(n.left);
@@ -156,6 +161,10 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
     if (pos && neg) return;
     const Vec3 m = neg ? Vec3{-n.x, -n.y, -n.z} : n;
     const Rat offset = dot(m, a);
+    // A facet with four or more of the points is found from several
+    // triples: keep it once (same direction, and a on it).
+    for (const auto& h : planes_)
+      if (is_zero(cross(h.n, m)) && dot(h.n, m) > 0 && dot(h.n, a) == h.c) return;
     planes_.push_back({m, offset, to_interval(m.x), to_interval(m.y), to_interval(m.z), to_interval(offset)});
   };
   // points = the source's corners, then the face's vertices.
@@ -170,6 +179,36 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
   edges_with(f0, kf, s0, ks);
   consider(s0[0], s0[1], s0[2]);
   consider(f0[0], f0[1], f0[2]);
+}
+
+bool Shaft::box_beyond(const Box& b) const {
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(b.lo[a]) || !std::isfinite(b.hi[a])) return false;
+  const RoundToNearestScope nearest;
+  for (const auto& h : planes_) {
+    // An upper bound of max over the box of n . x - c: per axis the larger
+    // upper bound of n_a lo_a and n_a hi_a (n . x is linear in each x_a).
+    const Interval* n[3] = {&h.nx, &h.ny, &h.nz};
+    // An overflow gives NaN (interval.hpp), which must not be dropped by a
+    // max: such a plane is "unsure".
+    Interval bound = -h.ic;
+    bool sure = true;
+    for (int a = 0; a < 3 && sure; ++a) {
+      // A component of certain sign takes its maximum at one end.
+      const Interval& na = *n[a];
+      double top;
+      if (na.lo >= 0) top = (na * Interval::exact(b.hi[a])).hi;
+      else if (na.hi <= 0) top = (na * Interval::exact(b.lo[a])).hi;
+      else {
+        const double u = (na * Interval::exact(b.lo[a])).hi, v = (na * Interval::exact(b.hi[a])).hi;
+        top = std::isnan(u) ? u : std::isnan(v) ? v : std::max(u, v);
+      }
+      sure = !std::isnan(top);
+      bound += Interval{top, top};
+    }
+    if (sure && bound.hi < 0) return true;  // n . x < c on the whole box: strictly beyond (NaN < 0 is false)
+  }
+  return false;
 }
 
 bool Shaft::misses(const Polygon& polygon) const {

@@ -12,6 +12,7 @@
 #include "exact/core/source.hpp"
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace psp {
@@ -31,6 +32,9 @@ class BoxTree {
   explicit BoxTree(std::vector<Box> boxes);
   // Appends to `out` every box index whose box meets `query` (closed).
   void overlapping(const Box& query, std::vector<int>& out) const;
+  // The same, skipping every subtree (and box) for which skip(its box) is
+  // true: skip must hold only of boxes none of whose points is wanted.
+  void overlapping(const Box& query, std::vector<int>& out, const std::function<bool(const Box&)>& skip) const;
   std::size_t size() const { return boxes_.size(); }
 
  private:
@@ -58,6 +62,11 @@ class Shaft {
   // The same, with the polygon's vertices in intervals (SceneGeometry's).
   bool misses(const Polygon& polygon, const std::vector<std::array<Interval, 3>>& vertices) const;
   std::size_t planes() const { return planes_.size(); }
+  // True when every point of the box is strictly beyond one of the hull's
+  // supporting planes, shown in interval arithmetic (conservative: false
+  // when unsure). A polygon inside such a box misses: the box hierarchy's
+  // subtrees are culled whole (proofs-notes/shaft.md).
+  bool box_beyond(const Box& box) const;
 
  private:
   struct Plane {

@@ -466,7 +466,9 @@ void VisibilityQuery::search_piece(int face, const Polygon& piece,
   candidates.clear();
   if (options_.shaft_culling) {
     const Shaft shaft(source_, piece);
-    geometry_->boxes().overlapping(shaft.box(), candidates);
+    // Subtrees of boxes beyond one of the hull's planes are culled whole;
+    // misses() then decides each remaining polygon exactly.
+    geometry_->boxes().overlapping(shaft.box(), candidates, [&](const Box& b) { return shaft.box_beyond(b); });
     std::sort(candidates.begin(), candidates.end());  // file order, as without culling
     for (const int k : candidates) {
       if (k == face || !beyond_[static_cast<size_t>(k)]) continue;
