@@ -8,6 +8,9 @@
 #include "exact/query/pvs.hpp"
 #include "exact/query/shaft.hpp"
 #include "exact/query/visible.hpp"
+#include "exact/query/visible_files.hpp"
+#include "checker/visible_check.hpp"
+#include "exact/core/scene.hpp"
 
 #include <malloc.h>
 #include <poll.h>
@@ -37,7 +40,7 @@ namespace {
 
 // What a child sends back: one record per repeat (or one failure).
 struct Record {
-  char kind = 'R';  // 'R' a run, 'E' an error (what), 'P' a PVS run
+  char kind = 'R';  // 'R' a run, 'E' an error (what), 'P' a PVS run, 'C' the certified run and its check
   int visible = 0;
   double geometry_seconds = 0;  // the scene's SceneGeometry (whatever the source: once per scene)
   double setup_seconds = 0;     // VisibilityQuery's construction for the source (clipping, back faces)
@@ -46,6 +49,12 @@ struct Record {
   long pvs_visible = 0, pvs_hidden = 0;
   double pvs_seconds = 0;
   long pvs_cells = 0;
+  // 'C': the query again with its certificate (setup + answer), the
+  // certificate's bytes, and the independent checker's time on the written
+  // texts (reading scene.off included, as psp check --visible does).
+  double certified_seconds = 0, check_seconds = 0, check_read_seconds = 0;
+  long certificate_bytes = 0;
+  int check_verified = 0;
   char what[240] = {};
 };
 static_assert(std::is_trivially_copyable<Record>::value, "records go through a pipe");
@@ -175,6 +184,11 @@ struct QueryResult {
   // -1: not known (a query stopped at the budget knows only what culling keeps).
   long occluders = 0, after_cull = 0, in_play = 0, cells = 0, splits = 0;
   double rss_mb = 0;
+  // The certified run (-1: not run, e.g. no budget left): its time
+  // (prepared: setup + answer), the certificate's size, the check's time.
+  double certified_ms = -1, check_ms = -1, check_read_ms = -1;
+  long certificate_kb = -1;
+  bool check_verified = false;
   bool answered() const { return answer == "VISIBLE" || answer == "HIDDEN"; }
 };
 
@@ -234,11 +248,53 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
       // Another run only when it fits in what is left of the budget.
       if (total.seconds() + t.seconds() > budget * 0.9) break;
     }
+    // Once more with the certificate, then the independent check of it
+    // (when the budget still has room for about both).
+    if (total.seconds() * 4 > budget) return;
+    const auto geometry = std::make_shared<const SceneGeometry>(scene);
+    geometry->closed_meshes();
+    VisibleOptions co;
+    co.certify = true;
+    Record c;
+    c.kind = 'C';
+    const Stopwatch tc;
+    const VisibleAnswer a = VisibilityQuery(geometry, source, co).answer(target);
+    c.certified_seconds = tc.seconds();
+    if (a.uncertified) {
+      std::snprintf(c.what, sizeof c.what, "%ld facts not certified", a.uncertified);
+      c.check_seconds = -1;
+      emit(c);
+      return;
+    }
+    const VisibleCertificateFiles files = visible_certificate_files(scene, source, target, a);
+    c.certificate_bytes = static_cast<long>(files.certificate.size());
+    const Stopwatch tk;
+    const Scene read = parse_off(files.scene, "scene.off");
+    c.check_read_seconds = tk.seconds();
+    std::istringstream query(files.query), certificate(files.certificate);
+    const check::Verdict v = check::check_visible(read, query, "query.pspquery", certificate, "certificate.pspvcert");
+    c.check_seconds = tk.seconds();
+    c.check_verified = v.verified ? 1 : 0;
+    if (!v.verified) std::snprintf(c.what, sizeof c.what, "%s", v.message.c_str());
+    emit(c);
   });
   QueryResult res;
   res.rss_mb = b.peak_rss_mb;
   std::vector<double> ms, geometry, setup, ans, prepared, cull, search;
+  std::vector<Record> runs;
   for (const Record& r : b.records) {
+    if (r.kind == 'C') {
+      res.certified_ms = 1e3 * r.certified_seconds;
+      res.check_ms = r.check_seconds < 0 ? -1 : 1e3 * r.check_seconds;
+      res.check_read_ms = r.check_seconds < 0 ? -1 : 1e3 * r.check_read_seconds;
+      res.certificate_kb = r.check_seconds < 0 ? -1 : (r.certificate_bytes + 1023) / 1024;
+      res.check_verified = r.check_verified != 0;
+      if (r.what[0]) res.error = std::string("certificate: ") + r.what;
+      continue;
+    }
+    runs.push_back(r);
+  }
+  for (const Record& r : runs) {
     if (r.kind == 'E') {
       res.answer = "ERROR";
       res.error = r.what;
@@ -253,7 +309,7 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
     cull.push_back(1e3 * r.stats.seconds_cull);
     search.push_back(1e3 * r.stats.seconds_search);
   }
-  if (b.records.empty()) {
+  if (runs.empty()) {
     res.answer = b.timed_out ? "TIMEOUT" : "ERROR";
     if (b.crashed) res.error = "the query's process died";
     res.ms = 1e3 * b.wall;
@@ -263,7 +319,7 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
     res.after_cull = b.timed_out ? culling_survivors(scene, source, target) : -1;
     return res;
   }
-  const Record& first = b.records.front();
+  const Record& first = runs.front();
   res.answer = first.visible ? "VISIBLE" : "HIDDEN";
   res.ms = median(ms), res.geometry_ms = median(geometry), res.setup_ms = median(setup);
   res.answer_ms = median(ans), res.prepared_ms = median(prepared);
@@ -346,16 +402,16 @@ void add_goal(const std::string& goal, const std::string& measured, bool met, co
 }
 
 constexpr const char* kVisibleHeader =
-    "%-8s %-20s %7s %-14s %-8s %3s %10s %9s %9s %9s %9s %8s %9s %8s %8s %7s %9s %9s\n";
+    "%-8s %-20s %7s %-14s %-8s %3s %10s %9s %9s %9s %9s %8s %9s %8s %8s %7s %9s %9s %8s %7s %8s\n";
 constexpr const char* kVisibleCsv =
     "kind,scene,triangles,pose,target,answer,repeats,ms,geometry_ms,setup_ms,answer_ms,prepared_ms,occluders,"
     "after_cull,in_play,cells,"
-    "splits,cull_ms,search_ms,rss_mb";
+    "splits,cull_ms,search_ms,rss_mb,certified_ms,certificate_kb,check_ms,check_read_ms,check_verified";
 
 void print_visible_header() {
   std::printf(kVisibleHeader, "kind", "scene", "polys", "pose", "answer", "rep", "ms", "geom_ms", "setup_ms",
               "answer_ms", "prep_ms",
-              "occl", "culled_to", "in_play", "cells", "splits", "cull_ms", "search_ms");
+              "occl", "culled_to", "in_play", "cells", "splits", "cull_ms", "search_ms", "cert_ms", "cert_kb", "check_ms");
 }
 
 // A number for the table ("-" when not known) and for the CSV (empty then).
@@ -370,17 +426,19 @@ std::string num(double x, bool csv) {
 void print_visible(std::FILE* csv, const std::string& kind, const std::string& scene, long polys,
                    const std::string& pose, const std::string& target, const QueryResult& r) {
   auto t = [](auto x) { return num(x, false); };
-  std::printf("%-8s %-20s %7ld %-14s %-8s %3d %10.2f %9s %9s %9s %9s %8s %9s %8s %8s %7s %9s %9s%s%s\n", kind.c_str(),
+  std::printf("%-8s %-20s %7ld %-14s %-8s %3d %10.2f %9s %9s %9s %9s %8s %9s %8s %8s %7s %9s %9s %8s %7s %8s%s%s\n", kind.c_str(),
               scene.c_str(), polys, pose.c_str(), r.answer.c_str(), r.repeats, r.ms, t(r.geometry_ms).c_str(),
               t(r.setup_ms).c_str(), t(r.answer_ms).c_str(), t(r.prepared_ms).c_str(), t(r.occluders).c_str(), t(r.after_cull).c_str(), t(r.in_play).c_str(),
               t(r.cells).c_str(), t(r.splits).c_str(), t(r.cull_ms).c_str(), t(r.search_ms).c_str(),
+              t(r.certified_ms).c_str(), t(r.certificate_kb).c_str(), t(r.check_ms).c_str(),
               r.error.empty() ? "" : "  ", r.error.c_str());
   auto c = [](auto x) { return num(x, true); };
   if (csv)
-    std::fprintf(csv, "%s,%s,%ld,%s,%s,%s,%d,%g,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%g\n", kind.c_str(), scene.c_str(),
+    std::fprintf(csv, "%s,%s,%ld,%s,%s,%s,%d,%g,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%g,%s,%s,%s,%s,%d\n", kind.c_str(), scene.c_str(),
                  polys, pose.c_str(), target.c_str(), r.answer.c_str(), r.repeats, r.ms, c(r.geometry_ms).c_str(),
                  c(r.setup_ms).c_str(), c(r.answer_ms).c_str(), c(r.prepared_ms).c_str(), c(r.occluders).c_str(), c(r.after_cull).c_str(), c(r.in_play).c_str(),
-                 c(r.cells).c_str(), c(r.splits).c_str(), c(r.cull_ms).c_str(), c(r.search_ms).c_str(), r.rss_mb);
+                 c(r.cells).c_str(), c(r.splits).c_str(), c(r.cull_ms).c_str(), c(r.search_ms).c_str(), r.rss_mb,
+                 c(r.certified_ms).c_str(), c(r.certificate_kb).c_str(), c(r.check_ms).c_str(), c(r.check_read_ms).c_str(), r.check_verified ? 1 : 0);
   std::fflush(stdout);
   if (csv) std::fflush(csv);
 }
@@ -544,6 +602,54 @@ struct Summary {
   }
 };
 
+// The certified runs of the HIDDEN answers: their cost over the plain
+// query's, and the check's over the query's from scratch (neither counting
+// the reading of the scene; the check's reading of scene.off is reported).
+struct CertificateSummary {
+  std::vector<double> certified_ratio, check_ratio, check_ms, read_ms, kb;
+  int rejected = 0, visible_checked = 0;
+  void add(const QueryResult& r) {
+    if (!r.answered() || r.check_ms < 0) return;
+    if (!r.check_verified) ++rejected;
+    if (r.answer != "HIDDEN") {
+      visible_checked += r.check_verified ? 1 : 0;
+      return;
+    }
+    certified_ratio.push_back(r.certified_ms / std::max(r.prepared_ms, 1e-3));
+    // Both without reading the scene: the query's from-scratch time starts
+    // from a Scene in memory too.
+    check_ratio.push_back((r.check_ms - r.check_read_ms) / std::max(r.ms, 1e-3));
+    check_ms.push_back(r.check_ms);
+    read_ms.push_back(r.check_read_ms);
+    kb.push_back(static_cast<double>(r.certificate_kb));
+  }
+};
+
+void certificate_goals(const CertificateSummary& c) {
+  const std::string counts = std::to_string(c.certified_ratio.size()) + " HIDDEN answers certified and checked, " +
+                             std::to_string(c.visible_checked) + " VISIBLE witnesses checked";
+  if (c.rejected) {
+    // A rejected certificate is a bug of the solver or the checker: say so loudly.
+    std::printf("  !! %d certificate(s) REJECTED by the checker (see the rows' notes)\n", c.rejected);
+  }
+  if (c.certified_ratio.empty()) {
+    goals().push_back({"certified HIDDEN <= 3x the query", "-", "not run", "no HIDDEN answer certified"});
+    goals().push_back({"check of a HIDDEN certificate <= the query", "-", "not run", "no HIDDEN answer certified"});
+    std::printf("  goal certified HIDDEN answers: not measured (none)\n");
+    return;
+  }
+  const double cr = median(c.certified_ratio), kr = median(c.check_ratio);
+  const std::string rejected = c.rejected ? "; " + std::to_string(c.rejected) + " REJECTED" : "";
+  add_goal("certified HIDDEN <= 3x the query", "median " + fmt("%.2f", cr) + "x", cr <= 3 && !c.rejected,
+           counts + " (certified setup + answer over setup + answer; max " +
+               fmt("%.2f", *std::max_element(c.certified_ratio.begin(), c.certified_ratio.end())) + "x)" + rejected);
+  add_goal("check of a HIDDEN certificate <= the query", "median " + fmt("%.2f", kr) + "x", kr <= 1 && !c.rejected,
+           "check over the query from scratch, neither reading the scene; median check " +
+               fmt("%.2f", median(c.check_ms)) + " ms (reading scene.off " + fmt("%.2f", median(c.read_ms)) +
+               " ms of it), certificate median " + fmt("%.0f", median(c.kb)) + " KiB" +
+               rejected);
+}
+
 void time_goal(const std::string& goal, const Summary& s, double limit_ms) {
   if (s.ms.empty()) {
     goals().push_back({goal, "-", "not run", "no query answered"});
@@ -604,11 +710,14 @@ void visible_section(const QueryBenchOptions& o) {
   std::printf("\n# From-region queries (issue 12): is the target VISIBLE from the source (SPEC §8)\n"
               "# ms = from scratch (setup: clipping and box trees, + answer), median of up to %d runs, each query\n"
               "# stopped after %g s (TIMEOUT); culled_to = occluders after shaft culling and in_play = those some\n"
-              "# line to the target can cross, both summed over the target faces searched\n",
+              "# line to the target can cross, both summed over the target faces searched; then once more with\n"
+              "# --certify: cert_ms (setup + answer, certified), cert_kb, check_ms (the independent checker, reading\n"
+              "# scene.off included)\n",
               o.repeats, o.budget);
   print_load();
   std::FILE* csv = open_csv(o.out, "visible.csv", kVisibleCsv);
   Summary small_meshes, big_city;
+  CertificateSummary certificates;
 
   // Real meshes.
   std::vector<std::string> found;
@@ -670,6 +779,7 @@ void visible_section(const QueryBenchOptions& o) {
       print_visible(csv, "mesh", name, tris, pose.name,
                     pose.target.empty() ? "face " + std::to_string(pose.face) : "square", r);
       if (tris <= 50000) small_meshes.add(r);
+      certificates.add(r);
     }
   }
 
@@ -698,6 +808,7 @@ void visible_section(const QueryBenchOptions& o) {
       print_visible(csv, "city", "city-" + std::to_string(n), static_cast<long>(q.scene.polygons.size()),
                     "cell " + std::to_string(cell), "box " + std::to_string(q.target), r);
       if (n == 10000) big_city.add(r);
+      certificates.add(r);
     }
   }
   if (csv) std::fclose(csv);
@@ -709,6 +820,7 @@ void visible_section(const QueryBenchOptions& o) {
   }
   if (std::find(o.city_sizes.begin(), o.city_sizes.end(), 10000) != o.city_sizes.end())
     time_goal("visible <= 100 ms per query, 10,000-box city", big_city, 100);
+  certificate_goals(certificates);
   write_goals(o.out, "visible");
 }
 
