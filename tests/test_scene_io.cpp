@@ -53,6 +53,23 @@ TEST_CASE("OFF round-trips through to_off exactly", "[exact][parse]") {
   CHECK(to_string(default_window(back)) == to_string(w));
 }
 
+TEST_CASE("to_off_shared writes each point once and reads back as the same polygons", "[exact][parse]") {
+  // Two quads sharing an edge, a triangle with a collinear vertex, one
+  // point given twice as -0 and 0, and a polygon of 7 vertices.
+  const Scene s = parse_off(
+      "OFF\n13 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0\n1/2 0 0\n-0 0 0\n"
+      "5 0 2\n6 0 2\n7 1/3 2\n6 1 2\n5 1 2\n"
+      "4 0 1 2 3\n4 1 4 5 2\n4 7 6 1 2\n5 8 9 10 11 12\n",
+      "t.off");
+  const std::string shared = to_off_shared(s);
+  const Scene back = parse_off(shared, "shared.off");
+  REQUIRE(back.polygons.size() == s.polygons.size());
+  for (size_t k = 0; k < s.polygons.size(); ++k) CHECK(back.polygons[k].vertices == s.polygons[k].vertices);
+  // 6 + 1 + 5 distinct points (the -0 is 0), against 17 vertex lines unshared.
+  CHECK(shared.rfind("OFF\n12 4 0\n", 0) == 0);
+  CHECK(to_off(s).rfind("OFF\n17 4 0\n", 0) == 0);
+}
+
 TEST_CASE("malformed scene files name the file, the line and the problem", "[exact][parse]") {
   struct Case {
     const char* text;

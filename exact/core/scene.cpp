@@ -5,6 +5,7 @@
 #include "exact/core/window.hpp"
 
 #include <sstream>
+#include <unordered_map>
 
 namespace psp {
 
@@ -73,6 +74,34 @@ std::string to_off(const Scene& scene, const Window* window) {
   for (const auto& p : scene.polygons) {
     out << p.vertices.size();
     for (size_t i = 0; i < p.vertices.size(); ++i) out << ' ' << at++;
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string to_off_shared(const Scene& scene) {
+  std::vector<std::string> points;
+  std::unordered_map<std::string, size_t> index;
+  std::vector<std::vector<size_t>> faces;
+  for (const auto& p : scene.polygons) {
+    auto& f = faces.emplace_back();
+    for (const auto& v : p.vertices) {
+      std::string text = to_string(v.x) + ' ' + to_string(v.y) + ' ' + to_string(v.z);
+      const auto [at, fresh] = index.emplace(text, points.size());
+      if (fresh) points.push_back(std::move(text));
+      f.push_back(at->second);
+    }
+  }
+  std::ostringstream out;
+  out << "OFF\n";
+  if (scene.source_hint) out << "# psp-source: " << *scene.source_hint << "\n";
+  if (scene.target_hint) out << "# psp-target: " << *scene.target_hint << "\n";
+  if (scene.objects_hint) out << "# psp-objects: " << *scene.objects_hint << "\n";
+  out << points.size() << ' ' << faces.size() << " 0\n";
+  for (const auto& p : points) out << p << '\n';
+  for (const auto& f : faces) {
+    out << f.size();
+    for (const size_t i : f) out << ' ' << i;
     out << '\n';
   }
   return out.str();

@@ -269,5 +269,9 @@ Scene parse_obj(const std::string& text, const std::string& name);
 // written as a "# psp-window:" comment that read_scene picks up again, and
 // so are the scene's query hints (source, target, objects) when it has them.
 std::string to_off(const Scene& scene, const Window* window = nullptr);
+// The same with each distinct point written once (in order of first use)
+// and the faces indexing them: the same polygons, a file a mesh's size
+// rather than three times it (the visible certificates' scene.off).
+std::string to_off_shared(const Scene& scene);
 
 }  // namespace psp

@@ -35,7 +35,7 @@ std::string visible_certificate_scene(const Scene& scene) {
   plain.source_hint.reset();
   plain.target_hint.reset();
   plain.objects_hint.reset();
-  return to_off(plain);
+  return to_off_shared(plain);  // a mesh's points once: the checker reads a third of the numbers
 }
 
 VisibleCertificateFiles visible_query_files(const Source& source, const std::vector<int>& target,
