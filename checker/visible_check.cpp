@@ -221,6 +221,7 @@ class Body {
     b.face = &face_plus;
     b.face_index = face_index;
     b.beyond = [this](int k) { return beyond(k); };
+    b.minor = minor_;
     std::vector<char> open;  // per open split: 0 while its positive child is read, 1 the negative
     Tokens tok;
     for (;;) {

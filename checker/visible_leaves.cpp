@@ -62,7 +62,8 @@ bool in_list(const std::vector<int>& list, long k) { return std::find(list.begin
 }  // namespace
 
 void blocked(Lines& in, const Tokens& tok, const Rows& a, const Blocking& b) {
-  if (tok.size() != 7) in.malformed("'blocked O s n0 n1 n2 c' needs 6 values");
+  const bool tie = tok.size() == 4 && tok[3] == "tie";
+  if (tok.size() != 7 && !tie) in.malformed("'blocked O s n0 n1 n2 c' needs 6 values ('blocked O s tie': 3)");
   const long o = in.small(tok[1], 0, static_cast<long>(b.scene->polygons.size()) - 1);
   const std::string who = "blocked by polygon " + tok[1];
   // Another target face may block F's lines: they then meet it first, and
@@ -72,10 +73,19 @@ void blocked(Lines& in, const Tokens& tok, const Rows& a, const Blocking& b) {
   const int s = tok[2] == "+" ? 1 : -1;
   const Polygon* plus = b.beyond(static_cast<int>(o));
   if (!plus) in.fail(who + ": it has no part beyond the source's plane");
-  if (in_one_plane(*plus, *b.face)) in.fail(who + ": it lies in the target face's plane");
-  const Rat n[3] = {Rat(in.integer(tok[3])), Rat(in.integer(tok[4])), Rat(in.integer(tok[5]))};
-  const Rat c = in.rational(tok[6]);
-  if (auto why = plane_defect(*plus, *b.face, n, c)) in.fail(who + ": the separator: " + *why);
+  if (tie) {
+    if (b.minor < 1) in.fail(who + ": a tie is a fact of format 1.1; the file is PSPVCERT 1." + std::to_string(b.minor));
+    if (!in_one_plane(*plus, *b.face)) in.fail(who + ": a tie, yet it is not in the target face's plane");
+    // A target face in that plane shares the first hit: the lines reach the target.
+    if (in_list(*b.target, o)) in.fail(who + ": a tie with a face of the target");
+  }
+  Rat n[3];
+  if (!tie) {
+    if (in_one_plane(*plus, *b.face)) in.fail(who + ": it lies in the target face's plane");
+    n[0] = Rat(in.integer(tok[3])), n[1] = Rat(in.integer(tok[4])), n[2] = Rat(in.integer(tok[5]));
+    const Rat c = in.rational(tok[6]);
+    if (auto why = plane_defect(*plus, *b.face, n, c)) in.fail(who + ": the separator: " + *why);
+  }
   const Rows edges = edge_hyperplanes(*plus);
   Tokens f;
   for (size_t i = 0; i < edges.size(); ++i) {
@@ -86,6 +96,7 @@ void blocked(Lines& in, const Tokens& tok, const Rows& a, const Blocking& b) {
               std::to_string(edges.size()) + " edges), found '" + f[0] + "'");
     strictly_positive(in, f, 2, s > 0 ? edges[i] : rules::negated(edges[i]), a, edge);
   }
+  if (tie) return;
   if (!next_fact(in, f)) in.malformed("file ends inside a blocked leaf; expected 'before'");
   if (f[0] != "before") in.fail(who + ": expected 'before' (the separator's side), found '" + f[0] + "'");
   const Vec6<Int> sep{n[0].get_num(), n[1].get_num(), n[2].get_num(), 0, 0, 0};

@@ -42,6 +42,7 @@ struct Blocking {
   const Polygon* face = nullptr;              // F+, the tree's face beyond the source
   int face_index = -1;                        // F in the scene
   std::function<const Polygon*(int)> beyond;  // P+ of a polygon, nullptr when none
+  int minor = 0;                              // PSPVCERT 1.minor: ties from 1.1
 };
 
 // "blocked O s n0 n1 n2 c", then "side i den k (tag num)*" for each edge i
@@ -49,6 +50,11 @@ struct Blocking {
 // num)*" ((n, 0, 0, 0) likewise): every line of the open cell crosses O+'s
 // interior, and crosses it before F+'s (the plane n . x = c has O+ below,
 // F+ above). Reads the facts after `tok` from `in`.
+// Or (format 1.1) "blocked O s tie" and the side facts, no "before": O+
+// lies in F+'s plane and is no face of the target, so every line of the
+// open cell meets O+'s interior where it meets F+'s plane -- the same point
+// as F+, a tie, never a first hit in the target (SPEC §8's witness meets no
+// other closed polygon; proofs-notes/visible-certificates.md, "Ties").
 void blocked(Lines& in, const Tokens& tok, const Rows& a, const Blocking& b);
 
 // "empty k t1..tk s [zero x] tree": s Q >= 0 on the closed region of the

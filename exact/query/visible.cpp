@@ -91,6 +91,11 @@ struct Occluder {
   // Positive side: the occluder is crossed first. Made when first needed:
   // most occluders are gone from a cell by their edges alone.
   mutable std::optional<Hyperplane<Int>> before_target;
+  // In the target face's plane (and no face of the target): a line through
+  // both meets them at one point, a tie, which is never a first hit in the
+  // target (SPEC §8's witness meets no other closed polygon). Such an
+  // occluder blocks every line through its interior, with no separator.
+  bool tie = false;
 };
 
 // The search over the lines from the source to one target face.
@@ -105,8 +110,8 @@ class Search {
   // that shaft culling kept; not coplanar with the face (a line crossing
   // both meets them at one point, which lies in the target: such an
   // occluder never blocks).
-  void add(int polygon, const Polygon& o, const std::vector<Hyperplane<Int>>& edges) {
-    occluders_.push_back(Occluder{polygon, &o, &edges, std::nullopt});
+  void add(int polygon, const Polygon& o, const std::vector<Hyperplane<Int>>& edges, bool tie = false) {
+    occluders_.push_back(Occluder{polygon, &o, &edges, std::nullopt, tie});
   }
 
   // The cells of lines crossing the face in direction sigma; true on a witness.
@@ -147,6 +152,7 @@ class Search {
       }
     }
     if (cut) return Verdict::Undecided;
+    if (o.tie) return Verdict::Blocks;  // every line crosses its interior, in the face's plane
     if (!o.before_target) {
       const auto plane = separating_plane(*o.shape, face_);
       if (!plane)
@@ -239,7 +245,8 @@ class Search {
   void record_blocked(const Cone<Int>& c, const Occluder& o) const {
     std::vector<Vec6<Int>> edges;
     for (const auto& h : *o.edges) edges.push_back(h.normal);
-    rec_->blocked(c, o.polygon, *o.shape, edges, o.before_target->normal);
+    if (o.tie) rec_->blocked_tie(c, o.polygon, edges);
+    else rec_->blocked(c, o.polygon, *o.shape, edges, o.before_target->normal);
   }
 
   // The line's points on the source's plane and on the face's plane.
@@ -345,8 +352,21 @@ bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p
   geometry_->boxes().overlapping(outward_box(std::vector<Point3>{p, q}), near);
   const RoundToNearestScope nearest;
   const Interval3 ip = to_intervals(p), iq = to_intervals(q);
+  // Another face of the target in the face's plane meets the segment at q
+  // at most: a tie within the target (a duplicate face of one object), so
+  // the face is still a first hit. Any other polygon it meets is in front.
+  auto tied_in_target = [&](int k) {
+    if (!beyond_[static_cast<size_t>(k)] || std::find(target.begin(), target.end(), k) == target.end()) return false;
+    const Polygon& o = beyond(k);
+    const auto& iv = beyond_vertices(k);
+    for (size_t i = 0; i < iv.size(); ++i)
+      if (geometry_->side(face, o.vertices[i], iv[i]) != 0) return false;
+    return true;
+  };
   for (const int k : near)
-    if (!in_plane_[static_cast<size_t>(k)] && k != face && geometry_->segment_meets(k, p, q, ip, iq)) return false;
+    if (!in_plane_[static_cast<size_t>(k)] && k != face && geometry_->segment_meets(k, p, q, ip, iq) &&
+        !tied_in_target(k))
+      return false;
   return true;
 }
 
@@ -420,7 +440,7 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
       pieces.pop_back();
       if (recorder) recorder->begin_piece();
       try {
-        search_piece(face, piece.polygon, drop_back_faces, candidates, answer, recorder ? &*recorder : nullptr);
+        search_piece(target, face, piece.polygon, drop_back_faces, candidates, answer, recorder ? &*recorder : nullptr);
       } catch (const CrossingOccluder& c) {
         if (answer.visible) break;  // a witness already: nothing to redo
         // The occluder's plane u . x = offset, u a primitive integer normal
@@ -455,7 +475,7 @@ VisibleAnswer VisibilityQuery::search(const std::vector<int>& target, bool drop_
   return answer;
 }
 
-void VisibilityQuery::search_piece(int face, const Polygon& piece,
+void VisibilityQuery::search_piece(const std::vector<int>& target, int face, const Polygon& piece,
                                    bool drop_back_faces, std::vector<int>& candidates, VisibleAnswer& answer,
                                    VisibleRecorder* recorder) const {
   VisibleStats& st = answer.stats;
@@ -479,8 +499,12 @@ void VisibilityQuery::search_piece(int face, const Polygon& piece,
       return;
     }
     ++kept;
-    if (coplanar_with_face(k)) return;
-    s.add(k, beyond(k), beyond_[static_cast<size_t>(k)] == 2 ? clipped_edges(k) : geometry_->edges(k));
+    const auto& edges = beyond_[static_cast<size_t>(k)] == 2 ? clipped_edges(k) : geometry_->edges(k);
+    if (!coplanar_with_face(k)) s.add(k, beyond(k), edges);
+    // In the face's plane: a tie for the lines through both. Another face
+    // of the target shares the first hit, so it never blocks; any other
+    // polygon blocks the lines through its interior (Occluder::tie).
+    else if (std::find(target.begin(), target.end(), k) == target.end()) s.add(k, beyond(k), edges, true);
   };
   candidates.clear();
   if (options_.shaft_culling) {

@@ -126,7 +126,7 @@ class VisibilityQuery {
  private:
   VisibleAnswer search(const std::vector<int>& target, bool drop_back_faces) const;
   // One target face, or a piece of it, searched with its shaft's occluders.
-  void search_piece(int face, const Polygon& piece, bool drop_back_faces,
+  void search_piece(const std::vector<int>& target, int face, const Polygon& piece, bool drop_back_faces,
                     std::vector<int>& candidates, VisibleAnswer& answer, VisibleRecorder* recorder) const;
   // A polygon crossing the source's plane: its part beyond, as the search
   // and the culling see it. Made on first use (a source's plane may cut
@@ -174,9 +174,10 @@ std::pair<Point3, Point3> simpler_witness(const Scene& scene, const Source& sour
 // Is [p, q] a witness for the target: p strictly inside the source, q
 // strictly inside a face F of the target beyond the source's plane, and the
 // segment meets no closed polygon but F -- not even another face of the
-// target, so F is its first hit -- except those in the source's plane (the
-// source face itself), which a line from the source meets only at p, never
-// beyond it? (Exact.)
+// target, so F is its first hit, unless that face lies in F's plane (then
+// it meets the segment at q only: a tie within the target) -- except those
+// in the source's plane (the source face itself), which a line from the
+// source meets only at p, never beyond it? (Exact.)
 bool is_witness(const Scene& scene, const Source& source, const std::vector<int>& target, const Point3& p,
                 const Point3& q);
 

@@ -23,8 +23,10 @@ std::string header(const Source& source, const std::vector<int>& target, bool vi
   return out.str();
 }
 
-// A body with a cut target face is format 1.1; one without, 1.0 as ever.
-bool has_cuts(const std::string& body) { return body.rfind("cut ", 0) == 0 || body.find("\ncut ") != std::string::npos; }
+// A body with a cut target face or a tie is format 1.1; one without, 1.0 as ever.
+bool has_cuts(const std::string& body) {
+  return body.rfind("cut ", 0) == 0 || body.find("\ncut ") != std::string::npos || body.find(" tie\n") != std::string::npos;
+}
 
 std::string point(const Point3& p) { return to_string(p.x) + ' ' + to_string(p.y) + ' ' + to_string(p.z); }
 

@@ -77,6 +77,13 @@ void VisibleRecorder::blocked(const Cone<Int>& cell, int polygon, const Polygon&
   out_ << "before " << farkas(cell, separator) << '\n';
 }
 
+void VisibleRecorder::blocked_tie(const Cone<Int>& cell, int polygon, const std::vector<Vec6<Int>>& edges) {
+  const int s = classify(cell, Hyperplane<Int>(edges[0])) == Side::Positive ? 1 : -1;
+  out_ << "blocked " << polygon << ' ' << (s > 0 ? '+' : '-') << " tie\n";
+  for (size_t i = 0; i < edges.size(); ++i)
+    out_ << "side " << i << ' ' << farkas(cell, s > 0 ? edges[i] : negated(edges[i])) << '\n';
+}
+
 void VisibleRecorder::empty(const Cone<Int>& cell, const EmptinessResult<Int>& r) {
   if (r.verdict != Emptiness::Empty) {
     ++cells_.stats.uncertified;

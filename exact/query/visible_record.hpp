@@ -59,6 +59,9 @@ class VisibleRecorder {
   // by a Farkas combination of the cell's facets.
   void blocked(const Cone<Int>& cell, int polygon, const Polygon& shape, const std::vector<Vec6<Int>>& edges,
                const Vec6<Int>& separator);
+  // Every line of the cell crosses the interior of `polygon`, which lies in
+  // the target face's plane (a tie: "blocked O s tie", format 1.1).
+  void blocked_tie(const Cone<Int>& cell, int polygon, const std::vector<Vec6<Int>>& edges);
   // The open cell holds no real line (decide_emptiness said Empty).
   void empty(const Cone<Int>& cell, const EmptinessResult<Int>& r);
 
