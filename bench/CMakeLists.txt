@@ -1,4 +1,4 @@
-add_executable(psp_bench psp_bench.cpp query_bench.cpp)
+add_executable(psp_bench psp_bench.cpp query_bench.cpp threads_bench.cpp)
 target_link_libraries(psp_bench PRIVATE psp_tools psp_fuzz)
 target_compile_definitions(psp_bench PRIVATE PSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # cddlib and PPL timings beside ours (the "dd" section), with the cdd

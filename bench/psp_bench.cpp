@@ -27,7 +27,11 @@
 //         occluders after culling, cells, splits (bench/query_bench.hpp).
 //   pvs   issue 12: the PVS of a city view cell (100, 1,000 boxes) and of
 //         the 200-triangle terrain: time, peak memory, jobs=1 and jobs=2.
-//   visible and pvs run only when named; both print the issue's goals.
+//   threads  issue 13, item 4: one n = 12 tree with 1 and 2 threads side
+//         by side (A B A B, --repeats pairs, --first-seed), and the sweep
+//         n <= --max-n x --seeds scenes with scene jobs and subtree threads
+//         (bench/threads_bench.hpp); --no-sweep leaves the sweep out.
+//   visible, pvs and threads run only when named; all print the issue's goals.
 //   With --out DIR the modes and error tables go to CSV files there and are
 //   plotted (scripts/plot_bench.py); so do the visible and pvs tables
 //   (scripts/plot_query_bench.py).
@@ -36,6 +40,7 @@
 #include "exact/core/atomic_file.hpp"
 #include "bench/bench_util.hpp"
 #include "bench/query_bench.hpp"
+#include "bench/threads_bench.hpp"
 #include "checker/checker.hpp"
 #include "exact/tree/builder.hpp"
 #include "exact/tools/audit.hpp"
@@ -77,6 +82,7 @@ struct Options {
   std::set<std::string> sections = {"lp", "tree", "cut", "dd", "certify", "modes", "error"};
   std::string out;  // CSV and plots of modes/error (and visible/pvs)
   QueryBenchOptions query;  // the visible and pvs sections' flags
+  ThreadsBenchOptions threads;  // the threads section's (--threads-n, --repeats, --no-sweep)
   int last_seed() const { return first_seed + seeds - 1; }
 };
 
@@ -105,18 +111,25 @@ Options parse(int argc, char** argv) {
     else if (a == "--seeds") o.seeds = std::atoi(value().c_str());
     else if (a == "--backends") o.backends = split_list(value());
     else if (a == "--out") o.out = value();
+    else if (a == "--threads-n") o.threads.n = std::atoi(value().c_str());
+    else if (a == "--no-sweep") o.threads.sweep = false;
     else if (a == "--sections") {
       auto v = split_list(value());
       o.sections = std::set<std::string>(v.begin(), v.end());
     } else if (!parse_query_option(a, value, o.query)) {
       std::fprintf(stderr,
-                   "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error,visible,pvs] [--min-n N] "
-                   "[--max-n N] [--seeds K] [--first-seed K] [--backends simplex,cgal] [--out DIR] %s\n",
+                   "usage: psp_bench [--sections lp,tree,cut,dd,certify,modes,error,visible,pvs,threads] [--min-n N] "
+                   "[--max-n N] [--seeds K] [--first-seed K] [--backends simplex,cgal] [--out DIR] "
+                   "[--threads-n N] [--no-sweep] %s\n",
                    query_options_usage());
       std::exit(2);
     }
   }
   o.query.out = o.out;
+  o.threads.seed = o.first_seed;
+  o.threads.repeats = o.query.repeats;
+  o.threads.sweep_max_n = o.max_n;
+  o.threads.sweep_scenes = o.seeds;
   return o;
 }
 
@@ -540,6 +553,7 @@ int main(int argc, char** argv) {
   if (o.sections.count("error")) error_section(o);
   if (o.sections.count("visible")) visible_section(o.query);
   if (o.sections.count("pvs")) pvs_section(o.query);
+  if (o.sections.count("threads")) threads_section(o.threads);
   if (o.sections.count("visible") || o.sections.count("pvs")) query_bench_finish(o.query);
   if (!o.out.empty() && (o.sections.count("modes") || o.sections.count("error"))) {
     const std::string cmd = "/usr/bin/python3 '" PSP_SOURCE_DIR "/scripts/plot_bench.py' '" + o.out + "'";

@@ -38,6 +38,7 @@ struct Verdict {
   std::int64_t work = 0;               // enumeration steps spent (docs/trust-base.md)
   std::int64_t certificate_bytes = 0;
   double seconds = 0;
+  int threads = 1;                     // the threads the check ran on (serial so far)
 };
 
 // A tree as read from a PSPTREE file (docs/tree-format.md).

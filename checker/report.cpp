@@ -97,6 +97,7 @@ std::string verdict_json(const Verdict& v, bool cone) {
         .add("work", static_cast<long long>(v.work))
         .add("certificate_bytes", static_cast<long long>(v.certificate_bytes));
   j.add("facts", facts).add("seconds", v.seconds);
+  if (!cone) j.add("threads", static_cast<long>(v.threads));
   return j.str();
 }
 
@@ -173,7 +174,7 @@ Verdict unreadable(const std::string& message) {
 }
 
 const char* kHelp =
-    " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB]   |  --cone FILE  |  --visible DIR  |  --pvs DIR\n"
+    " SCENE TREE [CERT] [--json] [--time-limit S] [--max-memory MB] [--threads N]   |  --cone FILE  |  --visible DIR  |  --pvs DIR\n"
     "Re-derives the PSP tree of SCENE from the certificate CERT and checks that\n"
     "TREE (docs/tree-format.md) is it; or checks a cone file's claim\n"
     "(docs/cone-format.md). A file `-` is standard input (at most one).\n"
@@ -185,6 +186,7 @@ const char* kHelp =
     "(psp pvs --cells ... --certify DIR) has DIR/cells/C/cell.pspcell and, per object, the files of the one\n"
     "face that sees it (VISIBLE) or of all six (HIDDEN), each checked against the face derived from the cell.\n"
     "--json prints one JSON object (docs/schemas/check.schema.json) instead of the verdict line.\n"
+    "--threads N: accepted for the contract of issue 13; the check itself is serial so far (\"threads\": 1).\n"
     "Exit (docs/exit-codes.md): 0 VERIFIED, 1 REJECTED (a claim refuted or not proven),\n"
     "2 a usage error or an input that is malformed or unreadable (FILE:LINE: reason),\n"
     "3 --time-limit or --max-memory stopped it (nothing verified), 4 an internal error.\n";
@@ -201,7 +203,15 @@ int main_with_args(const char* program, int argc, char** argv, int first) {
     else if (!std::strcmp(argv[i], "--cone")) cone = true;
     else if (!std::strcmp(argv[i], "--visible")) visible = true;
     else if (!std::strcmp(argv[i], "--pvs")) pvs = true;
-    else if (!std::strcmp(argv[i], "--time-limit") || !std::strcmp(argv[i], "--max-memory")) {
+    else if (!std::strcmp(argv[i], "--threads")) {
+      char* end = nullptr;
+      const long n = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+      if (i + 1 >= argc || !end || *end || n < 1 || n > 256) {
+        std::cerr << program << ": --threads needs a whole number from 1 to 256\n";
+        return kExitUsage;
+      }
+      ++i;  // the check is serial so far: Verdict::threads stays 1 (docs/parallel.md)
+    } else if (!std::strcmp(argv[i], "--time-limit") || !std::strcmp(argv[i], "--max-memory")) {
       const bool time = argv[i][2] == 't';
       char* end = nullptr;
       const double x = i + 1 < argc ? std::strtod(argv[i + 1], &end) : 0;

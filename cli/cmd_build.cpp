@@ -8,11 +8,13 @@
 #include "cli/query_options.hpp"
 #include "cli/scene_source.hpp"
 #include "exact/core/atomic_file.hpp"
+#include "exact/core/cpus.hpp"
 #include "exact/core/exit_codes.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/tree/ray_engine.hpp"
 #include "exact/tree/tree_io.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -88,6 +90,8 @@ int cmd_build(int argc, char** argv) {
       {"no-skeleton", false, "the default (kept for old scripts): no 1-skeleton test"},
       {"disagreements", true, "write the scene and every skeleton disagreement to DIR (implies --skeleton-census)"},
       {"certify", true, "write DIR/scene.off, DIR/tree.psptree and DIR/certificate.pspcert"},
+      {"threads", true, "grow subtrees on N threads (default: the CPUs this process may use; 1: serial); "
+                        "the same tree and files for every N (a --certify build runs on one)"},
       {"quiet", false, "no progress on stderr"},
       {"help", false, "this help"},
   });
@@ -128,6 +132,7 @@ int cmd_build(int argc, char** argv) {
     throw UsageError("psp build: give one of --skeleton-census (or --disagreements) and --no-skeleton");
   o.leaves.emptiness = true;
   o.budget = limits.budget;
+  o.threads = static_cast<int>(args.get_int("threads", std::min(available_cpus(), 256), 1, 256));
   Watchdog watchdog;  // the time limit of the phases after the build (trims)
   if (limits.seconds > 0)
     watchdog.arm(limits.budget.deadline + std::chrono::seconds(1),
@@ -199,6 +204,7 @@ int cmd_build(int argc, char** argv) {
         .add("height", after.height)
         .add("untrimmed", counts(before))
         .add("build_seconds", r.build_seconds)
+        .add("threads", static_cast<long>(r.threads))
         .add("trim_seconds", t.seconds)
         .add("cut", to_string(o.cut))
         .add("arith", to_string(o.arith))

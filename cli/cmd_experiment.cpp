@@ -290,9 +290,11 @@ bool finish(const std::string& out, const std::vector<SceneRow>& rows, bool plot
 
 // docs/schemas/experiment.schema.json
 std::string summary_json(const std::string& mode, const std::string& out, long scenes, long built,
-                         const std::string& shard, bool plotted) {
+                         const std::string& shard, bool plotted, int threads = 0, int jobs = 0) {
   JsonObject j = json_document("experiment");
   j.add("mode", mode).add("out", out).add("scenes", scenes).add("built", built);
+  if (threads > 0) j.add("threads", static_cast<long>(threads)).add("jobs", static_cast<long>(jobs));
+  else j.raw("threads", "null").raw("jobs", "null");
   if (shard.empty()) j.raw("shard", "null");
   else j.add("shard", shard);
   if (mode == "shard") j.raw("summary", "null").raw("fits", "null");  // the merge writes them
@@ -310,7 +312,9 @@ int cmd_experiment(int argc, char** argv) {
       {"scenes", true, "scenes per n, seeds 1..K (default 100)"},
       {"size", true, "box size S (default 65536)"},
       {"out", true, "output directory (default experiment-results)"},
-      {"jobs", true, "scenes built in parallel (default: the CPUs this process may use)"},
+      {"jobs", true, "scenes built in parallel (default: the CPUs this process may use, divided by --threads)"},
+      {"threads", true, "the most threads one scene's build may use (default: the CPUs); scenes and subtrees "
+                        "share the CPUs, so no more threads run than there are (docs/parallel.md)"},
       {"shard", true, "i/N: run every N-th scene (for batch schedulers)"},
       {"merge", false, "join one complete set of shards from --out and the given dirs, then summarise"},
       {"no-plots", false, "skip the PNG plots"},
@@ -355,7 +359,15 @@ int cmd_experiment(int argc, char** argv) {
   const int min_n = static_cast<int>(args.get_int("min-n", 1, 1, max_n));
   const int scenes = static_cast<int>(args.get_int("scenes", 100, 1, 1000000));
   const std::int64_t size = args.get_int("size", 65536, 2, std::int64_t{1} << 40);
-  const int jobs = static_cast<int>(args.get_int("jobs", std::min(available_cpus(), 256), 1, 256));
+  // Scenes and subtrees share the CPUs (docs/parallel.md): each scene's
+  // thread holds a slot, and a build hands a subtree to another thread only
+  // when a slot is free -- in a sweep, at its tail, when fewer scenes than
+  // CPUs are left. So no more than max(CPUs, jobs) threads ever run.
+  const int cpus = std::min(available_cpus(), 256);
+  const int threads = static_cast<int>(args.get_int("threads", cpus, 1, 256));
+  const int jobs = static_cast<int>(
+      args.get_int("jobs", args.has("threads") ? std::max(1, cpus / threads) : cpus, 1, 256));
+  CpuSlots slots(cpus);
   const auto [shard, shards] = args.has("shard") ? parse_shard("experiment", args.get("shard")) : std::pair{1, 1};
   ExperimentParams params;
   params.size = size;
@@ -385,7 +397,8 @@ int cmd_experiment(int argc, char** argv) {
   double total = 0;
   for (const auto& [n, s] : todo) total += std::pow(n, 5.0);
   std::cerr << "psp experiment: " << todo.size() << " scenes to build (" << done.size()
-            << " already in " << file << "), " << jobs << " jobs\n";
+            << " already in " << file << "), up to " << threads << " threads per scene on " << cpus
+            << " CPUs, " << jobs << " jobs\n";
   make_dir(out + "/disagreements");
 
   std::ofstream append(partial, std::ios::app);
@@ -402,7 +415,15 @@ int cmd_experiment(int argc, char** argv) {
       const auto [n, seed] = todo[i];
       try {
         std::string off, dis;
-        SceneRow row = run_scene(n, seed, size, &off, &dis);
+        slots.take();
+        SceneRow row;
+        try {
+          row = run_scene(n, seed, size, &off, &dis, threads, &slots);
+        } catch (...) {
+          slots.give();
+          throw;
+        }
+        slots.give();
         std::lock_guard<std::mutex> g(lock);
         append << csv_line(row) << '\n';
         append.flush();
@@ -446,13 +467,15 @@ int cmd_experiment(int argc, char** argv) {
                 << "\nwhen all shards are done: psp experiment --merge --out " << out << "\n";
     else
       std::cout << summary_json("shard", out, static_cast<long>(done.size()), count,
-                                std::to_string(shard) + "/" + std::to_string(shards), false)
+                                std::to_string(shard) + "/" + std::to_string(shards), false, threads, jobs)
                 << std::endl;
     return kExitOk;
   }
   const bool plotted = finish(out, done, plots, human);
   if (human) std::cout << "plots and tables are in " << out << "/\n";
-  else std::cout << summary_json("run", out, static_cast<long>(done.size()), count, "", plotted) << std::endl;
+  else
+    std::cout << summary_json("run", out, static_cast<long>(done.size()), count, "", plotted, threads, jobs)
+              << std::endl;
   return kExitOk;
 }
 

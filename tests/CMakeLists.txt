@@ -38,6 +38,8 @@ target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.
 target_sources(psp_tests PRIVATE test_pvs_cert.cpp test_pvs_cells_cert.cpp)
 # Issue 14: the default of every --jobs.
 target_sources(psp_tests PRIVATE test_cpus.cpp)
+# Issue 13, item 4: subtrees on several threads, the serial tree node for node.
+target_sources(psp_tests PRIVATE test_threads.cpp)
 # Mesh input (issue 12): the readers, hostile files, objects, triangulation, edges.
 target_sources(psp_tests PRIVATE mesh_files.cpp test_mesh_input.cpp test_mesh_scene.cpp)
 find_package(ZLIB REQUIRED)  # test_render.cpp decodes the PNGs it checks
@@ -62,6 +64,8 @@ add_test(NAME cli_end_to_end
 # city verified, tampered objects named, shards into one DIR.
 add_test(NAME cli_pvs_certificate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_pvs_cert_test.sh $<TARGET_FILE:psp>)
+# Issue 13, item 4: --threads for build, check, experiment; the same files.
+add_test(NAME cli_threads COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads_test.sh $<TARGET_FILE:psp>)
 add_test(NAME cli_faults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:psp> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 

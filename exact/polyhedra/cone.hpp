@@ -80,6 +80,26 @@ Cone<T> whole_space(std::shared_ptr<VectorStore<T>> store = nullptr) {
   return c;
 }
 
+// The same cone with its vectors copied into another store (a task of the
+// parallel build owns one): the same generators and facets in the same
+// order, each with the enclosure the store computes from it, so every later
+// sign and step on the copy is the one on the original
+// (proofs-notes/parallel-subtrees.md).
+template <class T>
+Cone<T> copy_into(const Cone<T>& c, std::shared_ptr<VectorStore<T>> store) {
+  Cone<T> out;
+  out.store = std::move(store);
+  out.facet_ids.reserve(c.facet_ids.size());
+  for (int id : c.facet_ids) out.facet_ids.push_back(out.store->add(c.store->vec(id)));
+  out.ray_ids.reserve(c.ray_ids.size());
+  for (int id : c.ray_ids) out.ray_ids.push_back(out.store->add(c.store->vec(id)));
+  out.facet_tags = c.facet_tags;
+  out.constraint_count = c.constraint_count;
+  out.lineality = c.lineality;
+  out.tight = c.tight;
+  return out;
+}
+
 // Where the cone lies relative to the hyperplane h . x = 0, read off its
 // generators: a lineality vector off the hyperplane, or rays on both strict
 // sides, mean a cut (proofs-notes/cut-from-rays.md).

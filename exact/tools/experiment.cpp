@@ -29,9 +29,11 @@ const std::vector<std::string>& scene_columns() {
 }
 
 SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size, std::string* scene_off,
-                   std::string* disagreements) {
+                   std::string* disagreements, int threads, CpuSlots* slots) {
   const Scene scene = random_scene(n, seed, size);
   PipelineOptions o;
+  o.threads = threads;
+  o.slots = slots;
   o.leaves.skeleton = true;  // the sweep is also the census of the paper's 1-skeleton claim (params: "skeleton on")
   const Window window = default_window(scene);
   const PipelineResult r = build_tree(scene, window, o);

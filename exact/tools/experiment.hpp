@@ -23,9 +23,11 @@ const std::vector<std::string>& scene_columns();
 
 // Builds SPEC §7's scene (n, seed, S), trims it every way, and measures.
 // When the 1-skeleton test disagrees somewhere, *scene_off gets the scene and
-// *disagreements one JSON line per such leaf (path and reason).
+// *disagreements one JSON line per such leaf (path and reason). threads,
+// slots: the build's subtree threads (PipelineOptions); the row is the same.
 SceneRow run_scene(int n, std::uint64_t seed, std::int64_t size,
-                   std::string* scene_off = nullptr, std::string* disagreements = nullptr);
+                   std::string* scene_off = nullptr, std::string* disagreements = nullptr,
+                   int threads = 1, CpuSlots* slots = nullptr);
 
 // Everything that changes a row of scenes.csv (issue 10). The rows of an
 // output directory are only valid for the parameters they were built with, so

@@ -52,10 +52,22 @@ class RoundToNearest {
   int saved_;
 };
 
+// The depth-first build with o's progress, budget, laziness and threads.
+template <class Engine>
+void run_builder(Engine& e, const PipelineOptions& o, PipelineResult& r, bool lazy) {
+  DepthFirstBuilder<Engine> b(r.tree, e, o.progress, lazy, o.budget);
+  b.set_threads(o.threads);
+  b.set_slots(o.slots);
+  r.build_seconds = b.run().seconds;
+  r.skipped_splits = b.skipped_splits;
+  r.threads = b.threads_used();
+  r.hand_overs = b.hand_overs();
+}
+
 // The ray engines, exact or float: one build, the same counters.
 template <class Engine>
 void build_with_rays(Engine& e, const PipelineOptions& o, PipelineResult& r) {
-  r.build_seconds = build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits, o.budget).seconds;
+  run_builder(e, o, r, o.lazy_leaves);
   r.cut_tests = e.cut_tests;
   r.dd_steps = e.dd_steps;
   r.leaves = e.leaves;
@@ -76,7 +88,7 @@ PipelineResult build_tree(const Scene& scene, const Source& source, const Pipeli
     if (o.cut != CutMethod::Rays) throw std::invalid_argument("certificates need the ray cut test");
     if (o.arith == ArithMode::Double) throw std::invalid_argument("certificates need exact arithmetic");
     CertifyingEngine e(*o.certificate, o.leaves);
-    r.build_seconds = build_depth_first(r.tree, e, o.progress, true, nullptr, o.budget).seconds;
+    run_builder(e, o, r, true);  // serial: the certificate is one stream (docs/parallel.md)
     e.finish(!o.certificate_open);
     r.cut_tests = e.inner.cut_tests;
     r.dd_steps = e.inner.dd_steps;
@@ -91,8 +103,7 @@ PipelineResult build_tree(const Scene& scene, const Source& source, const Pipeli
   } else {
     if (o.arith == ArithMode::Double) throw std::invalid_argument("--cut lp has no float build");
     LpEngine e(o.lp, o.witness_reuse, o.leaves);
-    r.build_seconds =
-        build_depth_first(r.tree, e, o.progress, o.lazy_leaves, &r.skipped_splits, o.budget).seconds;
+    run_builder(e, o, r, o.lazy_leaves);
     r.cut_tests = e.cut_tests;
     r.lp_calls = e.lp_solves;
     r.dd_steps = e.dd_from_scratch;

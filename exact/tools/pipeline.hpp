@@ -47,6 +47,10 @@ struct PipelineOptions {
   LeafAnalysisOptions leaves;         // emptiness (needed by G) and skeleton test
   BuildProgress progress;
   BuildBudget budget;  // --max-nodes, --time-limit: BuildLimitExceeded when exceeded
+  // Subtrees on this many threads (--threads; 1: serial). The same tree,
+  // files and counts for every number; a certified build is serial.
+  int threads = 1;
+  CpuSlots* slots = nullptr;  // shared with other builds (psp experiment)
   std::ostream* certificate = nullptr;  // when set (cut == Rays): write the certificate
   bool certificate_open = false;  // leave out its "end": a visibility section follows (timed_trim)
 };
@@ -56,6 +60,8 @@ struct PipelineResult {
   double build_seconds = 0;
   long cut_tests = 0, lp_calls = 0, dd_steps = 0, cuts_decided_by_witnesses = 0;
   long skipped_splits = 0;
+  int threads = 1;      // the threads the build ran on
+  long hand_overs = 0;  // subtrees it gave to another thread
   SignCounters signs;  // how the dot-product signs were decided
   LeafAnalysis leaves;
   CertificateStats certificate;

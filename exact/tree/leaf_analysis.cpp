@@ -9,6 +9,17 @@ const char* to_string(SkeletonDisagreement::Kind k) {
                                                          : "boundary-only-incidence";
 }
 
+void LeafAnalysis::absorb(const LeafAnalysis& o) {
+  emptiness_tests += o.emptiness_tests;
+  empty_leaves += o.empty_leaves;
+  touching_leaves += o.touching_leaves;
+  copositivity_subsets += o.copositivity_subsets;
+  rays_on_quadric += o.rays_on_quadric;
+  skeleton_tests += o.skeleton_tests;
+  skeleton_not_applicable += o.skeleton_not_applicable;
+  seconds += o.seconds;
+}
+
 template <class T>
 EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node) {
   const auto start = std::chrono::steady_clock::now();

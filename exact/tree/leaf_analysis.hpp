@@ -38,6 +38,10 @@ struct LeafAnalysis {
   std::vector<SkeletonDisagreement> disagreements;
   double seconds = 0;
 
+  // Adds another analysis's counts and seconds (a task of the parallel
+  // build); its disagreements, numbered by its own nodes, are the caller's.
+  void absorb(const LeafAnalysis& other);
+
   // Returns the complete test's answer (verdict Unknown when not run).
   // Instantiated for Int (exact) and double (the float build).
   template <class T>

@@ -41,6 +41,20 @@ void LpEngine::at_leaf(Cell& cell, PspTree& tree, int node) {
   leaves.analyse(cone, tree, node);
 }
 
+LpEngine LpEngine::fork() const {
+  LpEngine e(backend_, reuse_, leaves.options);
+  e.tree_ = tree_;
+  return e;
+}
+
+void LpEngine::absorb(const LpEngine& other) {
+  cut_tests += other.cut_tests;
+  lp_solves += other.lp_solves;
+  decided_by_witnesses += other.decided_by_witnesses;
+  dd_from_scratch += other.dd_from_scratch;
+  leaves.absorb(other.leaves);
+}
+
 void LpEngine::split(const Cell& parent, int line, Cell& positive, Cell& negative) const {
   const Vec6<Int>& h = tree_->normals[static_cast<size_t>(line)];
   positive.constraints = parent.constraints;

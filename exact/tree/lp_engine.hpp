@@ -41,6 +41,11 @@ class LpEngine {
   bool leaf_cells_needed() const { return leaves.options.emptiness || leaves.options.skeleton; }
   size_t mark() const { return 0; }  // nothing to reuse
   void rollback(size_t) {}
+  // The parallel build (exact/tree/parallel_builder.hpp): a cell is its own
+  // data, so a fork only needs the options and zero counts.
+  LpEngine fork() const;
+  Cell adopt(const Cell& cell) const { return cell; }
+  void absorb(const LpEngine& other);
 
   long cut_tests = 0;
   long lp_solves = 0;

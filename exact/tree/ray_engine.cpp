@@ -78,6 +78,28 @@ void RayEngineT<T>::split(const Cell& parent, int line, Cell& positive, Cell& ne
   split_cone(parent, planes_[static_cast<size_t>(line)], positive, negative);
 }
 
+template <class T>
+RayEngineT<T> RayEngineT<T>::fork() const {
+  RayEngineT<T> e(leaves.options, arith_);
+  e.filter = filter;
+  e.tree_ = tree_;
+  e.store_ = std::make_shared<VectorStore<T>>(store_->filter(), store_->tolerance());
+  e.planes_ = planes_;
+  return e;
+}
+
+template <class T>
+void RayEngineT<T>::absorb(const RayEngineT<T>& other) {
+  cut_tests += other.cut_tests;
+  dd_steps += other.dd_steps;
+  leaves.absorb(other.leaves);
+  SignCounters& c = store_->counters;
+  const SignCounters& o = other.store_->counters;
+  c.filtered += o.filtered;
+  c.exact += o.exact;
+  c.zeros += o.zeros;
+}
+
 template class RayEngineT<Int>;
 template class RayEngineT<double>;
 

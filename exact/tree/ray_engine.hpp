@@ -39,6 +39,13 @@ class RayEngineT {
   size_t mark() const { return store_->mark(); }
   void rollback(size_t m) { store_->rollback(m); }
   const SignCounters& sign_counters() const { return store_->counters; }
+  // The parallel build (exact/tree/parallel_builder.hpp): an engine for
+  // another subtree (same options and planes, its own store, zero counts),
+  // a cell of this engine copied into the fork's store, and a finished
+  // fork's counts added to this engine's.
+  RayEngineT fork() const;
+  Cell adopt(const Cell& cell) const { return copy_into(cell, store_); }
+  void absorb(const RayEngineT& other);
 
   long cut_tests = 0;
   long dd_steps = 0;

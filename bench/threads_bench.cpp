@@ -1,0 +1,106 @@
+#include "bench/threads_bench.hpp"
+
+#include "bench/bench_util.hpp"
+#include "exact/core/cpus.hpp"
+#include "exact/core/random_scene.hpp"
+#include "exact/tools/experiment.hpp"
+#include "exact/tools/pipeline.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace psp::bench {
+
+namespace {
+
+// The 1-, 5- and 15-minute load averages: the machine is shared, and the
+// ratios mean little when other work runs.
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+// The experiment's sweep as psp experiment runs it: `jobs` scene workers,
+// every build with up to `threads` threads, all sharing `cpus` slots.
+double sweep_seconds(int max_n, int scenes, int jobs, int threads, int cpus) {
+  std::vector<std::pair<int, int>> todo;
+  for (int n = 1; n <= max_n; ++n)
+    for (int s = 1; s <= scenes; ++s) todo.emplace_back(n, s);
+  std::reverse(todo.begin(), todo.end());  // the largest first: the tail is the small ones
+  CpuSlots slots(cpus);
+  std::atomic<size_t> next{0};
+  const Stopwatch clock;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < todo.size();) {
+      slots.take();
+      run_scene(todo[i].first, static_cast<std::uint64_t>(todo[i].second), 65536, nullptr, nullptr, threads,
+                &slots);
+      slots.give();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  return clock.seconds();
+}
+
+}  // namespace
+
+void threads_section(const ThreadsBenchOptions& o) {
+  const int cpus = available_cpus();
+  std::printf("\n# Parallel subtrees (issue 13, item 4): %d CPUs for this process; load average %s at the start\n",
+              cpus, load_average().c_str());
+  std::printf("# one SPEC §7 tree n = %d, seed %d, full leaf analysis, built %d times with 1 and 2 threads\n"
+              "# alternately (A B A B ...); medians, and the median of the pairwise ratios. Goal: >= 1.8.\n",
+              o.n, o.seed, o.repeats);
+  const Scene s = random_scene(o.n, static_cast<std::uint64_t>(o.seed));
+  const Window w = default_window(s);
+  std::vector<double> one, two, ratio;
+  long nodes = 0, hand_overs = 0;
+  for (int r = 0; r < o.repeats; ++r) {
+    PipelineOptions p;
+    p.threads = 1;
+    const PipelineResult a = build_tree(s, w, p);
+    p.threads = 2;
+    const PipelineResult b = build_tree(s, w, p);
+    if (first_difference(a.tree, b.tree) != "") std::printf("# ERROR: the trees differ\n");
+    one.push_back(a.build_seconds);
+    two.push_back(b.build_seconds);
+    ratio.push_back(a.build_seconds / std::max(b.build_seconds, 1e-9));
+    nodes = a.tree.stats().nodes;
+    hand_overs = b.hand_overs;
+    std::printf("#   pair %d: %.3f s, %.3f s (%ld subtrees handed over)\n", r + 1, a.build_seconds,
+                b.build_seconds, b.hand_overs);
+  }
+  std::printf("%3s %9s %12s %12s %10s %11s\n", "n", "nodes", "1_thread_s", "2_threads_s", "ratio", "hand_overs");
+  std::printf("%3d %9ld %12.3f %12.3f %10.2f %11ld\n", o.n, nodes, median(one), median(two), median(ratio),
+              hand_overs);
+  if (o.sweep) {
+    std::printf("\n# the sweep of psp experiment, n = 1..%d x %d scenes (build and every trim, as a row of\n"
+                "# scenes.csv), largest first: seconds with jobs x threads; 'shared' lets builds take the\n"
+                "# CPUs no scene uses (psp experiment's rule, docs/parallel.md)\n",
+                o.sweep_max_n, o.sweep_scenes);
+    std::printf("%-24s %10s %14s\n", "configuration", "seconds", "x100/K_min");
+    struct Config {
+      const char* name;
+      int jobs, threads;
+    };
+    const Config configs[] = {{"jobs 1, threads 1", 1, 1},
+                              {"jobs CPUs, threads 1", cpus, 1},
+                              {"jobs CPUs, threads CPUs", cpus, cpus}};
+    for (const auto& c : configs) {
+      const double sec = sweep_seconds(o.sweep_max_n, o.sweep_scenes, c.jobs, c.threads, cpus);
+      std::printf("%-24s %10.2f %14.2f\n", c.name, sec, sec * 100.0 / o.sweep_scenes / 60.0);
+    }
+  }
+  std::printf("# load average %s at the end\n", load_average().c_str());
+}
+
+}  // namespace psp::bench
