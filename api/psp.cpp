@@ -93,6 +93,7 @@ Tree build(const Scene& scene, const Source& source, const BuildOptions& options
   o.leaves.emptiness = true;
   o.leaves.skeleton = false;  // a diagnostic of the paper's claim, not part of any answer
   o.budget.max_nodes = options.max_nodes;
+  o.threads = options.threads;
   if (options.time_limit > 0)
     o.budget.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(options.time_limit));

@@ -81,6 +81,7 @@ struct BuildOptions {
   bool certify = false;                   ///< also write the certificate of every decision
   long max_nodes = 0;                     ///< stop (BuildLimitExceeded) beyond this many nodes; 0: none
   double time_limit = 0;                  ///< seconds; 0: none
+  int threads = 1;                        ///< subtrees on this many threads; the same tree for every number
 };
 
 /// A built tree together with the scene it belongs to.

@@ -98,8 +98,10 @@ inline std::int32_t add_children(PspTree& t, std::int32_t v, std::int32_t line) 
 //   LeafAnalysis leaves;            // with disagreements by node
 template <class E, class = void>
 struct can_fork : std::false_type {};
+// (fork() must give an E: an engine derived from a forkable one, e.g. a
+// test's recording wrapper, is built serially.)
 template <class E>
-struct can_fork<E, std::void_t<decltype(std::declval<const E&>().fork()),
+struct can_fork<E, std::void_t<std::enable_if_t<std::is_same_v<decltype(std::declval<const E&>().fork()), E>>,
                                decltype(std::declval<E&>().absorb(std::declval<const E&>())),
                                decltype(std::declval<E&>().leaves.disagreements)>> : std::true_type {};
 
