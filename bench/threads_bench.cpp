@@ -7,6 +7,7 @@
 #include "exact/tools/pipeline.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <atomic>
 #include <cstdio>
 #include <fstream>
@@ -25,6 +26,13 @@ std::string load_average() {
   std::string a, b, c;
   in >> a >> b >> c;
   return a + " " + b + " " + c;
+}
+
+// The CPU seconds of the whole process (every thread) so far.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // The experiment's sweep as psp experiment runs it: `jobs` scene workers,
@@ -62,26 +70,35 @@ void threads_section(const ThreadsBenchOptions& o) {
               o.n, o.seed, o.repeats);
   const Scene s = random_scene(o.n, static_cast<std::uint64_t>(o.seed));
   const Window w = default_window(s);
-  std::vector<double> one, two, ratio;
+  std::vector<double> one, two, ratio, cpu_one, cpu_two;
   long nodes = 0, hand_overs = 0;
   for (int r = 0; r < o.repeats; ++r) {
     PipelineOptions p;
     p.threads = 1;
+    const double c0 = cpu_seconds();
     const PipelineResult a = build_tree(s, w, p);
+    const double c1 = cpu_seconds();
     p.threads = 2;
     const PipelineResult b = build_tree(s, w, p);
+    const double c2 = cpu_seconds();
+    cpu_one.push_back(c1 - c0);
+    cpu_two.push_back(c2 - c1);
     if (first_difference(a.tree, b.tree) != "") std::printf("# ERROR: the trees differ\n");
     one.push_back(a.build_seconds);
     two.push_back(b.build_seconds);
     ratio.push_back(a.build_seconds / std::max(b.build_seconds, 1e-9));
     nodes = a.tree.stats().nodes;
     hand_overs = b.hand_overs;
-    std::printf("#   pair %d: %.3f s, %.3f s (%ld subtrees handed over)\n", r + 1, a.build_seconds,
-                b.build_seconds, b.hand_overs);
+    std::printf("#   pair %d: %.3f s, %.3f s wall; %.3f s, %.3f s CPU (%ld subtrees handed over)\n", r + 1,
+                a.build_seconds, b.build_seconds, c1 - c0, c2 - c1, b.hand_overs);
   }
-  std::printf("%3s %9s %12s %12s %10s %11s\n", "n", "nodes", "1_thread_s", "2_threads_s", "ratio", "hand_overs");
-  std::printf("%3d %9ld %12.3f %12.3f %10.2f %11ld\n", o.n, nodes, median(one), median(two), median(ratio),
-              hand_overs);
+  // cpu_2/cpu_1: the parallel build's overhead in CPU time (copies of
+  // cells, forks, waiting), which the load of other work does not change
+  // much; 2 / that ratio bounds the speed-up on two idle CPUs.
+  std::printf("%3s %9s %12s %12s %10s %11s %10s\n", "n", "nodes", "1_thread_s", "2_threads_s", "ratio",
+              "hand_overs", "cpu2/cpu1");
+  std::printf("%3d %9ld %12.3f %12.3f %10.2f %11ld %10.3f\n", o.n, nodes, median(one), median(two), median(ratio),
+              hand_overs, median(cpu_two) / std::max(median(cpu_one), 1e-9));
   if (o.sweep) {
     std::printf("\n# the sweep of psp experiment, n = 1..%d x %d scenes (build and every trim, as a row of\n"
                 "# scenes.csv), largest first: seconds with jobs x threads; 'shared' lets builds take the\n"

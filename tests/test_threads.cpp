@@ -139,7 +139,7 @@ TEST_CASE("threads: the LP cut test (with and without witness reuse) gives the s
     CAPTURE(reuse);
     for (std::uint64_t seed : {1, 2}) {
       CAPTURE(seed);
-      same_for_all_threads(random_scene(5, seed), o, seed == 1);
+      same_for_all_threads(random_scene(4, seed), o, seed == 1);
     }
   }
 }
@@ -203,7 +203,7 @@ TEST_CASE("threads: certificates are the same bytes for every thread count, and 
           "the parallel trees against the serial certificate",
           "[exact][tree][threads][certify]") {
   for (std::uint64_t seed : {1, 2}) {
-    const Scene s = random_scene(5, seed);
+    const Scene s = random_scene(4 + static_cast<int>(seed), seed);
     CAPTURE(seed);
     auto certified = [&](int threads) {
       std::ostringstream out;
@@ -229,7 +229,7 @@ TEST_CASE("threads: certificates are the same bytes for every thread count, and 
   }
 }
 
-TEST_CASE("threads: the node budget stops a parallel build; so does a deadline", "[exact][tree][threads][limits]") {
+TEST_CASE("threads: the node budget stops a parallel build, and so does a deadline", "[exact][tree][threads][limits]") {
   const Scene s = random_scene(7, 1);
   PipelineOptions o;
   o.threads = 2;

@@ -161,6 +161,7 @@ class DepthFirstBuilder {
       grow(root, 0, cell, root.candidates);
     }
     skipped_splits = root.skipped;
+    for (const auto& k : tasks_) skipped_splits += k->skipped;
     if (root.holes.empty()) {
       t_.nodes = std::move(root.own.nodes);
     } else {
