@@ -35,6 +35,26 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// A control for the machine: two units of a perfectly parallel busy loop,
+// on one thread one after the other, then on two threads at once. The ratio
+// of the times is the best speed-up two threads can get right now (2 on
+// two idle CPUs; near 1 when other work saturates them).
+double control_ratio() {
+  auto unit = [] {
+    volatile unsigned long x = 0;
+    for (unsigned long i = 0; i < 400000000UL; ++i) x = x + i;
+  };
+  const Stopwatch serial;
+  unit();
+  unit();
+  const double one = serial.seconds();
+  const Stopwatch parallel;
+  std::thread other(unit);
+  unit();
+  other.join();
+  return one / std::max(parallel.seconds(), 1e-9);
+}
+
 // The experiment's sweep as psp experiment runs it: `jobs` scene workers,
 // every build with up to `threads` threads, all sharing `cpus` slots.
 double sweep_seconds(int max_n, int scenes, int jobs, int threads, int cpus) {
@@ -70,7 +90,7 @@ void threads_section(const ThreadsBenchOptions& o) {
               o.n, o.seed, o.repeats);
   const Scene s = random_scene(o.n, static_cast<std::uint64_t>(o.seed));
   const Window w = default_window(s);
-  std::vector<double> one, two, ratio, cpu_one, cpu_two;
+  std::vector<double> one, two, ratio, cpu_one, cpu_two, control;
   long nodes = 0, hand_overs = 0;
   for (int r = 0; r < o.repeats; ++r) {
     PipelineOptions p;
@@ -81,6 +101,7 @@ void threads_section(const ThreadsBenchOptions& o) {
     p.threads = 2;
     const PipelineResult b = build_tree(s, w, p);
     const double c2 = cpu_seconds();
+    control.push_back(control_ratio());
     cpu_one.push_back(c1 - c0);
     cpu_two.push_back(c2 - c1);
     if (first_difference(a.tree, b.tree) != "") std::printf("# ERROR: the trees differ\n");
@@ -89,16 +110,19 @@ void threads_section(const ThreadsBenchOptions& o) {
     ratio.push_back(a.build_seconds / std::max(b.build_seconds, 1e-9));
     nodes = a.tree.stats().nodes;
     hand_overs = b.hand_overs;
-    std::printf("#   pair %d: %.3f s, %.3f s wall; %.3f s, %.3f s CPU (%ld subtrees handed over)\n", r + 1,
-                a.build_seconds, b.build_seconds, c1 - c0, c2 - c1, b.hand_overs);
+    std::printf("#   pair %d: %.3f s, %.3f s wall; %.3f s, %.3f s CPU (%ld subtrees handed over); "
+                "control %.2f\n",
+                r + 1, a.build_seconds, b.build_seconds, c1 - c0, c2 - c1, b.hand_overs, control.back());
   }
   // cpu_2/cpu_1: the parallel build's overhead in CPU time (copies of
   // cells, forks, waiting), which the load of other work does not change
   // much; 2 / that ratio bounds the speed-up on two idle CPUs.
-  std::printf("%3s %9s %12s %12s %10s %11s %10s\n", "n", "nodes", "1_thread_s", "2_threads_s", "ratio",
-              "hand_overs", "cpu2/cpu1");
-  std::printf("%3d %9ld %12.3f %12.3f %10.2f %11ld %10.3f\n", o.n, nodes, median(one), median(two), median(ratio),
-              hand_overs, median(cpu_two) / std::max(median(cpu_one), 1e-9));
+  // control: control_ratio(), measured beside each pair (the machine's
+  // best two-thread speed-up at that moment).
+  std::printf("%3s %9s %12s %12s %10s %11s %10s %10s\n", "n", "nodes", "1_thread_s", "2_threads_s", "ratio",
+              "hand_overs", "cpu2/cpu1", "control");
+  std::printf("%3d %9ld %12.3f %12.3f %10.2f %11ld %10.3f %10.2f\n", o.n, nodes, median(one), median(two),
+              median(ratio), hand_overs, median(cpu_two) / std::max(median(cpu_one), 1e-9), median(control));
   if (o.sweep) {
     std::printf("\n# the sweep of psp experiment, n = 1..%d x %d scenes (build and every trim, as a row of\n"
                 "# scenes.csv), largest first: seconds with jobs x threads; 'shared' lets builds take the\n"
