@@ -125,8 +125,8 @@ void threads_section(const ThreadsBenchOptions& o) {
               median(ratio), hand_overs, median(cpu_two) / std::max(median(cpu_one), 1e-9), median(control));
   if (o.sweep) {
     std::printf("\n# the sweep of psp experiment, n = 1..%d x %d scenes (build and every trim, as a row of\n"
-                "# scenes.csv), largest first: seconds with jobs x threads; 'shared' lets builds take the\n"
-                "# CPUs no scene uses (psp experiment's rule, docs/parallel.md)\n",
+                "# scenes.csv), largest first: seconds with jobs x threads; with threads > 1 a build takes\n"
+                "# the CPUs no scene uses (psp experiment's rule, docs/parallel.md)\n",
                 o.sweep_max_n, o.sweep_scenes);
     std::printf("%-24s %10s %14s\n", "configuration", "seconds", "x100/K_min");
     struct Config {
