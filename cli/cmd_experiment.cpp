@@ -359,15 +359,20 @@ int cmd_experiment(int argc, char** argv) {
   const int min_n = static_cast<int>(args.get_int("min-n", 1, 1, max_n));
   const int scenes = static_cast<int>(args.get_int("scenes", 100, 1, 1000000));
   const std::int64_t size = args.get_int("size", 65536, 2, std::int64_t{1} << 40);
-  // Scenes and subtrees share the CPUs (docs/parallel.md): each scene's
-  // thread holds a slot, and a build hands a subtree to another thread only
-  // when a slot is free -- in a sweep, at its tail, when fewer scenes than
-  // CPUs are left. So no more than max(CPUs, jobs) threads ever run.
+  // Scenes and subtrees share the CPUs the run uses (docs/parallel.md):
+  // each scene's thread holds a slot, and a build hands a subtree to another
+  // thread only when a slot is free -- in a sweep, at its tail, when fewer
+  // scenes than slots are left. The slots: jobs x threads when both are
+  // given, the jobs when only --jobs is (a scheduler's allocation), else the
+  // CPUs. So no more threads run than the run was given.
   const int cpus = std::min(available_cpus(), 256);
-  const int threads = static_cast<int>(args.get_int("threads", cpus, 1, 256));
-  const int jobs = static_cast<int>(
-      args.get_int("jobs", args.has("threads") ? std::max(1, cpus / threads) : cpus, 1, 256));
-  CpuSlots slots(cpus);
+  const bool given_jobs = args.has("jobs"), given_threads = args.has("threads");
+  const int threads = static_cast<int>(
+      args.get_int("threads", given_jobs ? args.get_int("jobs", cpus, 1, 256) : cpus, 1, 256));
+  const int jobs =
+      static_cast<int>(args.get_int("jobs", given_threads ? std::max(1, cpus / threads) : cpus, 1, 256));
+  const int slot_count = given_jobs ? (given_threads ? std::min(jobs * threads, 65536) : jobs) : cpus;
+  CpuSlots slots(slot_count);
   const auto [shard, shards] = args.has("shard") ? parse_shard("experiment", args.get("shard")) : std::pair{1, 1};
   ExperimentParams params;
   params.size = size;
@@ -397,8 +402,8 @@ int cmd_experiment(int argc, char** argv) {
   double total = 0;
   for (const auto& [n, s] : todo) total += std::pow(n, 5.0);
   std::cerr << "psp experiment: " << todo.size() << " scenes to build (" << done.size()
-            << " already in " << file << "), up to " << threads << " threads per scene on " << cpus
-            << " CPUs, " << jobs << " jobs\n";
+            << " already in " << file << "), up to " << threads << " threads per scene, " << slot_count
+            << " running at most, " << jobs << " jobs\n";
   make_dir(out + "/disagreements");
 
   std::ofstream append(partial, std::ios::app);

@@ -74,4 +74,10 @@ check "experiment: the same rows for jobs x threads 1x1 and 2x2" \
   >"$TMP/ed.json" 2>"$TMP/ed.err"
 want=$(( $(nproc) / 2 )); [ "$want" -lt 1 ] && want=1
 check "experiment --threads 2 without --jobs: CPUs / 2 jobs" [ "$(json "$TMP/ed.json" "['jobs']")" = "$want" ]
+"$PSP" experiment --max-n 2 --scenes 1 --jobs 1 --out "$TMP/e-jobs" --no-plots --json --quiet \
+  >"$TMP/ej.json" 2>"$TMP/ej.err"
+check "experiment --jobs 1 without --threads: threads default to the jobs" [ "$(json "$TMP/ej.json" "['threads']")" = "1" ]
+check "experiment --jobs 1: one thread running at most" grep -q "up to 1 threads per scene, 1 running at most, 1 jobs$" "$TMP/ej.err"
+"$PSP" experiment --max-n 2 --scenes 1 --jobs 2 --threads 3 --out "$TMP/e-both" --no-plots --quiet 2>"$TMP/eb.err" >/dev/null
+check "experiment --jobs 2 --threads 3: 6 slots" grep -q "up to 3 threads per scene, 6 running at most, 2 jobs$" "$TMP/eb.err"
 finish

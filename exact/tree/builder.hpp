@@ -141,8 +141,8 @@ class DepthFirstBuilder {
     for (size_t i = 0; i < t_.lines.size(); ++i) root.candidates[i] = static_cast<int>(i);
     if (!order_.empty()) root.candidates = order_;
     root.engine = &engine_;
+    root.tree = &t_;  // the root's task grows into the tree itself (engines may look at it)
     root.sign.assign(t_.lines.size(), 0);
-    root.own.nodes.push_back(t_.nodes[0]);
     Cell cell = engine_.root(t_);
     if constexpr (can_fork<Engine>::value) {
       if (threads_ > 1) {
@@ -162,9 +162,7 @@ class DepthFirstBuilder {
     }
     skipped_splits = root.skipped;
     for (const auto& k : tasks_) skipped_splits += k->skipped;
-    if (root.holes.empty()) {
-      t_.nodes = std::move(root.own.nodes);
-    } else {
+    if (!root.holes.empty()) {
       if constexpr (can_fork<Engine>::value) {
         engine_.absorb(*accumulated_);
         assemble(root);
@@ -180,11 +178,13 @@ class DepthFirstBuilder {
   }
 
  private:
-  // One subtree grown by one thread into its own nodes (own.nodes[0] is the
-  // subtree's root), with its own engine (the root's task: the caller's).
-  // A hole is a node of `own` whose subtree another task grows.
+  // One subtree grown by one thread into its own nodes (tree->nodes[0] is
+  // the subtree's root), with its own engine. The root's task: the caller's
+  // engine and the tree itself; the others: `own`. A hole is a node whose
+  // subtree another task grows.
   struct Task {
     Engine* engine = nullptr;
+    PspTree* tree = nullptr;
     std::unique_ptr<Engine> forked;
     Cell cell;
     std::vector<int> candidates;
@@ -200,7 +200,7 @@ class DepthFirstBuilder {
     if (budget_.limited()) check_budget();
     if (pool_ && cancelled_.load(std::memory_order_relaxed)) throw Cancelled{};
     Engine& engine = *k.engine;
-    PspTree& t = k.own;
+    PspTree& t = *k.tree;
     engine.begin_node(v);
     std::vector<int> passed;
     std::int32_t split = -1;
@@ -266,8 +266,9 @@ class DepthFirstBuilder {
     task->sign = k.sign;
     task->sign[static_cast<size_t>(split)] = -1;
     Node root;
-    root.depth = k.own.nodes[static_cast<size_t>(node)].depth;
+    root.depth = k.tree->nodes[static_cast<size_t>(node)].depth;
     task->own.nodes.push_back(root);
+    task->tree = &task->own;
     Task* p = task.get();
     k.holes.emplace_back(node, p);
     hand_overs_.fetch_add(1, std::memory_order_relaxed);
@@ -334,7 +335,7 @@ class DepthFirstBuilder {
           f.task = it->second;
           f.local = 0;
         }
-      Node& src = f.task->own.nodes[static_cast<size_t>(f.local)];
+      Node& src = f.task->tree->nodes[static_cast<size_t>(f.local)];
       const std::int32_t parent = f.global == 0 ? -1 : out[static_cast<size_t>(f.global)].parent;
       const std::int32_t l0 = src.child[0], l1 = src.child[1];
       out[static_cast<size_t>(f.global)] = std::move(src);
