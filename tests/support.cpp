@@ -77,10 +77,10 @@ std::optional<int> locate_leaf(const PspTree& tree, const Vec6<Int>& line) {
 }
 
 FilteredGram filtered_gram(const Generators<Int>& gens) {
-  std::vector<std::array<Interval, 6>> approx;
+  std::vector<std::array<double, 6>> approx;
   std::vector<long> bits;
   for (size_t i = 0; i < gens.size(); ++i) {
-    approx.push_back(Filter<Int>::enclosure(Filter<Int>::approx(gens[i])));
+    approx.push_back(Filter<Int>::approx(gens[i]).v);
     long b = 0;
     for (const auto& x : gens[i]) b = std::max(b, bit_length(x));
     bits.push_back(b);

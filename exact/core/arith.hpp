@@ -7,6 +7,7 @@
 
 #include "exact/core/numbers.hpp"
 #include "exact/core/plucker.hpp"
+#include "exact/core/wide_int.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +51,95 @@ struct Arith<Int> {
     mpz_mul(out.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
     for (int k = 1; k < 6; ++k) mpz_addmul(out.get_mpz_t(), a[k].get_mpz_t(), b[k].get_mpz_t());
   }
+
+  // The double-description step's arithmetic in fixed-width integers on the
+  // stack (exact/core/wide_int.hpp), with GMP as the fallback when an operand
+  // or a result would not fit; every fallback adds 1 to `fallbacks`. The
+  // widths: a vector's coordinates up to kVecLimbs limbs, a dot product up
+  // to kDotLimbs, a combination before its gcd up to kCombLimbs
+  // (proofs-notes/bit-bounds.md: at the paper's S = 2^16 rays need 3 limbs).
+  static constexpr int kVecLimbs = 4, kDotLimbs = 6, kCombLimbs = 10;
+  using WideVec = WideInt<kVecLimbs>;
+  // a . r, kept in fixed width when it fits (`wide`), else in `big`.
+  struct Dot {
+    bool wide = false;
+    WideInt<kDotLimbs> w;
+    Int big;
+  };
+  static bool read(WideVec* out, const Vec6<Int>& v) {
+    for (int k = 0; k < 6; ++k)
+      if (!out[k].set(v[k].get_mpz_t())) return false;
+    return true;
+  }
+  // fixed = false: GMP only (--arith exact, the reference), nothing counted.
+  static void dot_into(Dot& out, const Vec6<Int>& a, const Vec6<Int>& b, bool fixed,
+                       long& fallbacks) {
+    WideVec wa[6], wb[6];
+    out.wide = false;
+    if (!fixed) {
+      dot_into(out.big, a, b);
+      return;
+    }
+    if (read(wa, a) && read(wb, b)) {
+      out.w.size = 0;
+      bool ok = true;
+      for (int k = 0; k < 6 && ok; ++k) ok = add_product(out.w, wa[k], wb[k]);
+      if (ok) {
+        out.wide = true;
+        return;
+      }
+    }
+    ++fallbacks;
+    dot_into(out.big, a, b);
+  }
+  static void to_int(Int& out, const Dot& d) {
+    if (d.wide)
+      d.w.get(out.get_mpz_t());
+    else
+      out = d.big;
+  }
+  // out = primitive(cu * v - cv * u) for cu, cv > 0: the new ray of a split.
+  static void combine_primitive(Vec6<Int>& out, const Dot& cu, const Vec6<Int>& v, const Dot& cv,
+                                const Vec6<Int>& u, bool fixed, long& fallbacks) {
+    if (fixed && cu.wide && cv.wide) {
+      WideVec wv[6], wu[6];
+      if (read(wv, v) && read(wu, u)) {
+        WideInt<kCombLimbs> x[6];
+        bool ok = true;
+        for (int k = 0; k < 6 && ok; ++k) {
+          ok = mul(x[k], cu.w, wv[k]);
+          if (ok) ok = add_product(x[k], cv.w, wu[k], -1);
+        }
+        if (ok) {
+          WideInt<kCombLimbs> g;
+          gcd_of(g, x, 6);
+          if (!(g.size == 1 && g.d[0] == 1) && g.size != 0)
+            for (auto& c : x) divexact(c, g);
+          for (int k = 0; k < 6; ++k) x[k].get(out[k].get_mpz_t());
+          return;
+        }
+      }
+    }
+    fallbacks += fixed;
+    thread_local Int a, b;
+    to_int(a, cu);
+    to_int(b, cv);
+    combine(out, a, v, b, u);
+    normalize(out);
+  }
+  // sign(Q(x)) = sign(x0 x3 + x1 x4 + x2 x5), exactly.
+  static int quadric_sign(const Vec6<Int>& x, double /*tolerance*/, bool fixed,
+                          long& fallbacks) {
+    WideVec w[6];
+    if (fixed && read(w, x)) {
+      WideInt<2 * kVecLimbs + 1> s;
+      bool ok = true;
+      for (int k = 0; k < 3 && ok; ++k) ok = add_product(s, w[k], w[k + 3]);
+      if (ok) return s.sign();
+    }
+    fallbacks += fixed;
+    return sgn(grassmann(x));
+  }
 };
 
 template <>
@@ -78,6 +168,19 @@ struct Arith<double> {
   static double magnitude(double x) { return std::fabs(x); }
   static void dot_into(double& out, const Vec6<double>& a, const Vec6<double>& b) {
     out = dot(a, b);
+  }
+  // The same interface as Arith<Int>'s fixed-width paths (no fallbacks).
+  using Dot = double;
+  static void dot_into(double& out, const Vec6<double>& a, const Vec6<double>& b, bool, long&) {
+    out = dot(a, b);
+  }
+  static void combine_primitive(Vec6<double>& out, double cu, const Vec6<double>& v, double cv,
+                                const Vec6<double>& u, bool, long&) {
+    combine(out, cu, v, cv, u);
+    normalize(out);
+  }
+  static int quadric_sign(const Vec6<double>& x, double tolerance, bool, long&) {
+    return sign(grassmann(x), tolerance);
   }
 };
 

@@ -192,11 +192,17 @@ SplitPlan<T> plan_split(const Cone<T>& c, const Hyperplane<T>& a) {
   const size_t n = c.ray_ids.size();
   p.sign.resize(n);
   for (size_t i = 0; i < n; ++i) p.sign[i] = store.dot_sign(c.ray_ids[i], a.normal, a.approx);
-  std::vector<T> value(n);
-  std::vector<char> have(n, 0);
-  auto exact_value = [&](size_t i) -> const T& {
+  // The exact a . r_i, computed only for rays that make a new one. Scratch
+  // reused across calls (no allocation per step once it has grown).
+  using Dot = typename Arith<T>::Dot;
+  thread_local std::vector<Dot> value;
+  thread_local std::vector<char> have;
+  if (value.size() < n) value.resize(n);
+  have.assign(n, 0);
+  auto exact_value = [&](size_t i) -> const Dot& {
     if (!have[i]) {
-      Arith<T>::dot_into(value[i], a.normal, c.ray(i));
+      Arith<T>::dot_into(value[i], a.normal, c.ray(i), store.fixed_width(),
+                         store.counters.fixed_width_fallbacks);
       have[i] = 1;
     }
     return value[i];
@@ -213,11 +219,13 @@ SplitPlan<T> plan_split(const Cone<T>& c, const Hyperplane<T>& a) {
       for (size_t t = 0; t < n && adjacent; ++t)
         if (t != i && t != j && z.subset_of(c.tight[t])) adjacent = false;
       if (!adjacent) continue;
-      const T& vi = exact_value(i);
-      const T& vj = exact_value(j);
-      // (a.r_i) r_j - (a.r_j) r_i: both coefficients positive, on the hyperplane.
-      p.fresh.push_back(store.emplace([&](Vec6<T>& out) {
-        Arith<T>::combine(out, vi, store.vec(c.ray_ids[j]), vj, store.vec(c.ray_ids[i]));
+      const Dot& vi = exact_value(i);
+      const Dot& vj = exact_value(j);
+      // (a.r_i) r_j - (a.r_j) r_i: both coefficients positive, on the
+      // hyperplane; made canonical (primitive) by the fill itself.
+      p.fresh.push_back(store.emplace_normalized([&](Vec6<T>& out) {
+        Arith<T>::combine_primitive(out, vi, store.vec(c.ray_ids[j]), vj, store.vec(c.ray_ids[i]),
+                                    store.fixed_width(), store.counters.fixed_width_fallbacks);
       }));
       p.fresh_z.push_back(std::move(z));
     }

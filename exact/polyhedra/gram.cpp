@@ -20,26 +20,32 @@ std::array<Interval, 6> Filter<Int>::enclosure(const Approx& a) {
 }
 
 FilteredGram::FilteredGram(const Generators<Int>& g,
-                           const std::vector<std::array<Interval, 6>>& approx,
+                           const std::vector<std::array<double, 6>>& approx,
                            const std::vector<long>& bits)
     : g_(g), n_(static_cast<int>(g.size())), bits_(bits) {
-  const RoundToNearestScope nearest;  // the intervals' proof is for this mode
+  const RoundToNearestScope nearest;  // the enclosures' proof is for this mode
   top_ = 0;
   for (long b : bits) top_ = std::max(top_, b);
   const size_t n = g.size();
   approx_.resize(n * n);
+  // G_ij enclosed by the static dot-product bound (proofs-notes/
+  // interval-filter.md, "The static Gram enclosure"): s = fl(side) of the
+  // doubles, m = fl(sum |products|), r = m 2^-46 + 2^-999 covers both the
+  // error of s and the rounding of s -+ r, so [s - r, s + r] contains the
+  // exact G_ij of the scaled generators.
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i; j < n; ++j) {
       const auto& a = approx[i];
       const auto& b = approx[j];
-      Interval s = a[0] * b[3];
-      s += a[1] * b[4];
-      s += a[2] * b[5];
-      s += a[3] * b[0];
-      s += a[4] * b[1];
-      s += a[5] * b[2];
-      assert(s.valid() && s.finite());  // entries of size <= 1: |G_ij| <= 6
-      approx_[i * n + j] = approx_[j * n + i] = s;
+      const double p0 = a[0] * b[3], p1 = a[1] * b[4], p2 = a[2] * b[5];
+      const double p3 = a[3] * b[0], p4 = a[4] * b[1], p5 = a[5] * b[2];
+      const double s = ((p0 + p1) + (p2 + p3)) + (p4 + p5);
+      const double m = ((std::fabs(p0) + std::fabs(p1)) + (std::fabs(p2) + std::fabs(p3))) +
+                       (std::fabs(p4) + std::fabs(p5));
+      const double r = m * 0x1p-46 + 0x1p-999;
+      const Interval e{s - r, s + r};
+      assert(e.valid() && e.finite());  // entries of size <= 1: |G_ij| <= 6
+      approx_[i * n + j] = approx_[j * n + i] = e;
     }
 }
 

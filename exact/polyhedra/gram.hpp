@@ -153,8 +153,10 @@ class PlainGram {
 class FilteredGram {
  public:
   using F = Rat;
-  // approx[i]: the enclosure of generator i scaled by 2^-s_i; bits[i] = s_i.
-  FilteredGram(const Generators<Int>& g, const std::vector<std::array<Interval, 6>>& approx,
+  // approx[i]: generator i scaled by 2^-s_i and rounded to doubles, each
+  // coordinate within a relative 2^-52 (plus 2^-1073) of the exact one (the
+  // vector store's Filter<Int>::approx); bits[i] = s_i.
+  FilteredGram(const Generators<Int>& g, const std::vector<std::array<double, 6>>& approx,
                const std::vector<long>& bits);
   int size() const { return n_; }
   Vec6<Rat> generator(int i) const;  // the scaled generator

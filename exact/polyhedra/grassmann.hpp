@@ -111,19 +111,21 @@ PlainGram<T> make_plain_gram(const Cone<T>& c, const Generators<T>& g) {
 
 // The exact build's Gram reuses the store's enclosures of the rays.
 inline FilteredGram make_filtered_gram(const Cone<Int>& c, const Generators<Int>& g) {
-  std::vector<std::array<Interval, 6>> approx;
+  std::vector<std::array<double, 6>> approx;
   std::vector<long> bits;
+  approx.reserve(g.size());
+  bits.reserve(g.size());
   auto bits_of = [](const Vec6<Int>& v) {
     long b = 0;
     for (const auto& x : v) b = std::max(b, bit_length(x));
     return b;
   };
   for (size_t i = 0; i < c.ray_count(); ++i) {
-    approx.push_back(Filter<Int>::enclosure(c.store->approx(c.ray_ids[i])));
+    approx.push_back(c.store->approx(c.ray_ids[i]).v);
     bits.push_back(bits_of(c.ray(i)));
   }
   for (size_t i = c.ray_count(); i < g.size(); ++i) {  // +-lineality
-    approx.push_back(Filter<Int>::enclosure(Filter<Int>::approx(g[i])));
+    approx.push_back(Filter<Int>::approx(g[i]).v);
     bits.push_back(bits_of(g[i]));
   }
   return FilteredGram(g, approx, bits);
@@ -176,7 +178,11 @@ EmptinessResult<T> decide_emptiness(const Cone<T>& c) {
   };
   std::vector<int> q(n);
   for (size_t i = 0; i < n; ++i) {
-    q[i] = Arith<T>::sign(grassmann(g[i]), tol);
+    // Rays: through the store's filter; the +-lineality vectors directly.
+    q[i] = i < c.ray_count()
+               ? c.store->quadric_sign(c.ray_ids[i])
+               : Arith<T>::quadric_sign(g[i], tol, c.store->fixed_width(),
+                                        c.store->counters.fixed_width_fallbacks);
     if (q[i] > 0 && !out.positive) out.positive = to_field(g[i]);
     if (q[i] < 0 && !out.negative) out.negative = to_field(g[i]);
   }

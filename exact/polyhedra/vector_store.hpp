@@ -71,6 +71,19 @@ struct Filter<Int> {
     const double bound = m * 0x1p-47 + 0x1p-1000;
     return s > bound ? FilterSign::Positive : s < -bound ? FilterSign::Negative : FilterSign::Uncertain;
   }
+  // The sign of Q(x) = x0 x3 + x1 x4 + x2 x5 from x's approximation, or
+  // Uncertain: the bound above with the factors (a0, a1, a2, 0, 0, 0) and
+  // (a3, a4, a5, 0, 0, 0) -- zeros are exact, so its premises hold.
+  static FilterSign certain_quadric_sign(const Approx& a) {
+    Approx u, w;
+    for (int k = 0; k < 3; ++k) {
+      u.v[k] = a.v[k];
+      u.v[k + 3] = 0;
+      w.v[k] = a.v[k + 3];
+      w.v[k + 3] = 0;
+    }
+    return certain_dot_sign(u, w);
+  }
   // Intervals enclosing the scaled exact coordinates: each within 2^-52 of
   // its double, relative, plus the subnormal error, so two ulps (|v| 2^-51)
   // and 2^-1074 cover it. Computed in round-to-nearest whatever the
@@ -85,6 +98,7 @@ struct Filter<double> {
   struct Approx {};
   static Approx approx(const Vec6<double>&) { return {}; }
   static FilterSign certain_dot_sign(const Approx&, const Approx&) { return FilterSign::Uncertain; }
+  static FilterSign certain_quadric_sign(const Approx&) { return FilterSign::Uncertain; }
 };
 
 // Sign statistics of one build: how often the filter decided.
@@ -92,6 +106,9 @@ struct SignCounters {
   long filtered = 0;  // decided by the enclosures
   long exact = 0;     // needed the exact (or plain float) value
   long zeros = 0;     // came out zero: a hyperplane through a ray (degenerate)
+  // Exact operations of the double-description step and the leaf analysis
+  // that did not fit the fixed-width integers and ran in GMP instead.
+  long fixed_width_fallbacks = 0;
 };
 
 template <class T>
@@ -117,6 +134,14 @@ class VectorStore {
     Arith<T>::normalize(slot);
     return finish(slot);
   }
+  // The same, for a fill that leaves the vector in canonical form itself
+  // (Arith<T>::combine_primitive).
+  template <class Fill>
+  int emplace_normalized(Fill&& fill) {
+    Vec6<T>& slot = next_slot();
+    fill(slot);
+    return finish(slot);
+  }
 
   const Vec6<T>& vec(int id) const { return exact_[static_cast<size_t>(id)]; }
   const Approx& approx(int id) const { return approx_[static_cast<size_t>(id)]; }
@@ -138,7 +163,20 @@ class VectorStore {
     return s;
   }
 
+  // sign(Q(v)) for a stored vector (the leaf analysis): the filter, then the
+  // exact value in fixed width (GMP past it).
+  int quadric_sign(int id) {
+    if (filter_) {
+      const FilterSign s = Filter<T>::certain_quadric_sign(approx_[static_cast<size_t>(id)]);
+      if (decided(s)) return sign_of(s);
+    }
+    return Arith<T>::quadric_sign(vec(id), tolerance_, filter_, counters.fixed_width_fallbacks);
+  }
+
   bool filter() const { return filter_; }
+  // The exact build's fixed-width integer paths go with its filters: the
+  // unfiltered build (--arith exact) stays GMP only, the reference.
+  bool fixed_width() const { return filter_; }
   double tolerance() const { return tolerance_; }
   SignCounters counters;
 

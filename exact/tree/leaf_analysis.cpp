@@ -16,7 +16,7 @@ EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std
   EmptinessResult<T> r;
   if (options.emptiness) {
     for (size_t i = 0; i < cone.ray_count(); ++i)
-      if (Arith<T>::sign(grassmann(cone.ray(i)), cone.store->tolerance()) == 0) {
+      if (cone.store->quadric_sign(cone.ray_ids[i]) == 0) {
         ++rays_on_quadric;
         break;
       }
