@@ -15,3 +15,10 @@ if(PSP_WITH_CDD AND PSP_WITH_PPL)
   target_link_libraries(psp_bench PRIVATE psp_reference_dd)
   target_compile_definitions(psp_bench PRIVATE PSP_BENCH_REFERENCE_DD)
 endif()
+# The fixed-width integer choice (docs/fixed-width.md): GMP, WideInt and
+# Boost.Multiprecision's checked fixed ints on the DD step's arithmetic.
+find_package(Boost QUIET)
+if(Boost_FOUND AND TARGET Boost::headers)
+  add_executable(wide_int_bench wide_int_bench.cpp)
+  target_link_libraries(wide_int_bench PRIVATE psp_core Boost::headers)
+endif()

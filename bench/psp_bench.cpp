@@ -427,19 +427,23 @@ void modes_section(const Options& o) {
   std::printf("\n# Arithmetic modes side by side (issue 5), SPEC §7 scenes, median over seeds %d..%d\n"
               "# (build with the complete emptiness test, no 1-skeleton test; float tolerance 1e-9)\n",
               o.first_seed, o.last_seed());
-  std::printf("%3s %10s %11s %10s %9s %9s %10s %9s %9s %8s\n", "n", "exact_s", "filtered_s", "double_s",
-              "filt/dbl", "exact/dbl", "exact/filt", "dec_err%", "trees%", "audit%");
+  std::printf("# fallbk: operations of the filtered builds that overflowed the fixed-width integers\n"
+              "# and ran in GMP, summed over the seeds (proofs-notes/bit-bounds.md)\n");
+  std::printf("%3s %10s %11s %10s %9s %9s %10s %9s %9s %8s %8s\n", "n", "exact_s", "filtered_s", "double_s",
+              "filt/dbl", "exact/dbl", "exact/filt", "dec_err%", "trees%", "audit%", "fallbk");
   std::FILE* csv = open_csv(o, "modes.csv",
                             "n,exact_s,filtered_s,double_s,filtered_over_double,exact_over_double,"
-                            "exact_over_filtered,decision_error,tree_error,audit_pass");
+                            "exact_over_filtered,decision_error,tree_error,audit_pass,fixed_width_fallbacks");
   for (int n = o.min_n; n <= o.max_n; ++n) {
     std::vector<double> te, tf, td, r1, r2, r3, dec;
     double trees = 0, audits = 0;
+    long fallbacks = 0;
     for (int seed = o.first_seed; seed <= o.last_seed(); ++seed) {
       const Scene s = scene(n, seed);
       const Window w = default_window(s);
       const PipelineResult e = build_mode(s, w, ArithMode::Exact);
       const PipelineResult f = build_mode(s, w, ArithMode::Filtered);
+      fallbacks += f.signs.fixed_width_fallbacks;
       double dsec = 0;
       const FloatError fe = float_error(s, w, f, 1e-9, &dsec);
       te.push_back(e.build_seconds);
@@ -453,11 +457,12 @@ void modes_section(const Options& o) {
       audits += fe.audit_passes;
     }
     const double k = o.seeds;
-    std::printf("%3d %10.4f %11.4f %10.4f %9.2f %9.2f %10.2f %9.4f %9.1f %8.1f\n", n, median(te), median(tf),
-                median(td), median(r1), median(r2), median(r3), median(dec), 100 * trees / k, 100 * audits / k);
+    std::printf("%3d %10.4f %11.4f %10.4f %9.2f %9.2f %10.2f %9.4f %9.1f %8.1f %8ld\n", n, median(te),
+                median(tf), median(td), median(r1), median(r2), median(r3), median(dec), 100 * trees / k,
+                100 * audits / k, fallbacks);
     if (csv)
-      std::fprintf(csv, "%d,%g,%g,%g,%g,%g,%g,%g,%g,%g\n", n, median(te), median(tf), median(td), median(r1),
-                   median(r2), median(r3), median(dec) / 100, trees / k, audits / k);
+      std::fprintf(csv, "%d,%g,%g,%g,%g,%g,%g,%g,%g,%g,%ld\n", n, median(te), median(tf), median(td), median(r1),
+                   median(r2), median(r3), median(dec) / 100, trees / k, audits / k, fallbacks);
     std::fflush(stdout);
   }
   if (csv) std::fclose(csv);

@@ -204,6 +204,7 @@ int cmd_build(int argc, char** argv) {
         .add("arith", to_string(o.arith))
         .add("signs_filtered", r.signs.filtered)
         .add("signs_exact", r.signs.exact)
+        .add("fixed_width_fallbacks", r.signs.fixed_width_fallbacks)
         .add("skipped_splits", r.skipped_splits)
         .add("cut_tests", r.cut_tests)
         .add("lp_calls", r.lp_calls)

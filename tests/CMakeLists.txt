@@ -17,6 +17,7 @@ add_executable(psp_tests
   test_grassmann.cpp
   test_certify.cpp
   test_arith.cpp
+  test_wide_int.cpp
   test_visibility.cpp
   test_checker_hostile.cpp
   test_theorems.cpp

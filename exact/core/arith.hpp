@@ -104,6 +104,8 @@ struct Arith<Int> {
     if (fixed && cu.wide && cv.wide) {
       WideVec wv[6], wu[6];
       if (read(wv, v) && read(wu, u)) {
+        // (Dividing gcd(cu, cv) out first was measured: it costs more gcd
+        // time than it saves, the content of x lies elsewhere.)
         WideInt<kCombLimbs> x[6];
         bool ok = true;
         for (int k = 0; k < 6 && ok; ++k) {

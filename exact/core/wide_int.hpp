@@ -9,7 +9,7 @@
 // scenes of the paper are proven in proofs-notes/bit-bounds.md.
 #pragma once
 
-#include <gmp.h>
+#include <gmpxx.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -112,8 +112,17 @@ inline int sub_mag(Limb* r, const Limb* a, int na, const Limb* b, int nb) {
 // r = |a| * |b| (r distinct from a, b; room for na + nb limbs); returns the count.
 inline int mul_mag(Limb* r, const Limb* a, int na, const Limb* b, int nb) {
   if (na == 0 || nb == 0) return 0;
-  for (int i = 0; i < na + nb; ++i) r[i] = 0;
-  for (int i = 0; i < na; ++i) {
+  {  // the first row writes r[0 .. nb] (no zeroing pass)
+    Limb2 c = 0;
+    const Limb2 a0 = a[0];
+    for (int j = 0; j < nb; ++j) {
+      c += a0 * b[j];
+      r[j] = static_cast<Limb>(c);
+      c >>= 64;
+    }
+    r[nb] = static_cast<Limb>(c);
+  }
+  for (int i = 1; i < na; ++i) {
     Limb2 c = 0;
     const Limb2 ai = a[i];
     for (int j = 0; j < nb; ++j) {
@@ -264,9 +273,13 @@ void divexact(WideInt<L>& x, const WideInt<LG>& g) {
     mpn_divexact_1(q, x.d, nx, g.d[0]);
     nq = nx;
   } else {
-    Limb r[LG];
-    mpn_tdiv_qr(q, r, 0, x.d, nx, g.d, ng);
-    nq = nx - ng + 1;
+    // mpz_divexact on read-only views (its exact-division algorithm is
+    // faster than a general division; mpn_divexact is not public).
+    mpz_t xv, gv;
+    thread_local mpz_class q_big;
+    mpz_divexact(q_big.get_mpz_t(), mpz_roinit_n(xv, x.d, nx), mpz_roinit_n(gv, g.d, ng));
+    nq = static_cast<int>(mpz_size(q_big.get_mpz_t()));
+    for (int i = 0; i < nq; ++i) q[i] = mpz_getlimbn(q_big.get_mpz_t(), i);
   }
   while (nq > 0 && q[nq - 1] == 0) --nq;
   for (int i = 0; i < nq; ++i) x.d[i] = q[i];

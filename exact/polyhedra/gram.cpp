@@ -101,11 +101,20 @@ bool FilteredGram::negative_point(const std::vector<int>& j, int sigma, std::vec
       },
       minus_one, det, num);
   const FilterSign ds = det.certain_sign();
-  if (decided(ds))
+  if (decided(ds)) {
+    bool all_positive = true;
     for (const auto& v : num) {
       const FilterSign s = v.certain_sign();
       if (decided(s) && s != ds) return false;  // some x_i < 0 for sure
+      all_positive = all_positive && s == ds;
     }
+    // Every x_i = num_i / det > 0 for sure: a witness exists; its exact
+    // coordinates only when asked (proofs-notes/skips.md).
+    if (all_positive && !points) {
+      x.clear();
+      return true;
+    }
+  }
   // Undecided, or a candidate witness: compute it exactly.
   ++fallbacks;
   Int d;

@@ -164,6 +164,9 @@ class FilteredGram {
   bool negative_point(const std::vector<int>& j, int sigma, std::vector<Rat>& x);
   bool zero_point(const std::vector<int>& j, int sigma, std::vector<Rat>& v);
   long fallbacks = 0;  // decisions that needed exact integers
+  // false: negative_point may answer true from the intervals alone, leaving
+  // x empty (the caller needs only whether a witness exists).
+  bool points = true;
   // The enclosure of G_ij of the scaled generators, times 2^-2S (computed in
   // round-to-nearest whatever the caller's mode: a RoundToNearestScope).
   const Interval& enclosure(int i, int j) const { return approx_[static_cast<size_t>(i * n_ + j)]; }

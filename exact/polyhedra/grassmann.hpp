@@ -81,7 +81,8 @@ std::optional<Vec6<typename Gram::F>> find_negative(Gram& m, int sigma, long& su
     ++subsets;
     std::vector<typename Gram::F> x;
     if (!m.negative_point(j, sigma, x)) return false;
-    found = combination(m, j, x);
+    // x empty: the witness exists, its coordinates were not asked for.
+    found = x.empty() ? Vec6<typename Gram::F>{} : combination(m, j, x);
     return true;
   });
   return found;
@@ -163,8 +164,11 @@ void finish_emptiness(Gram& gram, const Generators<T>& g, const std::vector<int>
 }
 }  // namespace grassmann_detail
 
+// points = false: only the verdict (and q_sign, touches) is read, so the
+// witness points may be left as zero vectors where the filters proved that
+// a witness exists (the exact build; the other builds compute them anyway).
 template <class T>
-EmptinessResult<T> decide_emptiness(const Cone<T>& c) {
+EmptinessResult<T> decide_emptiness(const Cone<T>& c, bool points = true) {
   const double tol = c.store->tolerance();
   using namespace grassmann_detail;
   using F = typename Arith<T>::Field;
@@ -183,8 +187,8 @@ EmptinessResult<T> decide_emptiness(const Cone<T>& c) {
                ? c.store->quadric_sign(c.ray_ids[i])
                : Arith<T>::quadric_sign(g[i], tol, c.store->fixed_width(),
                                         c.store->counters.fixed_width_fallbacks);
-    if (q[i] > 0 && !out.positive) out.positive = to_field(g[i]);
-    if (q[i] < 0 && !out.negative) out.negative = to_field(g[i]);
+    if (q[i] > 0 && !out.positive) out.positive = points ? to_field(g[i]) : Vec6<F>{};
+    if (q[i] < 0 && !out.negative) out.negative = points ? to_field(g[i]) : Vec6<F>{};
   }
   if (out.positive && out.negative) {
     out.verdict = Emptiness::NonEmpty;
@@ -195,6 +199,7 @@ EmptinessResult<T> decide_emptiness(const Cone<T>& c) {
   if constexpr (std::is_same_v<T, Int>) {
     if (c.store->filter()) {
       auto gram = make_filtered_gram(c, g);
+      gram.points = points;
       finish_emptiness(gram, g, q, out);
       return out;
     }

@@ -10,7 +10,8 @@ const char* to_string(SkeletonDisagreement::Kind k) {
 }
 
 template <class T>
-EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node) {
+EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node,
+                                         bool points) {
   const auto start = std::chrono::steady_clock::now();
   Node& n = tree.nodes[static_cast<size_t>(node)];
   EmptinessResult<T> r;
@@ -20,7 +21,7 @@ EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std
         ++rays_on_quadric;
         break;
       }
-    r = decide_emptiness(cone);
+    r = decide_emptiness(cone, points);
     ++emptiness_tests;
     n.emptiness = r.verdict;
     copositivity_subsets += r.subsets;
@@ -44,7 +45,7 @@ EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std
   return r;
 }
 
-template EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>&, PspTree&, std::int32_t);
-template EmptinessResult<double> LeafAnalysis::analyse(const Cone<double>&, PspTree&, std::int32_t);
+template EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>&, PspTree&, std::int32_t, bool);
+template EmptinessResult<double> LeafAnalysis::analyse(const Cone<double>&, PspTree&, std::int32_t, bool);
 
 }  // namespace psp

@@ -39,9 +39,11 @@ struct LeafAnalysis {
   double seconds = 0;
 
   // Returns the complete test's answer (verdict Unknown when not run).
-  // Instantiated for Int (exact) and double (the float build).
+  // points = false: the caller reads only the verdicts, so the witness
+  // points may be left unset (decide_emptiness). Instantiated for Int
+  // (exact) and double (the float build).
   template <class T>
-  EmptinessResult<T> analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node);
+  EmptinessResult<T> analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node, bool points = true);
 };
 
 }  // namespace psp

@@ -31,7 +31,8 @@ class RayEngineT {
   Cell root(const PspTree& t);
   Side decide(Cell& cell, int line);
   void split(const Cell& parent, int line, Cell& positive, Cell& negative);
-  void at_leaf(Cell& cell, PspTree& tree, int node) { leaves.analyse(cell, tree, node); }
+  // Only the verdict is kept: no witness points (the certifying engine asks for them).
+  void at_leaf(Cell& cell, PspTree& tree, int node) { leaves.analyse(cell, tree, node, false); }
   void begin_node(int) {}
   void end_node(Cell&, PspTree&, int) {}
   bool leaf_cells_needed() const { return leaves.options.emptiness || leaves.options.skeleton; }
