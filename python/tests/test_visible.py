@@ -106,3 +106,84 @@ def test_certified_answers_and_the_independent_checker(tmp_path):
     (tmp_path / "query.pspquery").write_text(hidden.files["query.pspquery"].replace("HIDDEN", "VISIBLE"))
     refused = psp.check_visible(tmp_path)
     assert not refused.verified and "REJECTED" in refused.message
+
+
+def test_a_certified_pvs_is_verified_and_a_tampered_one_refused(tmp_path):
+    scene = psp.load_scene(ROOT / "tests" / "data" / "hidden_square.off")
+    under = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    one = tmp_path / "source"
+    entries = psp.pvs(scene, source=under, certify=one)
+    assert [e.visible for e in entries] == [True, False] and all(e.certified for e in entries)
+    assert sorted(p.name for p in (one / "objects").iterdir()) == [
+        "0.pspquery", "0.pspvcert", "1.pspquery", "1.pspvcert"]
+    verdict = psp.check_pvs(one)
+    assert verdict and (verdict.visible, verdict.hidden) == (1, 1), verdict.message
+    # Uncertified PVS: no .certified, nothing written.
+    assert psp.pvs(scene, source=under)[0].certified is None
+    # A view cell: cell 0 of the --cells layout; the HIDDEN square needs all six faces.
+    cells = tmp_path / "cell"
+    seen = psp.pvs(scene, cell=((1, 1, 1), (9, 9, 4)), certify=str(cells))
+    assert [e.visible for e in seen] == [True, False]
+    faces = sorted(p.name for p in (cells / "cells" / "0" / "objects").iterdir() if p.name.startswith("1."))
+    assert len(faces) == 12
+    assert psp.check_pvs(cells).verified
+    # The checker is independent: a proof claimed for the wrong answer is refused, naming the file.
+    q = one / "objects" / "1.pspquery"
+    q.write_text(q.read_text().replace("HIDDEN", "VISIBLE"))
+    refused = psp.check_pvs(one)
+    assert not refused and refused.rejected and "1.pspquery" in refused.rejected[0][0] + refused.message
+    # Another scene's PVS is not overwritten.
+    other = psp.scene_from_polygons([[(0, 0, 5), (10, 0, 5), (0, 10, 5)]])
+    with pytest.raises(ValueError):
+        psp.pvs(other, source=under, certify=one)
+    with pytest.raises(ValueError):
+        psp.pvs(scene, source=under, certify="")
+
+
+def test_a_time_limit_stops_visible_and_pvs(tmp_path):
+    scene = psp.load_scene(ROOT / "tests" / "data" / "hidden_square.off")
+    under = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    # A deadline already gone by the search's first cell stops it: no answer.
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.visible(scene, 1, source=under, time_limit=1e-12)
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.visible(scene, 1, window="0,0,10,10,0", time_limit=1e-12)
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.pvs(scene, source=under, time_limit=1e-12, jobs=2)
+    with pytest.raises(psp.QueryLimitExceeded):
+        psp.pvs(scene, cell=((1, 1, 1), (9, 9, 4)), time_limit=1e-12)
+    # A generous one changes nothing.
+    assert not psp.visible(scene, 1, source=under, time_limit=60).visible
+    assert [e.visible for e in psp.pvs(scene, source=under, time_limit=60)] == [True, False]
+    for bad in (-1, float("nan"), float("inf")):
+        with pytest.raises(ValueError):
+            psp.visible(scene, 1, source=under, time_limit=bad)
+
+
+def test_ctrl_c_interrupts_a_long_pvs(tmp_path):
+    # A 1,000-box city's PVS runs for many seconds; SIGINT after 0.3 s must
+    # raise KeyboardInterrupt within a second or so, not after the PVS.
+    import signal
+    import subprocess
+    import sys
+    import time
+    city = tmp_path / "city.off"
+    subprocess.run([__import__("os").environ.get("PSP_CLI", "psp"), "gen", "--city", "1000", "-o", str(city)],
+                   check=True)
+    script = ("import psp, sys, time\n"
+              "s = psp.load_scene(sys.argv[1])\n"
+              "print('ready', flush=True)\n"
+              "t = time.monotonic()\n"
+              "try:\n"
+              "    psp.pvs(s)\n"
+              "    print('finished')\n"
+              "except KeyboardInterrupt:\n"
+              "    print('interrupted %.3f' % (time.monotonic() - t))\n")
+    p = subprocess.Popen([sys.executable, "-c", script, str(city)], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(0.3)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert out.startswith("interrupted"), out
+    assert time.monotonic() - sent < 10
