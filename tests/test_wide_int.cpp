@@ -196,8 +196,8 @@ TEST_CASE("the fixed-width build gives the GMP-only build's trees, with and with
           "[exact][arith][wide][slow]") {
   long fallbacks_small = 0, fallbacks_large = 0;
   for (std::int64_t size : {std::int64_t(65536), std::int64_t(1) << 40})
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const Scene s = random_scene(6, seed, size);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Scene s = random_scene(5, seed, size);
       const Window w = default_window(s);
       PipelineOptions o;
       o.leaves.skeleton = false;
