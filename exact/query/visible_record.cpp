@@ -4,6 +4,28 @@
 
 namespace psp {
 
+void VisibleRecorder::begin_piece() {
+  done_ += out_.str();
+  out_.str("");
+  out_.clear();
+  at_piece_ = cells_.stats;
+}
+
+void VisibleRecorder::discard_piece() {
+  out_.str("");
+  out_.clear();
+  cells_.stats = at_piece_;
+}
+
+void VisibleRecorder::cut(int face, int polygon, const Vec3& n, const Rat& c) {
+  done_ += out_.str();
+  out_.str("");
+  out_.clear();
+  done_ += "cut " + std::to_string(face) + ' ' + std::to_string(polygon) + ' ' + to_string(n.x) + ' ' +
+           to_string(n.y) + ' ' + to_string(n.z) + ' ' + to_string(c) + '\n';
+  at_piece_ = cells_.stats;
+}
+
 void VisibleRecorder::begin_tree(int face, int sigma) {
   out_ << "tree " << face << ' ' << (sigma > 0 ? '+' : '-') << '\n';
 }
@@ -53,6 +75,13 @@ void VisibleRecorder::blocked(const Cone<Int>& cell, int polygon, const Polygon&
   for (size_t i = 0; i < edges.size(); ++i)
     out_ << "side " << i << ' ' << farkas(cell, s > 0 ? edges[i] : negated(edges[i])) << '\n';
   out_ << "before " << farkas(cell, separator) << '\n';
+}
+
+void VisibleRecorder::blocked_tie(const Cone<Int>& cell, int polygon, const std::vector<Vec6<Int>>& edges) {
+  const int s = classify(cell, Hyperplane<Int>(edges[0])) == Side::Positive ? 1 : -1;
+  out_ << "blocked " << polygon << ' ' << (s > 0 ? '+' : '-') << " tie\n";
+  for (size_t i = 0; i < edges.size(); ++i)
+    out_ << "side " << i << ' ' << farkas(cell, s > 0 ? edges[i] : negated(edges[i])) << '\n';
 }
 
 void VisibleRecorder::empty(const Cone<Int>& cell, const EmptinessResult<Int>& r) {
