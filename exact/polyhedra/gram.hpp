@@ -153,8 +153,10 @@ class PlainGram {
 class FilteredGram {
  public:
   using F = Rat;
-  // approx[i]: the enclosure of generator i scaled by 2^-s_i; bits[i] = s_i.
-  FilteredGram(const Generators<Int>& g, const std::vector<std::array<Interval, 6>>& approx,
+  // approx[i]: generator i scaled by 2^-s_i and rounded to doubles, each
+  // coordinate within a relative 2^-52 (plus 2^-1073) of the exact one (the
+  // vector store's Filter<Int>::approx); bits[i] = s_i.
+  FilteredGram(const Generators<Int>& g, const std::vector<std::array<double, 6>>& approx,
                const std::vector<long>& bits);
   int size() const { return n_; }
   Vec6<Rat> generator(int i) const;  // the scaled generator
@@ -162,6 +164,9 @@ class FilteredGram {
   bool negative_point(const std::vector<int>& j, int sigma, std::vector<Rat>& x);
   bool zero_point(const std::vector<int>& j, int sigma, std::vector<Rat>& v);
   long fallbacks = 0;  // decisions that needed exact integers
+  // false: negative_point may answer true from the intervals alone, leaving
+  // x empty (the caller needs only whether a witness exists).
+  bool points = true;
   // The enclosure of G_ij of the scaled generators, times 2^-2S (computed in
   // round-to-nearest whatever the caller's mode: a RoundToNearestScope).
   const Interval& enclosure(int i, int j) const { return approx_[static_cast<size_t>(i * n_ + j)]; }

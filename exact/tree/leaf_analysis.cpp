@@ -21,17 +21,18 @@ void LeafAnalysis::absorb(const LeafAnalysis& o) {
 }
 
 template <class T>
-EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node) {
+EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std::int32_t node,
+                                         bool points) {
   const auto start = std::chrono::steady_clock::now();
   Node& n = tree.nodes[static_cast<size_t>(node)];
   EmptinessResult<T> r;
   if (options.emptiness) {
     for (size_t i = 0; i < cone.ray_count(); ++i)
-      if (Arith<T>::sign(grassmann(cone.ray(i)), cone.store->tolerance()) == 0) {
+      if (cone.store->quadric_sign(cone.ray_ids[i]) == 0) {
         ++rays_on_quadric;
         break;
       }
-    r = decide_emptiness(cone);
+    r = decide_emptiness(cone, points);
     ++emptiness_tests;
     n.emptiness = r.verdict;
     copositivity_subsets += r.subsets;
@@ -55,7 +56,7 @@ EmptinessResult<T> LeafAnalysis::analyse(const Cone<T>& cone, PspTree& tree, std
   return r;
 }
 
-template EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>&, PspTree&, std::int32_t);
-template EmptinessResult<double> LeafAnalysis::analyse(const Cone<double>&, PspTree&, std::int32_t);
+template EmptinessResult<Int> LeafAnalysis::analyse(const Cone<Int>&, PspTree&, std::int32_t, bool);
+template EmptinessResult<double> LeafAnalysis::analyse(const Cone<double>&, PspTree&, std::int32_t, bool);
 
 }  // namespace psp
