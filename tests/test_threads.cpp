@@ -26,7 +26,7 @@ std::string counts(const PipelineResult& r) {
   std::ostringstream s;
   s << "cut_tests " << r.cut_tests << " lp " << r.lp_calls << " dd " << r.dd_steps << " witnesses "
     << r.cuts_decided_by_witnesses << " skipped " << r.skipped_splits << " signs " << r.signs.filtered << '/'
-    << r.signs.exact << '/' << r.signs.zeros << " leaves " << r.leaves.emptiness_tests << '/'
+    << r.signs.exact << '/' << r.signs.zeros << '/' << r.signs.fixed_width_fallbacks << " leaves " << r.leaves.emptiness_tests << '/'
     << r.leaves.empty_leaves << '/' << r.leaves.touching_leaves << '/' << r.leaves.copositivity_subsets << '/'
     << r.leaves.rays_on_quadric << '/' << r.leaves.skeleton_tests << '/' << r.leaves.skeleton_not_applicable
     << " disagreements";
@@ -105,6 +105,17 @@ TEST_CASE("threads: a larger scene (n = 9), many hand-overs, the same tree and c
   PipelineOptions o;
   const long hand_overs = same_for_all_threads(random_scene(9, 4), o, false);
   CHECK(hand_overs >= 3);
+}
+
+TEST_CASE("threads: large coordinates (fixed-width fallbacks) give the same tree and the same counts",
+          "[exact][tree][threads]") {
+  // S = 2^40: the fixed-width integers overflow and fall back to GMP; the
+  // fallbacks of every task add up to the serial build's.
+  const Scene s = random_scene(6, 2, std::int64_t(1) << 40);
+  PipelineOptions o;
+  const Built serial = build(s, o, 1, false);
+  REQUIRE(serial.r.signs.fixed_width_fallbacks > 0);
+  CHECK(same_for_all_threads(s, o, false) > 0);
 }
 
 TEST_CASE("threads: the float build and the unfiltered exact build are the same for every thread count",

@@ -109,6 +109,12 @@ struct SignCounters {
   // Exact operations of the double-description step and the leaf analysis
   // that did not fit the fixed-width integers and ran in GMP instead.
   long fixed_width_fallbacks = 0;
+  // A parallel build's tasks each count their own; the totals add up.
+  SignCounters& operator+=(const SignCounters& o) {
+    filtered += o.filtered, exact += o.exact, zeros += o.zeros;
+    fixed_width_fallbacks += o.fixed_width_fallbacks;
+    return *this;
+  }
 };
 
 template <class T>

@@ -93,11 +93,7 @@ void RayEngineT<T>::absorb(const RayEngineT<T>& other) {
   cut_tests += other.cut_tests;
   dd_steps += other.dd_steps;
   leaves.absorb(other.leaves);
-  SignCounters& c = store_->counters;
-  const SignCounters& o = other.store_->counters;
-  c.filtered += o.filtered;
-  c.exact += o.exact;
-  c.zeros += o.zeros;
+  store_->counters += other.store_->counters;
 }
 
 template class RayEngineT<Int>;
