@@ -139,6 +139,12 @@ std::string file_text(const std::string& path) {
   return s.str();
 }
 
+Polygon quad(Rat x0, Rat y0, Rat x1, Rat y1, Rat z) {
+  Polygon p;
+  p.vertices = {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
+  return p;
+}
+
 Scene walled_box() {
   Scene s;
   auto quad = [&](Point3 a, Point3 b, Point3 c, Point3 d) { s.polygons.push_back(polygon_of({a, b, c, d})); };

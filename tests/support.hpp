@@ -71,6 +71,9 @@ std::string file_text(const std::string& path);
 // quads (objects 0..8); object 9 above the hole, object 10 beside the box.
 Scene walled_box();
 
+// The square [x0, x1] x [y0, y1] at height z, counter-clockwise from +z.
+Polygon quad(Rat x0, Rat y0, Rat x1, Rat y1, Rat z);
+
 // One of the 48 exact orthogonal maps of space: permute the axes, flip signs.
 struct Frame {
   int axis[3];

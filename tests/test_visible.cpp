@@ -18,6 +18,7 @@
 #include <set>
 
 using namespace psp;
+using psp::test::quad;
 
 namespace {
 
@@ -37,12 +38,6 @@ void check_witness(const Scene& scene, const Window& w, int face, const VisibleA
   CHECK(hit.polygon == face);
   CHECK(hit.t == 1);
   CHECK_FALSE(hit.tie);
-}
-
-Polygon quad(Rat x0, Rat y0, Rat x1, Rat y1, Rat z) {
-  Polygon p;
-  p.vertices = {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
-  return p;
 }
 
 }  // namespace

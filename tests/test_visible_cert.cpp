@@ -4,6 +4,7 @@
 // VISIBLE by its witness -- on every adversarial aperture in both poses and
 // on random scenes with a blocking square, with the skips on and off.
 #include "visible_cert_support.hpp"
+#include "support.hpp"
 
 #include "exact/core/query_scenes.hpp"
 #include "exact/core/random_scene.hpp"
@@ -16,12 +17,6 @@ using namespace psp;
 using namespace psp::test;
 
 namespace {
-
-Polygon quad(Rat x0, Rat y0, Rat x1, Rat y1, Rat z) {
-  Polygon p;
-  p.vertices = {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
-  return p;
-}
 
 // Certifies and checks one query; returns the verdict's answer.
 std::string certified_answer(const Scene& scene, const Source& source, const std::vector<int>& target,

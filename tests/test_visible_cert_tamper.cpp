@@ -3,6 +3,7 @@
 // reason (the message names it); malformed, truncated and oversized files
 // are rejected as malformed; and the checker's work stays within its budget.
 #include "visible_cert_support.hpp"
+#include "support.hpp"
 
 #include "exact/core/random_scene.hpp"
 #include "exact/core/source.hpp"
@@ -16,12 +17,6 @@ using namespace psp;
 using namespace psp::test;
 
 namespace {
-
-Polygon quad(Rat x0, Rat y0, Rat x1, Rat y1, Rat z) {
-  Polygon p;
-  p.vertices = {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
-  return p;
-}
 
 // Two walls at depths 5 and 11/2 overlapping by 1/2: together they hide the
 // square (face 2), neither alone does, so the trees split and both block.

@@ -21,12 +21,6 @@ using namespace psp::test;
 
 namespace {
 
-Polygon quad(Rat x0, Rat y0, Rat x1, Rat y1, Rat z) {
-  Polygon p;
-  p.vertices = {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
-  return p;
-}
-
 // A wall in the plane x = a, over y in [y0, y1] and z in [5, 15].
 Polygon wall_x(Rat a, Rat y0 = -1, Rat y1 = 11) {
   Polygon p;

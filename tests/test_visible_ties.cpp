@@ -22,12 +22,6 @@ using namespace psp::test;
 
 namespace {
 
-Polygon quad(Rat x0, Rat y0, Rat x1, Rat y1, Rat z) {
-  Polygon p;
-  p.vertices = {{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
-  return p;
-}
-
 const Source& under() {
   static const Source s = make_source({{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}});
   return s;
