@@ -1,5 +1,7 @@
 #include "checker/visible_geometry.hpp"
 
+#include "exact/core/source.hpp"
+
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -91,27 +93,9 @@ std::optional<std::string> plane_defect(const Polygon& first, const Polygon& sec
 }
 
 std::optional<Polygon> part_above_plane(const Polygon& polygon, const Rat n[3], const Rat& c) {
-  const auto& v = polygon.vertices;
-  std::vector<Rat> h;
-  bool above = false;
-  for (const auto& x : v) {
-    h.push_back(n[0] * x.x + n[1] * x.y + n[2] * x.z - c);
-    above = above || h.back() > 0;
-  }
-  if (!above) return std::nullopt;
-  Polygon out;
-  out.source_line = polygon.source_line;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const size_t j = (i + 1) % v.size();
-    if (h[i] >= 0) out.vertices.push_back(v[i]);
-    if ((h[i] > 0 && h[j] < 0) || (h[i] < 0 && h[j] > 0)) {
-      // h is affine along the edge: zero at t = h_i / (h_i - h_j), in (0, 1).
-      const Rat t = h[i] / (h[i] - h[j]);
-      out.vertices.push_back(
-          {v[i].x + t * (v[j].x - v[i].x), v[i].y + t * (v[j].y - v[i].y), v[i].z + t * (v[j].z - v[i].z)});
-    }
-  }
-  return out;
+  // Core's exact Sutherland-Hodgman step (as beyond_source uses it): the
+  // same vertex order the format spells out.
+  return clip_to_halfspace(polygon, Vec3{n[0], n[1], n[2]}, c);
 }
 
 }  // namespace psp::check
