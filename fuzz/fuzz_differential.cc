@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 namespace {
@@ -38,7 +39,12 @@ psp::fuzz::FuzzScene from_bytes(const std::uint8_t* data, std::size_t size) {
     for (const auto& p : s.scene.polygons) touches = touches || psp::triangles_touch(p, t);
     if (!touches) s.scene.polygons.push_back(t);
   }
-  if (!s.scene.polygons.empty()) s.window = psp::default_window(s.scene);
+  if (s.scene.polygons.empty()) return s;
+  try {
+    s.window = psp::default_window(s.scene);
+  } catch (const std::invalid_argument&) {
+    s.scene.polygons.clear();  // a box flat in x or y has no default window (SPEC §2): nothing to build
+  }
   return s;
 }
 
