@@ -340,6 +340,14 @@ const std::vector<Interval3>& VisibilityQuery::beyond_vertices(int k) const {
   return beyond_[static_cast<size_t>(k)] == 2 ? clipped(k).vertices : geometry_->vertices(k);
 }
 
+bool VisibilityQuery::in_face_plane(int face, int k) const {
+  const Polygon& o = beyond(k);
+  const auto& iv = beyond_vertices(k);
+  for (size_t i = 0; i < iv.size(); ++i)
+    if (geometry_->side(face, o.vertices[i], iv[i]) != 0) return false;
+  return true;
+}
+
 bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p, const Point3& q) const {
   if (!strictly_inside(source_, p) || !(height_above(source_, q) > 0)) return false;
   int face = -1;
@@ -356,12 +364,8 @@ bool VisibilityQuery::is_witness(const std::vector<int>& target, const Point3& p
   // at most: a tie within the target (a duplicate face of one object), so
   // the face is still a first hit. Any other polygon it meets is in front.
   auto tied_in_target = [&](int k) {
-    if (!beyond_[static_cast<size_t>(k)] || std::find(target.begin(), target.end(), k) == target.end()) return false;
-    const Polygon& o = beyond(k);
-    const auto& iv = beyond_vertices(k);
-    for (size_t i = 0; i < iv.size(); ++i)
-      if (geometry_->side(face, o.vertices[i], iv[i]) != 0) return false;
-    return true;
+    return beyond_[static_cast<size_t>(k)] && std::find(target.begin(), target.end(), k) != target.end() &&
+           in_face_plane(face, k);
   };
   for (const int k : near)
     if (!in_plane_[static_cast<size_t>(k)] && k != face && geometry_->segment_meets(k, p, q, ip, iq) &&
@@ -483,15 +487,6 @@ void VisibilityQuery::search_piece(const std::vector<int>& target, int face, con
   const long back_faces_before = st.back_faces;
   Search s(source_, piece, face, options_, st, recorder);
   long kept = 0;
-  // The piece lies in the face's plane: an occluder with every vertex in
-  // it is coplanar (Search::add), which intervals mostly rule out.
-  auto coplanar_with_face = [&](int k) {
-    const Polygon& o = beyond(k);
-    const auto& iv = beyond_vertices(k);
-    for (size_t i = 0; i < iv.size(); ++i)
-      if (geometry_->side(face, o.vertices[i], iv[i]) != 0) return false;
-    return true;
-  };
   auto consider = [&](int k) {
     if (k == face || !beyond_[static_cast<size_t>(k)]) return;  // the target's other faces occlude too
     if (drop_back_faces && back_face_[static_cast<size_t>(k)]) {
@@ -500,7 +495,8 @@ void VisibilityQuery::search_piece(const std::vector<int>& target, int face, con
     }
     ++kept;
     const auto& edges = beyond_[static_cast<size_t>(k)] == 2 ? clipped_edges(k) : geometry_->edges(k);
-    if (!coplanar_with_face(k)) s.add(k, beyond(k), edges);
+    // The piece lies in the face's plane: intervals mostly show an occluder is not.
+    if (!in_face_plane(face, k)) s.add(k, beyond(k), edges);
     // In the face's plane: a tie for the lines through both. Another face
     // of the target shares the first hit, so it never blocks; any other
     // polygon blocks the lines through its interior (Occluder::tie).
