@@ -224,6 +224,10 @@ Window window_below(const Scene& s) {
       lo = Point3{std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
       hi = Point3{std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
     }
+  // A scene flat in x or y (one wall of a box) would give a window of no
+  // area, which is no source: widen that side by 1 each way.
+  if (lo.x == hi.x) lo.x -= 1, hi.x += 1;
+  if (lo.y == hi.y) lo.y -= 1, hi.y += 1;
   return Window{lo.x, lo.y, hi.x, hi.y, lo.z - std::max(Rat(1), Rat((hi.z - lo.z) / 4))};
 }
 

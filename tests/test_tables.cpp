@@ -2,6 +2,7 @@
 // line uses it, and the rows that name files name files that exist.
 #include "support.hpp"
 
+#include "exact/core/source.hpp"
 #include "exact/core/trims.hpp"
 #include "exact/tools/pipeline.hpp"
 #include "exact/tools/theorems.hpp"
@@ -46,6 +47,22 @@ TEST_CASE("tables: every fuzz family makes a valid scene of its own name", "[tab
     for (const auto& p : s.scene.polygons) CHECK_FALSE(polygon_defect(p).has_value());
   }
   CHECK_THROWS_AS(fuzz::make_scene("nope", 1), std::invalid_argument);
+}
+
+// A family's window is the build's source: one of no area makes the exact
+// build throw, which the fuzzer reports as a bug of the build. The city's
+// first face alone is a vertical wall (flat in x or y), which did this;
+// seed 2924558509273922561 is the libFuzzer input that found it.
+TEST_CASE("tables: every fuzz family's window is a valid source at every small size", "[tables][fuzz]") {
+  std::vector<std::uint64_t> seeds = {2924558509273922561ull};
+  for (std::uint64_t s = 1; s <= 40; ++s) seeds.push_back(s);
+  for (const auto& f : fuzz::families())
+    for (int size = 1; size <= 4; ++size)
+      for (const std::uint64_t seed : seeds) {
+        const fuzz::FuzzScene s = fuzz::make_scene(f.name, seed, size);
+        INFO(f.name << " seed " << seed << " size " << size);
+        CHECK_NOTHROW(source_of(s.window));
+      }
 }
 
 TEST_CASE("tables: every theorem runs through its row and names a proof note that exists", "[tables]") {
