@@ -28,7 +28,8 @@ int cmd_fuzz_query(int argc, char** argv) {
   if (args.has("help")) {
     std::cout << "usage: psp fuzz --query [--seconds S] [--seed K] [--max-cases N] [--samples N] [--json]\n"
                  "Random from-region queries (every aperture in random poses, random triangles from random\n"
-                 "source polygons, walls piercing a target, small terrains and cities) answered by psp visible / pvs and checked\n"
+                 "source polygons, walls piercing a target, polygons in the target's plane (ties), small terrains and cities)\n"
+                 "answered by psp visible / pvs and checked\n"
                  "against known answers, exact ray shooting of witnesses and sampled clear segments, and\n"
                  "against the answers with shaft culling and early exit off. Exit 1 on any finding.\n"
               << Args::usage(specs) << kExitCodesHelp;
@@ -59,13 +60,13 @@ int cmd_fuzz_query(int argc, char** argv) {
     j.add("seed", static_cast<long>(o.seed)).add("cases", r.cases).add("targets", r.targets)
         .add("visible", r.visible).add("hidden", r.hidden).add("known", r.known).add("samples", r.samples)
         .add("free_samples", r.free_samples).add("visible_sampled", r.visible_sampled)
-        .add("certificates", r.certificates).add("cut_certificates", r.cut_certificates).add("certificate_bytes", r.certificate_bytes).add("seconds", r.seconds).raw("findings", findings);
+        .add("certificates", r.certificates).add("cut_certificates", r.cut_certificates).add("tie_certificates", r.tie_certificates).add("certificate_bytes", r.certificate_bytes).add("seconds", r.seconds).raw("findings", findings);
     std::cout << j.str() << '\n';
   } else {
     std::cout << "fuzz --query: " << r.cases << " cases, " << r.targets << " targets (" << r.visible << " VISIBLE, "
                << r.hidden << " HIDDEN, " << r.known << " known by construction), " << r.samples
               << " sampled segments (confirming " << r.visible_sampled << " VISIBLE), " << r.certificates
-              << " certificates checked (" << r.cut_certificates << " with cut targets), " << r.findings.size() << " findings, " << r.seconds << " s\n";
+              << " certificates checked (" << r.cut_certificates << " with cut targets, " << r.tie_certificates << " with ties), " << r.findings.size() << " findings, " << r.seconds << " s\n";
     for (const auto& f : r.findings) std::cout << "finding (" << f.kind << "): " << f.what << '\n';
   }
   return r.findings.empty() ? kExitOk : kExitRejected;

@@ -171,11 +171,96 @@ Case crossing_case(SplitMix64& g) {
   return c;
 }
 
-// Is [p, q] clear: the first closed polygon from p towards q is the face
-// at q itself, touching nothing else there? (Exact ray shooting.)
-bool clear(const Scene& scene, const Point3& p, const Point3& q, int face) {
-  const RayHit hit = first_closed_hit(scene, p, Point3{q.x - p.x, q.y - p.y, q.z - p.z});
-  return hit.polygon == face && hit.t == 1 && !hit.tie;
+// Polygons in the target face's own plane (SPEC §8's ties; proofs-notes/
+// visible-certificates.md, "Ties"): the target, then one to three coplanar
+// occluders -- a duplicate (either orientation), one covering it, one
+// overlapping it, one sharing its edge, one apart -- and sometimes a ledge
+// below; the plane tilted at random. HIDDEN answers carry "blocked O s
+// tie" facts; a duplicate or a cover makes the first target HIDDEN by
+// construction. Every face is a target, and the target with its
+// duplicate is one object (which is VISIBLE: faces of one object never tie).
+Case tie_case(SplitMix64& g) {
+  Case c;
+  const Rat a(g.uniform(-2, 2)), b(g.uniform(-2, 2));
+  auto at = [&](const Rat& x, const Rat& y) { return Point3{x, y, 10 + (a * x + b * y) / 8}; };
+  auto rect = [&](const Rat& x0, const Rat& y0, const Rat& x1, const Rat& y1, bool reversed) {
+    Polygon p;
+    p.vertices = {at(x0, y0), at(x1, y0), at(x1, y1), at(x0, y1)};
+    if (reversed) std::reverse(p.vertices.begin(), p.vertices.end());
+    return p;
+  };
+  const Rat x0(g.uniform(2, 6)), y0(g.uniform(2, 6)), x1 = x0 + g.uniform(2, 6), y1 = y0 + g.uniform(2, 6);
+  c.scene.polygons.push_back(rect(x0, y0, x1, y1, false));
+  if (g.uniform(0, 2) == 0) {  // a triangle target: half of the rectangle
+    c.scene.polygons[0].vertices.pop_back();
+  }
+  const int occluders = static_cast<int>(g.uniform(1, 3));
+  std::string what;
+  int duplicate = -1;
+  for (int k = 0; k < occluders; ++k) {
+    const int kind = static_cast<int>(g.uniform(0, 4));
+    const bool rev = g.uniform(0, 1) == 1;
+    const Rat d(g.uniform(1, 3));
+    switch (kind) {
+      case 0: {  // a duplicate, either orientation
+        Polygon p = c.scene.polygons[0];
+        if (rev) std::reverse(p.vertices.begin(), p.vertices.end());
+        duplicate = static_cast<int>(c.scene.polygons.size());
+        c.scene.polygons.push_back(p);
+        what += ",duplicate";
+        c.expected = Expected::Hidden;
+        break;
+      }
+      case 1:
+        c.scene.polygons.push_back(rect(x0 - d, y0 - d, x1 + d, y1 + 1, rev));
+        what += ",cover";
+        c.expected = Expected::Hidden;
+        break;
+      case 2:
+        c.scene.polygons.push_back(rect(x0 + 1, y0 - d, x1 + d, y1 - 1, rev));
+        what += ",overlap";
+        break;
+      case 3:
+        c.scene.polygons.push_back(rect(x1, y0, x1 + d, y1, rev));
+        what += ",shared-edge";
+        break;
+      default:
+        c.scene.polygons.push_back(rect(x1 + 1, y0, x1 + 1 + d, y1 + d, rev));
+        what += ",apart";
+        break;
+    }
+  }
+  if (g.uniform(0, 1)) {  // a ledge below, off the plane, over part of the target
+    Polygon p;
+    const Rat h(g.uniform(4, 7)), lx = x0 + g.uniform(-2, 2);
+    p.vertices = {{lx, y0 - 4, h}, {lx + 6, y0 - 4, h}, {lx + 6, y1 + 4, h}, {lx, y1 + 4, h}};
+    c.scene.polygons.push_back(p);
+    what += ",ledge";
+  }
+  const Rat sx(g.uniform(-4, 10)), sy(g.uniform(-4, 10)), size(g.uniform(1, 8));
+  c.source = make_source({{sx, sy, 0}, {sx + size, sy, 0}, {sx + size, sy + size, 0}, {sx, sy + size, 0}});
+  for (int f = 0; f < static_cast<int>(c.scene.polygons.size()); ++f) c.targets.push_back({f});
+  if (duplicate > 0) c.targets.push_back({0, duplicate});
+  c.name = "ties " + what.substr(1) + ", tilt " + a.get_str() + "," + b.get_str() + ", source " + to_string(c.source);
+  return c;
+}
+
+// Is [p, q] clear: q on the face (exact ray shooting at the face alone),
+// and no closed polygon outside the target object meets the segment (SPEC
+// §8: a tie among the target's own faces is a first hit in the target; a
+// tie with any other polygon is not).
+bool clear(const Scene& scene, const Point3& p, const Point3& q, int face, const std::vector<int>& target) {
+  const Point3 d{q.x - p.x, q.y - p.y, q.z - p.z};
+  Scene alone, others;
+  for (int k = 0; k < static_cast<int>(scene.polygons.size()); ++k) {
+    if (k == face) alone.polygons.push_back(scene.polygons[static_cast<size_t>(k)]);
+    if (std::find(target.begin(), target.end(), k) == target.end())
+      others.polygons.push_back(scene.polygons[static_cast<size_t>(k)]);
+  }
+  const RayHit at_face = first_closed_hit(alone, p, d);
+  if (at_face.polygon != 0 || at_face.t != 1) return false;
+  const RayHit other = first_closed_hit(others, p, d);
+  return other.polygon < 0 || other.t > 1;
 }
 
 std::vector<Point3> vertices(const Polygon& p) { return p.vertices; }
@@ -221,7 +306,7 @@ class Runner {
                                 to_string(c.expected) + " by construction");
       }
       if (a.visible) {
-        if (!a.witness || !clear(c.scene, a.witness->first, a.witness->second, a.witness_face) ||
+        if (!a.witness || !clear(c.scene, a.witness->first, a.witness->second, a.witness_face, target) ||
             !strictly_inside(c.source, a.witness->first))
           finding("witness", where + ": the witness fails exact ray shooting");
         // The sampler's power: how many VISIBLE answers it confirms.
@@ -259,7 +344,7 @@ class Runner {
       }
       if (!(height_above(c.source, q) > 0)) continue;
       ++r_.samples;
-      if (clear(c.scene, p, q, face)) {
+      if (clear(c.scene, p, q, face, target)) {
         ++r_.free_samples;
         return true;
       }
@@ -282,6 +367,7 @@ class Runner {
     ++r_.certificates;
     r_.certificate_bytes += static_cast<long>(f.certificate.size());
     if (f.certificate.rfind("PSPVCERT 1.1\n", 0) == 0) ++r_.cut_certificates;
+    if (f.certificate.find(" tie\n") != std::string::npos) ++r_.tie_certificates;
     if (!v.verified)
       finding("certificate", where + ": the checker rejects the certificate: " + v.message);
     else if (v.answer != (a.visible ? "VISIBLE" : "HIDDEN"))
@@ -305,12 +391,13 @@ QueryFuzzReport query_fuzz(const QueryFuzzOptions& options, const std::function<
   for (long i = 0; (options.max_cases == 0 || i < options.max_cases) && elapsed() < options.seconds; ++i) {
     Case c;
     try {
-      switch (i % 8) {
+      switch (i % 9) {
         case 0: case 2: case 4: c = aperture_case(g); break;
         case 1: case 3: c = random_case(g); break;
         case 5: c = crossing_case(g); break;
         case 6: c = terrain_case(g); break;
-        default: c = city_case(g); break;
+        case 7: c = city_case(g); break;
+        default: c = tie_case(g); break;
       }
     } catch (const std::exception& e) {
       r.findings.push_back({"error", "case " + std::to_string(i) + ": the generator failed: " + e.what()});

@@ -1,8 +1,9 @@
 // The from-region query campaign (psp fuzz --query, issue 12): random
 // query scenes -- every adversarial aperture in random poses, random
 // triangles seen from random source polygons, walls piercing a target
-// square (whose proofs cut the target: format 1.1), small terrains and
-// cities --
+// square (whose proofs cut the target: format 1.1), polygons in the
+// target's own plane (ties: duplicates, covers, overlaps, shared edges),
+// small terrains and cities --
 // answered by psp::visible / psp::pvs and checked against what needs none
 // of their code:
 //   * the answer an aperture has by construction (docs/query-scenes.md);
@@ -42,6 +43,7 @@ struct QueryFuzzReport {
   long visible_sampled = 0;  // VISIBLE answers a clear sampled segment confirms (the sampler's power)
   long certificates = 0, certificate_bytes = 0;  // checked by the independent checker
   long cut_certificates = 0;  // ... of them with a target face cut by a crossing occluder (format 1.1)
+  long tie_certificates = 0;  // ... of them with a line blocked by a polygon in the target's plane (a tie)
   std::vector<QueryFinding> findings;
   double seconds = 0;
 };

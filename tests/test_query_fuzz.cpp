@@ -20,6 +20,8 @@ TEST_CASE("query fuzz: no findings, and the sampler confirms VISIBLE answers", "
   CHECK(r.known >= 12);
   // The crossing walls' family: certificates that cut target faces, verified.
   CHECK(r.cut_certificates > 0);
+  // The ties' family: lines blocked by polygons in the target's plane.
+  CHECK(r.tie_certificates > 0);
   // A HIDDEN answer is contradicted when a sample is clear; on VISIBLE
   // answers the same sampler finds one nearly always.
   CHECK(r.visible_sampled * 10 >= r.visible * 8);
