@@ -10,7 +10,9 @@
 // / 2). Byte 0 odd: up to 3 triangles of the following bytes, 9 per
 // triangle (x, y in 0..255, z in 1..64, above the default window); invalid
 // triangles and triangles that touch an earlier one are left out. Scenes of
-// more than 24 vertices are skipped (a fuzz target must be fast).
+// more than 12 vertices are skipped (a fuzz target must be fast: three
+// polygons of 24 vertices took 93 s and 2 GiB under ASan, libFuzzer's
+// out-of-memory limit; psp fuzz runs the larger scenes).
 #include "exact/core/random_scene.hpp"
 #include "exact/core/window.hpp"
 #include "fuzz/differential.hpp"
@@ -62,11 +64,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s = from_bytes(data, size);
   }
   if (s.scene.polygons.empty()) return 0;
-  // Many inputs per second: scenes of at most 24 vertices (the polygon
+  // Many inputs per second: scenes of at most 12 vertices (the polygon
   // families reach 200 per polygon; psp fuzz runs those).
   std::size_t vertices = 0;
   for (const auto& p : s.scene.polygons) vertices += p.vertices.size();
-  if (vertices > 24) return 0;
+  if (vertices > 12) return 0;
   psp::fuzz::DiffOptions o;
   o.oracle_lines = 20;  // fewer than psp fuzz's 200: many inputs per second
   const psp::fuzz::Outcome r = psp::fuzz::run_scene(s, o);
