@@ -2,7 +2,7 @@
 # the scene parser) and nothing of the solver.
 add_library(psp_checker checker.cpp cone_check.cpp header.cpp linalg.cpp report.cpp rules.cpp separation.cpp structure.cpp)
 # psp check --visible DIR: from-region answers (issue 12).
-target_sources(psp_checker PRIVATE visible_check.cpp visible_geometry.cpp visible_leaves.cpp)
+target_sources(psp_checker PRIVATE visible_check.cpp visible_geometry.cpp visible_leaves.cpp segment_filter.cpp)
 # psp check --pvs DIR: a certified PVS, object by object.
 target_sources(psp_checker PRIVATE pvs_check.cpp)
 # ... and of view cells: DIR/cells/C/cell.pspcell and each face's files.

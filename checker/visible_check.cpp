@@ -4,6 +4,7 @@
 #include "checker/input.hpp"
 #include "checker/lines.hpp"
 #include "checker/rules.hpp"
+#include "checker/segment_filter.hpp"
 #include "checker/visible_geometry.hpp"
 #include "checker/visible_leaves.hpp"
 #include "exact/core/source.hpp"
@@ -124,8 +125,12 @@ class Body {
     if (!(height_above(q_.source, q) > 0)) in_.fail("witness: q is not beyond the source's plane");
     if (!strictly_inside_polygon(scene_.polygons[static_cast<size_t>(f)], q))
       in_.fail("witness: q is not strictly inside face " + tok[1]);
+    // Most polygons of a mesh are far from the segment: an exact box and
+    // plane test skips them before the full segment-polygon test.
+    const SegmentFilter near(p, q);
     for (size_t k = 0; k < scene_.polygons.size(); ++k) {
       const Polygon& poly = scene_.polygons[k];
+      if (!near.may_meet(poly)) continue;  // provably misses [p, q]
       if (in_list(q_.target, static_cast<int>(k))) continue;
       // In the source's plane: a line from the source meets it at p only,
       // never beyond the source (the source face itself, say).
