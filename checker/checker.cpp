@@ -1,4 +1,5 @@
 #include "checker/checker.hpp"
+#include "checker/fact_pool.hpp"
 #include "checker/guarded.hpp"
 #include "checker/header.hpp"
 
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -144,8 +146,8 @@ struct Derived {
 class Checker {
  public:
   void set_deadline(std::chrono::steady_clock::time_point d) { deadline_ = d; }
-  Checker(const Scene& scene, const TreeFile& tree, Lines* cert)
-      : scene_(scene), tree_(tree), cert_(cert) {
+  Checker(const Scene& scene, const TreeFile& tree, Lines* cert, int threads)
+      : scene_(scene), tree_(tree), cert_(cert), pool_(threads) {
     for (const auto& e : edge_lines(scene)) {
       lines_.push_back(e.plucker);
       normals_.push_back({e.plucker[3], e.plucker[4], e.plucker[5], e.plucker[0], e.plucker[1], e.plucker[2]});
@@ -158,7 +160,23 @@ class Checker {
                    std::to_string(lines_.size())};
   }
 
+  // A structural rejection (or Spent) comes after every fact queued before
+  // it in the serial order: their first failure, if any, is the verdict.
   void run(Verdict& v) {
+    v.threads = pool_.threads();
+    try {
+      read(v);
+    } catch (const Reject&) {
+      pool_.settle();
+      throw;
+    } catch (const WorkBudget::Spent&) {
+      pool_.settle();
+      throw;
+    }
+  }
+
+ private:
+  void read(Verdict& v) {
     std::vector<std::string> tok;
     cert_->expect(tok, "PSPCERT", 2);
     if (tok[1].rfind("1.", 0) != 0) cert_->fail("unsupported certificate version '" + tok[1] + "' (1.x)");
@@ -209,18 +227,24 @@ class Checker {
       }
     emptiness_.clear();
     cert_->replaying(0);
+    // The visibility section's pieces are made as its facts are read: its
+    // few checks run serially, after everything queued.
+    pool_.go_serial();
     if (visibility) {
       derive_visibility();
       cert_->expect(tok, "end", 1);
       if (cert_->next(tok)) cert_->fail("unexpected '" + tok[0] + "' after 'end'");
     }
     compare(v);
+    if (one_signed_) {
+      facts_["empty_split"] += pool_.tally().splits;
+      facts_["empty_region"] += pool_.tally().regions;
+    }
     v.facts = facts_;
     v.certificate_bytes = cert_->bytes();
-    v.work = granted_ - budget_.left;
+    v.work = pool_.spent();
   }
 
- private:
   // ------------------------------------------------- the visibility map ---
   // The base tree (untrimmed for V, G-trimmed for CGV), its leaves that stab
   // two or more polygons split by separators until one polygon is first on
@@ -410,13 +434,8 @@ class Checker {
     if (tok[at_tok] != "+" && tok[at_tok] != "-") cert_->fail("piece-empty: the sign is + or -");
     const int tau = tok[at_tok] == "+" ? 1 : -1;
     ++at_tok;
-    if (at_tok < tok.size() && tok[at_tok] == "zero") {
-      rules::quadric_point_in_cell(*cert_, tok, at_tok + 1, a, "piece-empty at " + at);  // Rule 7
-      ++degenerate_;
-      at_tok += 7;
-    }
-    one_signed(tok, at_tok, region, tau, "piece-empty at " + at);  // Rule 6
-    if (at_tok != tok.size()) cert_->fail("piece-empty: text after the split tree");
+    one_signed(tok, at_tok, std::make_shared<const Rows>(a), std::move(region), tau, "piece-empty at " + at,
+               "piece-empty");
     ++facts_["piece_empty"];
   }
 
@@ -444,6 +463,38 @@ class Checker {
   void combination(const std::vector<std::string>& tok, size_t at, const Vec6<Int>& target,
                    const std::vector<Vec6<Int>>& a, const std::set<int>* allowed, const std::string& what) {
     rules::combination(*cert_, tok, at, target, a, allowed, what);  // Rules 2 and 3
+  }
+
+  // --- the arithmetic of a fact, checked by the pool (fact_pool.hpp) ---
+  // Each check holds copies of its tokens and values and the site of its
+  // line; rows are shared, never changed once made.
+  using Rows = std::vector<Vec6<Int>>;
+  using RowsPtr = std::shared_ptr<const Rows>;
+  static size_t bytes_of(const std::vector<std::string>& tok) {
+    size_t n = 0;
+    for (const auto& t : tok) n += t.size() + sizeof(std::string);
+    return n;
+  }
+  std::int64_t budget_now() const { return kBaseWork + kWorkPerByte * cert_->bytes(); }
+  void defer(FactPool::Check check, const std::vector<std::string>& tok) {
+    pool_.add(std::move(check), budget_now(), bytes_of(tok));
+  }
+  void defer_combination(const std::vector<std::string>& tok, size_t at, const Vec6<Int>& target, RowsPtr a,
+                         std::shared_ptr<const std::set<int>> allowed, std::string what) {
+    defer([site = cert_->here(), tok, at, target, a = std::move(a), allowed = std::move(allowed),
+           what = std::move(what)](WorkBudget&, FactPool::Tally&) {
+      rules::combination(site, tok, at, target, *a, allowed.get(), what);  // Rules 2 and 3
+    }, tok);
+  }
+  void defer_cut(const std::vector<std::string>& tok, RowsPtr a, const Vec6<Int>& h, std::string at) {
+    defer([site = cert_->here(), tok, a = std::move(a), h, at = std::move(at)](WorkBudget&, FactPool::Tally&) {
+      rules::cut(site, tok, 2, *a, h, at);  // Rule 1
+    }, tok);
+  }
+  void defer_real_line(const std::vector<std::string>& tok, size_t at, RowsPtr a, std::string what) {
+    defer([site = cert_->here(), tok, at, a = std::move(a), what = std::move(what)](WorkBudget&, FactPool::Tally&) {
+      rules::real_line_inside(site, tok, at, *a, what);  // Rule 5
+    }, tok);
   }
 
   std::optional<std::chrono::steady_clock::time_point> deadline_;
@@ -503,7 +554,8 @@ class Checker {
     next_fact(tok);
     if (tok[0] != "node" || tok.size() != 2 || cert_->small(tok[1], 0, 1000000000) != v)
       cert_->fail("expected 'node " + std::to_string(v) + "'");
-    const std::vector<Vec6<Int>> a = constraints(v);
+    const RowsPtr rows = std::make_shared<const Rows>(constraints(v));
+    const Rows& a = *rows;
     auto& node = d_.nodes[static_cast<size_t>(v)];
     if (v != 0) {
       // The facets: the parent's, the new halfspace, minus certified drops.
@@ -522,10 +574,10 @@ class Checker {
         f.erase(it);
         drops.push_back(tok);
       }
-      const std::set<int> kept(f.begin(), f.end());
+      const auto kept = std::make_shared<const std::set<int>>(f.begin(), f.end());
       for (const auto& dt : drops) {
-        combination(dt, 2, a[static_cast<size_t>(std::stol(dt[1]))], a, &kept,
-                    "drop of constraint " + dt[1] + " at node " + std::to_string(v));
+        defer_combination(dt, 2, a[static_cast<size_t>(std::stol(dt[1]))], rows, kept,
+                          "drop of constraint " + dt[1] + " at node " + std::to_string(v));
         ++facts_["drop"];
       }
       node.facets = f;
@@ -543,14 +595,14 @@ class Checker {
       const Vec6<Int>& h = normals_[static_cast<size_t>(e)];
       if (tok[0] == "cut") {
         if (tok.size() != 14) cert_->fail("'cut' needs a line and two 6-vectors");
-        rules::cut(*cert_, tok, 2, a, h, at);  // Rule 1
+        defer_cut(tok, rows, h, at);
         ++facts_["cut"];
         if (split < 0) split = e;
         else passed.push_back(e);
       } else if (tok[0] == "side") {
         if (tok.size() < 3 || (tok[2] != "+" && tok[2] != "-")) cert_->fail("'side' needs a line and + or -");
         const int s = tok[2] == "+" ? 1 : -1;
-        combination(tok, 3, s > 0 ? h : negated(h), a, nullptr, at + ": side");
+        defer_combination(tok, 3, s > 0 ? h : negated(h), rows, nullptr, at + ": side");
         ++facts_["side"];
         node.records[e] = s;
         sign_[static_cast<size_t>(e)] = static_cast<signed char>(s);
@@ -599,7 +651,7 @@ class Checker {
       const long v = node_id(tok[1]);
       const auto& n = d_.nodes[static_cast<size_t>(v)];
       if (n.split >= 0 || !n.complete) cert_->fail("nonempty: node " + tok[1] + " is not a derived leaf");
-      rules::real_line_inside(*cert_, tok, 2, constraints(v), "nonempty: node " + tok[1]);  // Rule 5
+      defer_real_line(tok, 2, std::make_shared<const Rows>(constraints(v)), "nonempty: node " + tok[1]);
       mark(v, Status::NonEmpty);
       ++facts_["nonempty"];
       return true;
@@ -610,17 +662,10 @@ class Checker {
       if (!d_.nodes[static_cast<size_t>(v)].complete) cert_->fail("empty: node " + tok[1] + " is not derived yet");
       if (tok[2] != "+" && tok[2] != "-") cert_->fail("empty: the sign is + or -");
       const int tau = tok[2] == "+" ? 1 : -1;
-      size_t at = 3;
-      if (tok[at] == "zero") {
-        rules::quadric_point_in_cell(*cert_, tok, at + 1, constraints(v), "empty at node " + tok[1]);  // Rule 7
-        ++degenerate_;
-        at += 7;
-      }
-      std::vector<Vec6<Int>> region;
-      const std::vector<Vec6<Int>> all = constraints(v);
-      for (int f : d_.nodes[static_cast<size_t>(v)].facets) region.push_back(all[static_cast<size_t>(f)]);
-      one_signed(tok, at, region, tau, "empty at node " + tok[1]);  // Rule 6
-      if (at != tok.size()) cert_->fail("empty: text after the split tree");
+      const RowsPtr all = std::make_shared<const Rows>(constraints(v));
+      Rows region;
+      for (int f : d_.nodes[static_cast<size_t>(v)].facets) region.push_back((*all)[static_cast<size_t>(f)]);
+      one_signed(tok, 3, all, std::move(region), tau, "empty at node " + tok[1], "empty");
       mark(v, Status::Empty);
       ++facts_["empty"];
       return true;
@@ -646,27 +691,30 @@ class Checker {
     n.status = s;
   }
 
-  // Rule 6 over a region, charged to the work budget.
-  void one_signed(const std::vector<std::string>& tok, size_t& at, const std::vector<Vec6<Int>>& region, int tau,
-                  const std::string& what) {
-    check_deadline();
-    refill_budget();
-    long splits = 0, regions = 0;
-    rules::quadric_one_signed(*cert_, tok, at, region, tau, what, budget_, splits, regions);
-    facts_["empty_split"] += splits;
-    facts_["empty_region"] += regions;
-  }
-
-  // The budget: kBaseWork + kWorkPerByte per certificate byte read so far,
-  // less what was spent (docs/trust-base.md gives the constants' origin).
+  // The tail of an emptiness fact from tok[at]: "[zero x] tree", Rule 7 of
+  // x over the cell's rows `all`, then Rule 6 over `region`, charged to
+  // the work budget: kBaseWork + kWorkPerByte per certificate byte read so
+  // far, less what was spent (docs/trust-base.md gives the constants'
+  // origin; FactPool does the accounting).
   static constexpr std::int64_t kBaseWork = 1000000, kWorkPerByte = 20;
-  void refill_budget() {
-    const std::int64_t allowed = kBaseWork + kWorkPerByte * cert_->bytes();
-    budget_.left += allowed - granted_;
-    granted_ = allowed;
+  void one_signed(const std::vector<std::string>& tok, size_t at, RowsPtr all, Rows region, int tau,
+                  std::string what, const char* fact) {
+    const bool zero = at < tok.size() && tok[at] == "zero";
+    if (zero) ++degenerate_;
+    one_signed_ = true;
+    defer([site = cert_->here(), tok, at, all = std::move(all), region = std::move(region), tau,
+           what = std::move(what), fact, zero, deadline = deadline_](WorkBudget& budget, FactPool::Tally& tally) {
+      size_t i = at;
+      if (zero) {
+        rules::quadric_point_in_cell(site, tok, i + 1, *all, what);  // Rule 7
+        i += 7;
+      }
+      if (deadline && std::chrono::steady_clock::now() > *deadline) throw TimeLimit{};
+      rules::quadric_one_signed(site, tok, i, region, tau, what, budget, tally.splits, tally.regions);  // Rule 6
+      if (i != tok.size()) site.fail(std::string(fact) + ": text after the split tree");
+    }, tok);
   }
-  WorkBudget budget_{0};
-  std::int64_t granted_ = 0;
+  bool one_signed_ = false;  // some fact had Rule 6 (its counts are reported)
 
   // --- the derived tree against the file ---
   void compare(Verdict& v) {
@@ -831,6 +879,7 @@ class Checker {
   Derived d_;
   std::map<std::string, long> facts_;
   long degenerate_ = 0;
+  FactPool pool_;  // last, so destroyed first: its threads end before the rest goes
 };
 
 }  // namespace
@@ -845,7 +894,7 @@ TreeFile read_tree_file(std::istream& in, const std::string& name) {
 }
 
 Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_name,
-              std::istream* certificate, const std::string& certificate_name, double time_limit) {
+              std::istream* certificate, const std::string& certificate_name, double time_limit, int threads) {
   const auto start = std::chrono::steady_clock::now();
   Verdict v;
   guarded(v, time_limit, certificate_name, [&] {
@@ -882,7 +931,7 @@ Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_na
           for (Rat* c : {&x.x, &x.y, &x.z}) c->canonicalize();
     }
     Lines cl(*certificate, certificate_name);
-    Checker c(all_reduced ? scene : reduced, t, &cl);
+    Checker c(all_reduced ? scene : reduced, t, &cl, threads);
     if (time_limit > 0)
       c.set_deadline(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(time_limit)));

@@ -38,7 +38,7 @@ struct Verdict {
   std::int64_t work = 0;               // enumeration steps spent (docs/trust-base.md)
   std::int64_t certificate_bytes = 0;
   double seconds = 0;
-  int threads = 1;                     // the threads the check ran on (serial so far)
+  int threads = 1;                     // the threads the check's arithmetic ran on
 };
 
 // A tree as read from a PSPTREE file (docs/tree-format.md).
@@ -76,7 +76,10 @@ TreeFile read_tree_file(std::istream& in, const std::string& name);
 // Without a certificate only the tree file's own consistency is checked.
 // Never throws on bad input: a malformed file is a rejection with a message.
 // With time_limit > 0 (seconds) the check stops there, not verified.
+// threads > 1 checks the facts' arithmetic on that many threads: the same
+// verdict and message as one (checker/fact_pool.hpp).
 Verdict check(const Scene& scene, std::istream& tree, const std::string& tree_name,
-              std::istream* certificate, const std::string& certificate_name, double time_limit = 0);
+              std::istream* certificate, const std::string& certificate_name, double time_limit = 0,
+              int threads = 1);
 
 }  // namespace psp::check

@@ -3,6 +3,7 @@
 
 #include "exact/core/plucker.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -20,6 +21,22 @@ struct WorkBudget {
   void charge(std::int64_t steps) {
     left -= steps;
     if (left < 0) throw Spent{};
+    if (shared && (unsynced += steps) >= kSync) sync();
+  }
+
+  // Facts checked on several threads (fact_pool.hpp) also count their steps
+  // on one total, every kSync steps: past `shared_cap` (the budget of the
+  // latest fact read) a check stops with SharedSpent, so the work of facts
+  // in flight stays within one budget however many of them wait.
+  struct SharedSpent {};
+  static constexpr std::int64_t kSync = 4096;
+  std::atomic<std::int64_t>* shared = nullptr;
+  const std::atomic<std::int64_t>* shared_cap = nullptr;
+  std::int64_t unsynced = 0;
+  void sync() {
+    const std::int64_t total = shared->fetch_add(unsynced) + unsynced;
+    unsynced = 0;
+    if (total > shared_cap->load()) throw SharedSpent{};
   }
 };
 

@@ -5,6 +5,7 @@
 #include "checker/input.hpp"
 #include "checker/pvs_check.hpp"
 #include "checker/visible_check.hpp"
+#include "exact/core/cpus.hpp"
 #include "exact/core/exit_codes.hpp"
 #include "exact/core/json_write.hpp"
 #include "exact/core/version.hpp"
@@ -186,7 +187,8 @@ const char* kHelp =
     "(psp pvs --cells ... --certify DIR) has DIR/cells/C/cell.pspcell and, per object, the files of the one\n"
     "face that sees it (VISIBLE) or of all six (HIDDEN), each checked against the face derived from the cell.\n"
     "--json prints one JSON object (docs/schemas/check.schema.json) instead of the verdict line.\n"
-    "--threads N: accepted for the contract of issue 13; the check itself is serial so far (\"threads\": 1).\n"
+    "--threads N: the facts' arithmetic on N threads (default: the CPUs the process may use), read and\n"
+    "resolved in the certificate's order: the same verdict and message for every N (docs/parallel.md).\n"
     "Exit (docs/exit-codes.md): 0 VERIFIED, 1 REJECTED (a claim refuted or not proven),\n"
     "2 a usage error or an input that is malformed or unreadable (FILE:LINE: reason),\n"
     "3 --time-limit or --max-memory stopped it (nothing verified), 4 an internal error.\n";
@@ -198,6 +200,7 @@ int main_with_args(const char* program, int argc, char** argv, int first) {
   bool json = false, cone = false, visible = false, pvs = false;
   double time_limit = 0;
   long max_memory = 0;
+  int threads = 0;  // 0: the CPUs
   for (int i = first; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;
     else if (!std::strcmp(argv[i], "--cone")) cone = true;
@@ -210,7 +213,8 @@ int main_with_args(const char* program, int argc, char** argv, int first) {
         std::cerr << program << ": --threads needs a whole number from 1 to 256\n";
         return kExitUsage;
       }
-      ++i;  // the check is serial so far: Verdict::threads stays 1 (docs/parallel.md)
+      threads = static_cast<int>(n);
+      ++i;
     } else if (!std::strcmp(argv[i], "--time-limit") || !std::strcmp(argv[i], "--max-memory")) {
       const bool time = argv[i][2] == 't';
       char* end = nullptr;
@@ -281,7 +285,8 @@ int main_with_args(const char* program, int argc, char** argv, int first) {
   if (files.size() == 3 && !cert.open(files[2]))
     return report(unreadable(files[2] + ": cannot open the certificate"), json, false);
   const Verdict v = check(scene, tree.stream(), tree.name(), files.size() == 3 ? &cert.stream() : nullptr,
-                          files.size() == 3 ? cert.name() : "", time_limit);
+                          files.size() == 3 ? cert.name() : "", time_limit,
+                          threads > 0 ? threads : available_cpus());
   return report(v, json, false);
 }
 

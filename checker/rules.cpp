@@ -4,7 +4,7 @@
 
 namespace psp::check::rules {
 
-Vec6<Int> six_ints(const Lines& in, const Tokens& tok, size_t at) {
+Vec6<Int> six_ints(const Site& in, const Tokens& tok, size_t at) {
   if (tok.size() < at + 6) in.fail("'" + tok[0] + "' is cut short: a 6-vector needs six integers");
   Vec6<Int> v;
   for (int k = 0; k < 6; ++k) v[k] = in.integer(tok[at + static_cast<size_t>(k)]);
@@ -20,7 +20,7 @@ Int side_form(const Vec6<Int>& a, const Vec6<Int>& b) {
   return a[0] * b[3] + a[1] * b[4] + a[2] * b[5] + a[3] * b[0] + a[4] * b[1] + a[5] * b[2];
 }
 
-void cut(const Lines& in, const Tokens& tok, size_t at, const Rows& a, const Vec6<Int>& h, const std::string& where) {
+void cut(const Site& in, const Tokens& tok, size_t at, const Rows& a, const Vec6<Int>& h, const std::string& where) {
   const Vec6<Int> xp = six_ints(in, tok, at), xn = six_ints(in, tok, at + 6);
   for (const auto& c : a)
     if (sign_of_product(c, xp) <= 0 || sign_of_product(c, xn) <= 0)
@@ -29,7 +29,7 @@ void cut(const Lines& in, const Tokens& tok, size_t at, const Rows& a, const Vec
     in.fail(where + ": the cut witnesses are not on opposite strict sides");
 }
 
-void combination(const Lines& in, const Tokens& tok, size_t at, const Vec6<Int>& target, const Rows& a,
+void combination(const Site& in, const Tokens& tok, size_t at, const Vec6<Int>& target, const Rows& a,
                  const std::set<int>* allowed, const std::string& what) {
   if (tok.size() < at + 2) in.fail(what + ": missing 'den k'");
   const Int den = in.integer(tok[at]);
@@ -51,7 +51,7 @@ void combination(const Lines& in, const Tokens& tok, size_t at, const Vec6<Int>&
               sum[c].get_str() + " vs " + Int(den * target[c]).get_str() + ")");
 }
 
-void real_line_inside(const Lines& in, const Tokens& tok, size_t at, const Rows& a, const std::string& what) {
+void real_line_inside(const Site& in, const Tokens& tok, size_t at, const Rows& a, const std::string& what) {
   if (tok.size() != at + 6) in.fail(what + ": needs two 3-D points");
   const Point3 p{in.rational(tok[at]), in.rational(tok[at + 1]), in.rational(tok[at + 2])};
   const Point3 q{in.rational(tok[at + 3]), in.rational(tok[at + 4]), in.rational(tok[at + 5])};
@@ -64,7 +64,7 @@ void real_line_inside(const Lines& in, const Tokens& tok, size_t at, const Rows&
   }
 }
 
-void quadric_point_in_cell(const Lines& in, const Tokens& tok, size_t at, const Rows& a, const std::string& what) {
+void quadric_point_in_cell(const Site& in, const Tokens& tok, size_t at, const Rows& a, const std::string& what) {
   const Vec6<Int> x = six_ints(in, tok, at);
   bool nonzero = false;
   for (const auto& c : x) nonzero = nonzero || c != 0;
@@ -77,7 +77,7 @@ void quadric_point_in_cell(const Lines& in, const Tokens& tok, size_t at, const 
 namespace {
 
 // tau * Q >= 0 on {a . x >= 0}: all pairs of extreme rays (Rule 6).
-void rays_one_signed(const Lines& in, const Rows& a, int tau, const std::string& what, WorkBudget& budget) {
+void rays_one_signed(const Site& in, const Rows& a, int tau, const std::string& what, WorkBudget& budget) {
   if (rank(a) < 6) in.fail(what + ": the cell is not pointed (unsupported)");
   const Rows r = extreme_rays(a, budget);
   budget.charge(static_cast<std::int64_t>(r.size() * r.size() / 16));
@@ -88,7 +88,7 @@ void rays_one_signed(const Lines& in, const Rows& a, int tau, const std::string&
 
 }  // namespace
 
-void quadric_one_signed(const Lines& in, const Tokens& tok, size_t& at, Rows region, int tau, const std::string& what,
+void quadric_one_signed(const Site& in, const Tokens& tok, size_t& at, Rows region, int tau, const std::string& what,
                         WorkBudget& budget, long& splits, long& regions) {
   const size_t base = region.size();
   std::vector<char> open;  // per open split: 0 while its first subtree is read, 1 the second

@@ -64,12 +64,13 @@ def main():
                 if m and (why := violation(rel, m.group(1))):
                     print(f"{rel}:{n}: {why}: {m.group(1)}")
                     bad += 1
-    # The checker's target links core alone (its CMake says so).
+    # The checker's target links core alone (its CMake says so), and the
+    # system's threads (its facts checked on several threads: fact_pool.cpp).
     cmake = (root / "checker" / "CMakeLists.txt").read_text(encoding="utf-8")
     for m in re.finditer(r"target_link_libraries\(psp_checker\s+([^)]*)\)", cmake):
         libs = [w for w in m.group(1).split() if w not in ("PUBLIC", "PRIVATE", "INTERFACE")]
-        if any(l not in ("psp_core", "psp::core") for l in libs):
-            print(f"checker/CMakeLists.txt: psp_checker links {libs}; only psp_core is allowed")
+        if any(l not in ("psp_core", "psp::core", "Threads::Threads") for l in libs):
+            print(f"checker/CMakeLists.txt: psp_checker links {libs}; only psp_core (and Threads::Threads) is allowed")
             bad += 1
     print(f"check_layers: {files} files, {bad} violation(s)")
     return 1 if bad else 0

@@ -36,6 +36,8 @@ add_executable(psp_tests
 # Certified from-region answers (issue 12): psp visible --certify, psp check --visible.
 target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.cpp test_visible_cuts.cpp test_visible_ties.cpp
   test_visible_witness_filter.cpp)
+# Issue 13, item 5: psp check --threads N, the serial verdict.
+target_sources(psp_tests PRIVATE test_check_threads.cpp)
 # psp pvs --certify DIR, psp check --pvs DIR.
 target_sources(psp_tests PRIVATE test_pvs_cert.cpp test_pvs_cells_cert.cpp)
 # Issue 14: the default of every --jobs.

@@ -39,14 +39,22 @@ check "--certify: the build ran on one thread" [ "$(json "$TMP/c3.json" "['threa
 for t in 1 2; do
   "$PSP" check "$TMP/c1/scene.off" "$TMP/c1/tree.psptree" "$TMP/c1/certificate.pspcert" --threads $t --json >"$TMP/k$t.json"
   check "check --threads $t: VERIFIED" [ "$(json "$TMP/k$t.json" "['verdict']")" = "VERIFIED" ]
-  check "check --threads $t: \"threads\" (serial so far: 1)" [ "$(json "$TMP/k$t.json" "['threads']")" = "1" ]
+  check "check --threads $t: \"threads\": $t" [ "$(json "$TMP/k$t.json" "['threads']")" = "$t" ]
 done
 /usr/bin/python3 -c "
 import json,sys
 a,b=(json.load(open(f)) for f in sys.argv[1:])
-for d in (a,b): d.pop('seconds')
+for d in (a,b): d.pop('seconds'); d.pop('threads')
 sys.exit(a!=b)" "$TMP/k1.json" "$TMP/k2.json"
 check "check: the same report for 1 and 2 threads" [ $? -eq 0 ]
+# A tampered certificate: the same REJECTED line for 1 and 2 threads.
+sed -E '0,/^(side [0-9]+ [+-]) [0-9]+ /s//\1 7777777 /' "$TMP/c1/certificate.pspcert" >"$TMP/bad.pspcert"
+for t in 1 2; do
+  "$PSP" check "$TMP/c1/scene.off" "$TMP/c1/tree.psptree" "$TMP/bad.pspcert" --threads $t >"$TMP/bad$t.txt"
+  check "check --threads $t of a tampered certificate: exit 1" [ $? -eq 1 ]
+done
+check "check: the same REJECTED line for 1 and 2 threads" cmp -s "$TMP/bad1.txt" "$TMP/bad2.txt"
+check "check: the tampered side fact is named" grep -q "do not sum" "$TMP/bad1.txt"
 "$PSP" check "$TMP/c1/scene.off" "$TMP/c1/tree.psptree" "$TMP/c1/certificate.pspcert" --threads x >/dev/null 2>&1
 check "check --threads x: exit 2" [ $? -eq 2 ]
 
