@@ -160,9 +160,9 @@ std::string CellCertifier::cut_points(const Cell& cell, const Vec6<Int>& h, long
 }
 
 std::string CellCertifier::farkas(const Cell& cell, const Vec6<Int>& target) {
-  std::vector<Vec6<Int>> a;
-  a.reserve(cell.facet_count());
-  for (size_t f = 0; f < cell.facet_count(); ++f) a.push_back(cell.facet(f));
+  thread_local std::vector<const Vec6<Int>*> a;  // the facets in place, no copies
+  a.clear();
+  for (size_t f = 0; f < cell.facet_count(); ++f) a.push_back(&cell.facet(f));
   const auto r = farkas_combination(a, target, &guided);
   if (!r) {
     ++stats.uncertified;

@@ -1,5 +1,7 @@
 #include "exact/polyhedra/simplex.hpp"
 
+#include "exact/polyhedra/wide_solve.hpp"
+
 #include <cmath>
 
 namespace psp {
@@ -45,89 +47,154 @@ bool solve_fraction_free(std::vector<Int> a, int n, std::vector<Int>& num, Int& 
 
 }  // namespace
 
-MembershipAnswer<Int> cone_membership_guided(const std::vector<std::vector<Int>>& columns,
-                                             const std::vector<Int>& b, GuidedStats* stats) {
-  const size_t d = b.size(), m = columns.size();
+namespace {
+
+// The exact solution on a proposed basis, checked: lambda >= 0 and every
+// artificial in the basis zero. The fixed-width solve first (the same
+// integers when it fits), GMP past it.
+bool exact_on_basis(const std::vector<const Int*>& columns, const Int* b, size_t d,
+                    const std::vector<int>& basis, MembershipAnswer<Int>& out) {
+  const int n = static_cast<int>(d), m = static_cast<int>(columns.size());
+  auto entry = [&](int r, int k) -> const Int* {  // row r of the basis's column k, or nullptr: 0/1
+    const int col = basis[static_cast<size_t>(k)];
+    return col < m ? &columns[static_cast<size_t>(col)][r] : nullptr;
+  };
+  auto unit = [&](int r, int k) { return r == basis[static_cast<size_t>(k)] - m ? 1 : 0; };
+  std::vector<Int> x;
+  Int den;
+  bool solved = false;
+  constexpr int kMaxWide = 8, kLimbs = 4;
+  if (n <= kMaxWide) {
+    WideInt<kLimbs> aug[kMaxWide * (kMaxWide + 1)], num[kMaxWide], wden;
+    bool fits = true;
+    for (int r = 0; r < n && fits; ++r) {
+      for (int k = 0; k < n && fits; ++k) {
+        const Int* e = entry(r, k);
+        if (e) fits = aug[r * (n + 1) + k].set(e->get_mpz_t());
+        else aug[r * (n + 1) + k].set_i64(unit(r, k));
+      }
+      if (fits) fits = aug[r * (n + 1) + n].set(b[r].get_mpz_t());
+    }
+    const WideSolve w = fits ? solve_fraction_free_wide(aug, n, num, wden) : WideSolve::Overflow;
+    if (w == WideSolve::Singular) return false;
+    if (w == WideSolve::Solved) {
+      // Check the signs before anything is converted.
+      for (int k = 0; k < n; ++k) {
+        const bool lambda = basis[static_cast<size_t>(k)] < m;
+        if (lambda ? num[k].sign() < 0 : !num[k].is_zero()) return false;
+      }
+      out.member = true;
+      out.lambda.assign(static_cast<size_t>(m), Int(0));
+      wden.get(out.denominator.get_mpz_t());
+      for (int k = 0; k < n; ++k)
+        if (basis[static_cast<size_t>(k)] < m && !num[k].is_zero())
+          num[k].get(out.lambda[static_cast<size_t>(basis[static_cast<size_t>(k)])].get_mpz_t());
+      return true;
+    }
+  }
+  std::vector<Int> aug(static_cast<size_t>(n * (n + 1)));
+  for (int r = 0; r < n; ++r) {
+    for (int k = 0; k < n; ++k) {
+      const Int* e = entry(r, k);
+      aug[static_cast<size_t>(r * (n + 1) + k)] = e ? *e : Int(unit(r, k));
+    }
+    aug[static_cast<size_t>(r * (n + 1) + n)] = b[r];
+  }
+  solved = solve_fraction_free(std::move(aug), n, x, den);
+  if (!solved) return false;
+  out.member = true;
+  out.lambda.assign(static_cast<size_t>(m), Int(0));
+  out.denominator = den;
+  for (int k = 0; k < n; ++k) {
+    const int col = basis[static_cast<size_t>(k)];
+    if (col < m) {
+      if (x[static_cast<size_t>(k)] < 0) return false;
+      out.lambda[static_cast<size_t>(col)] = x[static_cast<size_t>(k)];
+    } else if (x[static_cast<size_t>(k)] != 0) {
+      return false;  // artificials must vanish
+    }
+  }
+  return true;
+}
+
+// The guided membership over columns given as pointers to d integers each
+// (no copies of the integers; the exact simplex fallback copies them).
+MembershipAnswer<Int> guided(const std::vector<const Int*>& columns, const Int* b, size_t d,
+                             GuidedStats* stats) {
+  const size_t m = columns.size();
   // The double run on an equilibrated copy: each coordinate (row) scaled by
   // its largest entry, then each column to unit size. Row scaling keeps
   // every lambda, column scaling multiplies it by a positive factor: the
-  // optimal bases are the same.
-  std::vector<double> row_scale(d, 0.0);
-  for (const auto& c : columns)
+  // optimal bases are the same. Scratch reused across calls.
+  thread_local std::vector<double> row_scale;
+  thread_local std::vector<std::vector<double>> dc;
+  thread_local std::vector<double> db;
+  row_scale.assign(d, 0.0);
+  for (const Int* c : columns)
     for (size_t k = 0; k < d; ++k) row_scale[k] = std::max(row_scale[k], std::fabs(c[k].get_d()));
   for (size_t k = 0; k < d; ++k) row_scale[k] = row_scale[k] > 0 ? 1 / row_scale[k] : 1;
-  auto to_double = [&](const std::vector<Int>& v) {
-    std::vector<double> out(v.size());
+  auto to_double = [&](const Int* v, std::vector<double>& out) {
+    out.resize(d);
     double big = 0;
-    for (size_t k = 0; k < v.size(); ++k) {
+    for (size_t k = 0; k < d; ++k) {
       out[k] = v[k].get_d() * row_scale[k];
       big = std::max(big, std::fabs(out[k]));
     }
     if (big > 0)
       for (auto& x : out) x /= big;
-    return out;
   };
-  std::vector<std::vector<double>> dc;
-  dc.reserve(m);
-  for (const auto& c : columns) dc.push_back(to_double(c));
+  dc.resize(m);
+  for (size_t j = 0; j < m; ++j) to_double(columns[j], dc[j]);
+  to_double(b, db);
   SimplexOptions loose;
   loose.tolerance = 1e-6;  // loose: the exact check below has the last word
   loose.max_pivots = 500;
   bool ok = false;
   MembershipAnswer<double> guess;
   try {
-    guess = cone_membership(dc, to_double(b), loose);
+    guess = cone_membership(dc, db, loose);
     ok = guess.member;
   } catch (const std::exception&) {
     ok = false;
   }
-  if (ok) {
-    // The exact solution on the proposed basis.
-    const int n = static_cast<int>(d);
-    std::vector<Int> aug(static_cast<size_t>(n * (n + 1)));
-    for (int k = 0; k < n; ++k) {
-      const int col = guess.basis[static_cast<size_t>(k)];
-      for (int r = 0; r < n; ++r)
-        aug[static_cast<size_t>(r * (n + 1) + k)] =
-            col < static_cast<int>(m) ? columns[static_cast<size_t>(col)][static_cast<size_t>(r)]
-                                      : Int(r == col - static_cast<int>(m) ? 1 : 0);
-      aug[static_cast<size_t>(k * (n + 1) + n)] = b[static_cast<size_t>(k)];
-    }
-    std::vector<Int> x;
-    Int den;
-    if (solve_fraction_free(aug, n, x, den)) {
-      bool valid = true;
-      MembershipAnswer<Int> out;
-      out.member = true;
-      out.lambda.assign(m, Int(0));
-      out.denominator = den;
-      for (int k = 0; k < n && valid; ++k) {
-        const int col = guess.basis[static_cast<size_t>(k)];
-        if (col < static_cast<int>(m)) {
-          valid = x[static_cast<size_t>(k)] >= 0;
-          out.lambda[static_cast<size_t>(col)] = x[static_cast<size_t>(k)];
-        } else {
-          valid = x[static_cast<size_t>(k)] == 0;  // artificials must vanish
-        }
-      }
-      if (valid) {
-        if (stats) ++stats->guided;
-        return out;
-      }
-    }
+  MembershipAnswer<Int> out;
+  if (ok && exact_on_basis(columns, b, d, guess.basis, out)) {
+    if (stats) ++stats->guided;
+    return out;
   }
   if (stats) ++stats->fallbacks;
-  return cone_membership(columns, b);
+  std::vector<std::vector<Int>> copy;
+  copy.reserve(m);
+  for (const Int* c : columns) copy.emplace_back(c, c + d);
+  return cone_membership(copy, std::vector<Int>(b, b + d));
+}
+
+}  // namespace
+
+MembershipAnswer<Int> cone_membership_guided(const std::vector<std::vector<Int>>& columns,
+                                             const std::vector<Int>& b, GuidedStats* stats) {
+  std::vector<const Int*> cols;
+  cols.reserve(columns.size());
+  for (const auto& c : columns) cols.push_back(c.data());
+  return guided(cols, b.data(), b.size(), stats);
+}
+
+std::optional<FarkasCombination> farkas_combination(const std::vector<const Vec6<Int>*>& a,
+                                                    const Vec6<Int>& t, GuidedStats* stats) {
+  std::vector<const Int*> cols;
+  cols.reserve(a.size());
+  for (const auto* row : a) cols.push_back(row->data());
+  MembershipAnswer<Int> r = guided(cols, t.data(), 6, stats);
+  if (!r.member) return std::nullopt;
+  return FarkasCombination{std::move(r.lambda), r.denominator};
 }
 
 std::optional<FarkasCombination> farkas_combination(const std::vector<Vec6<Int>>& a,
                                                     const Vec6<Int>& t, GuidedStats* stats) {
-  std::vector<std::vector<Int>> columns;
-  columns.reserve(a.size());
-  for (const auto& row : a) columns.emplace_back(row.begin(), row.end());
-  MembershipAnswer<Int> r = cone_membership_guided(columns, std::vector<Int>(t.begin(), t.end()), stats);
-  if (!r.member) return std::nullopt;
-  return FarkasCombination{std::move(r.lambda), r.denominator};
+  std::vector<const Vec6<Int>*> rows;
+  rows.reserve(a.size());
+  for (const auto& row : a) rows.push_back(&row);
+  return farkas_combination(rows, t, stats);
 }
 
 }  // namespace psp

@@ -189,5 +189,8 @@ struct FarkasCombination {
 };
 std::optional<FarkasCombination> farkas_combination(const std::vector<Vec6<Int>>& a,
                                                     const Vec6<Int>& t, GuidedStats* stats = nullptr);
+// The same over rows held elsewhere (a cone's store): no copies of them.
+std::optional<FarkasCombination> farkas_combination(const std::vector<const Vec6<Int>*>& a,
+                                                    const Vec6<Int>& t, GuidedStats* stats = nullptr);
 
 }  // namespace psp
