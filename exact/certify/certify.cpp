@@ -9,9 +9,32 @@
 
 namespace psp {
 
+namespace {
+
+// Appends the decimal digits of x (mpz_get_str into a reused buffer: no
+// temporary string per number).
+void append(std::string& s, const Int& x) {
+  thread_local std::vector<char> buf;
+  const size_t need = mpz_sizeinbase(x.get_mpz_t(), 10) + 2;
+  if (buf.size() < need) buf.resize(need);
+  mpz_get_str(buf.data(), 10, x.get_mpz_t());
+  s += buf.data();
+}
+
+void append_ints(std::string& s, const Vec6<Int>& v) {
+  for (int k = 0; k < 6; ++k) {
+    if (k) s += ' ';
+    append(s, v[k]);
+  }
+}
+
+void dot_into(Int& out, const Vec6<Int>& a, const Vec6<Int>& b) { Arith<Int>::dot_into(out, a, b); }
+
+}  // namespace
+
 std::string ints(const Vec6<Int>& v) {
   std::string s;
-  for (int k = 0; k < 6; ++k) s += (k ? " " : "") + v[k].get_str();
+  append_ints(s, v);
   return s;
 }
 
@@ -22,38 +45,52 @@ Vec6<Int> scaled(const Vec6<Rat>& v) { return primitive_integer_multiple(v); }
 
 }  // namespace
 
-std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6<Int>>& constraints,
-                                                          const Vec6<Rat>& positive,
-                                                          const Vec6<Rat>& negative,
-                                                          const Vec6<Int>& interior,
-                                                          const std::vector<Vec6<Int>>& rays) {
+namespace {
+
+// real_line_inside over vectors held elsewhere (a cell's store), with its
+// integers in reused buffers: the certified build asks it at every
+// non-empty leaf. The same candidates in the same order, the same exact
+// signs (fixed width where they fit), so the same line.
+std::optional<std::pair<Point3, Point3>> real_line_at(const std::vector<const Vec6<Int>*>& constraints,
+                                                      const Vec6<Rat>& positive, const Vec6<Rat>& negative,
+                                                      const Vec6<Int>& interior,
+                                                      const std::vector<const Vec6<Int>*>& rays) {
   // All in integers: points of the projective segment are positive
   // combinations, and lines and signs do not change under positive scaling.
+  thread_local Int acc;
   auto inside = [&](const Vec6<Int>& x) {
-    for (const auto& a : constraints)
-      if (dot(a, x) <= 0) return false;
+    for (const Vec6<Int>* a : constraints) {
+      mpz_mul(acc.get_mpz_t(), (*a)[0].get_mpz_t(), x[0].get_mpz_t());
+      for (int k = 1; k < 6; ++k) mpz_addmul(acc.get_mpz_t(), (*a)[k].get_mpz_t(), x[k].get_mpz_t());
+      if (sgn(acc) <= 0) return false;
+    }
     return true;
   };
-  Vec6<Int> a, b;
+  long unused_fallbacks = 0;
+  auto q_sign = [&](const Vec6<Int>& x) { return Arith<Int>::quadric_sign(x, 0, true, unused_fallbacks); };
+  thread_local Vec6<Int> a, b, x, l;
   bool have_a = false, have_b = false;
   // Interior points c + k r near each ray: the first of each sign of Q.
   for (long k : {1L, static_cast<long>(rays.size()), static_cast<long>(rays.size() * rays.size())})
-    for (const auto& r : rays) {
+    for (const Vec6<Int>* r : rays) {
       if (have_a && have_b) break;
-      Vec6<Int> x;
-      for (int i = 0; i < 6; ++i) x[i] = interior[i] + k * r[i];
-      const int s = sgn(grassmann(x));
+      for (int i = 0; i < 6; ++i) {
+        mpz_set(x[i].get_mpz_t(), interior[i].get_mpz_t());
+        mpz_addmul_ui(x[i].get_mpz_t(), (*r)[i].get_mpz_t(), static_cast<unsigned long>(k));
+      }
+      const int s = q_sign(x);
       if (s > 0 && !have_a) a = x, have_a = true;
       if (s < 0 && !have_b) b = x, have_b = true;
     }
-  if (sgn(grassmann(interior)) > 0 && !have_a) a = interior, have_a = true;
-  if (sgn(grassmann(interior)) < 0 && !have_b) b = interior, have_b = true;
+  const int si = q_sign(interior);
+  if (si > 0 && !have_a) a = interior, have_a = true;
+  if (si < 0 && !have_b) b = interior, have_b = true;
   // Otherwise push the given closed points into the interior: x + eps c
   // with eps = 2^-k, i.e. 2^k x + c scaled to integers.
   if (!(have_a && have_b)) {
     const Vec6<Int> p = primitive_integer_multiple(positive), n = primitive_integer_multiple(negative);
     for (int k = 0; k < 4000 && !(have_a && have_b); ++k) {
-      Vec6<Int> x, y;
+      Vec6<Int> y;
       for (int i = 0; i < 6; ++i) {
         x[i] = (p[i] << k) + interior[i];
         y[i] = (n[i] << k) + interior[i];
@@ -70,23 +107,34 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
     for (const auto& c : v) m = std::max(m, static_cast<long>(mpz_sizeinbase(c.get_mpz_t(), 2)));
     return m;
   };
+  thread_local Int dd, dm, t;
   for (int step = 0; step < 4000; ++step) {
     // A projective midpoint: both ends scaled to about the same size first.
     const long ba = bits(a), bb = bits(b);
-    Vec6<Int> x;
-    for (int i = 0; i < 6; ++i)
-      x[i] = (ba < bb ? Int(a[i] << static_cast<mp_bitcnt_t>(bb - ba)) : a[i]) +
-             (bb < ba ? Int(b[i] << static_cast<mp_bitcnt_t>(ba - bb)) : b[i]);
-    make_primitive(x);
-    const Int dd = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-    const Int dm = x[0] * x[3] + x[1] * x[4] + x[2] * x[5];
-    if (dd != 0) {
-      Vec6<Int> l;
-      for (int i = 0; i < 3; ++i) {
-        l[i] = x[i];
-        l[i + 3] = dd * x[i + 3] - dm * x[i];
+    for (int i = 0; i < 6; ++i) {
+      if (ba < bb) {
+        mpz_mul_2exp(x[i].get_mpz_t(), a[i].get_mpz_t(), static_cast<mp_bitcnt_t>(bb - ba));
+        mpz_add(x[i].get_mpz_t(), x[i].get_mpz_t(), b[i].get_mpz_t());
+      } else if (bb < ba) {
+        mpz_mul_2exp(x[i].get_mpz_t(), b[i].get_mpz_t(), static_cast<mp_bitcnt_t>(ba - bb));
+        mpz_add(x[i].get_mpz_t(), x[i].get_mpz_t(), a[i].get_mpz_t());
+      } else {
+        mpz_add(x[i].get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
       }
-      for (int i = 0; i < 3; ++i) l[i] *= dd;  // the same line, scaled by dd > 0
+    }
+    make_primitive(x);
+    mpz_mul(dd.get_mpz_t(), x[0].get_mpz_t(), x[0].get_mpz_t());
+    mpz_mul(dm.get_mpz_t(), x[0].get_mpz_t(), x[3].get_mpz_t());
+    for (int i = 1; i < 3; ++i) {
+      mpz_addmul(dd.get_mpz_t(), x[i].get_mpz_t(), x[i].get_mpz_t());
+      mpz_addmul(dm.get_mpz_t(), x[i].get_mpz_t(), x[i + 3].get_mpz_t());
+    }
+    if (sgn(dd) != 0) {
+      for (int i = 0; i < 3; ++i) {
+        mpz_mul(l[i].get_mpz_t(), x[i].get_mpz_t(), dd.get_mpz_t());  // the same line, scaled by dd > 0
+        mpz_mul(l[i + 3].get_mpz_t(), dd.get_mpz_t(), x[i + 3].get_mpz_t());
+        mpz_submul(l[i + 3].get_mpz_t(), dm.get_mpz_t(), x[i].get_mpz_t());
+      }
       if (inside(l)) {
         const Rat ll = Rat(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
         // p = (d x m) / |d|^2 lies on the line; q = p + d.
@@ -97,11 +145,29 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
       }
     }
     const int s = sgn(dm);  // Q(x) = d . m
-    if (s > 0) a = x;
-    else if (s < 0) b = x;
+    if (s > 0) std::swap(a, x);
+    else if (s < 0) std::swap(b, x);
     else return std::nullopt;  // x is a real line, yet not strictly inside: cannot happen
   }
   return std::nullopt;
+}
+
+template <class V>
+std::vector<const Vec6<Int>*> pointers(const std::vector<V>& v) {
+  std::vector<const Vec6<Int>*> out;
+  out.reserve(v.size());
+  for (const auto& x : v) out.push_back(&x);
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6<Int>>& constraints,
+                                                          const Vec6<Rat>& positive,
+                                                          const Vec6<Rat>& negative,
+                                                          const Vec6<Int>& interior,
+                                                          const std::vector<Vec6<Int>>& rays) {
+  return real_line_at(pointers(constraints), positive, negative, interior, pointers(rays));
 }
 
 // ------------------------------------------------------ single cells ---
@@ -115,9 +181,12 @@ Vec6<Int> ray_sum(const Cone<Int>& cell) {
 
 std::optional<std::pair<Point3, Point3>> real_line_in_cell(const Cone<Int>& cell, const EmptinessResult<Int>& r,
                                                            const Vec6<Int>& interior) {
-  std::vector<Vec6<Int>> constraints;
-  for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(cell.facet(f));
-  return real_line_inside(constraints, *r.positive, *r.negative, interior, cell.rays());
+  thread_local std::vector<const Vec6<Int>*> constraints, rays;  // the cell's own, no copies
+  constraints.clear();
+  rays.clear();
+  for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(&cell.facet(f));
+  for (size_t i = 0; i < cell.ray_count(); ++i) rays.push_back(&cell.ray(i));
+  return real_line_at(constraints, *r.positive, *r.negative, interior, rays);
 }
 
 const Vec6<Int>& CellCertifier::interior(const Cell& cell, long key) {
@@ -130,33 +199,65 @@ const Vec6<Int>& CellCertifier::interior(const Cell& cell, long key) {
 
 std::string CellCertifier::cut_points(const Cell& cell, const Vec6<Int>& h, long key) {
   // Generators on both strict sides (a lineality vector off H gives both),
-  // pushed into the interior along c, far enough to keep their signs.
-  std::optional<Vec6<Int>> pos, neg;
+  // pushed into the interior along c, far enough to keep their signs. The
+  // rays' signs from the store's enclosures when they decide (exact past them).
+  thread_local Int hx, hc, K;
+  thread_local Vec6<Int> x;
+  const Vec6<Int>* pos = nullptr;
+  const Vec6<Int>* neg = nullptr;
+  bool negate_pos = false, negate_neg = false;  // a lineality vector used as -l
   for (const auto& l : cell.lineality) {
-    const int sl = sgn(dot(h, l));
+    dot_into(hx, h, l);
+    const int sl = sgn(hx);
     if (sl == 0) continue;
-    pos = sl > 0 ? l : negated(l);
-    neg = sl > 0 ? negated(l) : l;
+    pos = neg = &l;
+    negate_pos = sl < 0;
+    negate_neg = sl > 0;
     break;
   }
-  for (size_t i = 0; i < cell.ray_count() && !(pos && neg); ++i) {
-    const int sr = sgn(dot(h, cell.ray(i)));
-    if (sr > 0 && !pos) pos = cell.ray(i);
-    if (sr < 0 && !neg) neg = cell.ray(i);
+  if (!(pos && neg)) {
+    const auto ha = Filter<Int>::approx(h);
+    for (size_t i = 0; i < cell.ray_count() && !(pos && neg); ++i) {
+      const FilterSign f = Filter<Int>::certain_dot_sign(cell.store->approx(cell.ray_ids[i]), ha);
+      int sr;
+      if (decided(f)) {
+        sr = sign_of(f);
+      } else {
+        dot_into(hx, h, cell.ray(i));
+        sr = sgn(hx);
+      }
+      if (sr > 0 && !pos) pos = &cell.ray(i);
+      if (sr < 0 && !neg) neg = &cell.ray(i);
+    }
   }
   const Vec6<Int>& c = interior(cell, key);
-  const Int hc = dot(h, c);
-  auto push = [&](const Vec6<Int>& r, int sign) {
-    const Int hr = sign * dot(h, r);  // > 0
-    const Int bad = sign * hc;        // want K hr + bad > 0
-    Int K = 1;
-    if (bad <= 0) K = Int(-bad) / hr + 1;
-    Vec6<Int> x;
-    for (int k = 0; k < 6; ++k) x[k] = K * r[k] + c[k];
-    return x;
+  dot_into(hc, h, c);
+  std::string out;
+  // K r + c for r = sign * (*g) with h . r > 0, K the least with h . (K r + c) > 0.
+  auto push = [&](const Vec6<Int>& g, bool flip, int sign) {
+    dot_into(hx, h, g);
+    if (flip != (sign < 0)) mpz_neg(hx.get_mpz_t(), hx.get_mpz_t());  // h . (sign r) > 0 ... as hr
+    // hx = sign * h . r > 0 with r = (flip ? -g : g); bad = sign * hc.
+    const int bad_sign = sign * sgn(hc);
+    if (bad_sign <= 0) {
+      mpz_abs(K.get_mpz_t(), hc.get_mpz_t());  // -bad >= 0
+      mpz_tdiv_q(K.get_mpz_t(), K.get_mpz_t(), hx.get_mpz_t());
+      mpz_add_ui(K.get_mpz_t(), K.get_mpz_t(), 1);
+    } else {
+      K = 1;
+    }
+    if (flip) mpz_neg(K.get_mpz_t(), K.get_mpz_t());  // K (-g) = (-K) g
+    for (int k = 0; k < 6; ++k) {
+      mpz_set(x[k].get_mpz_t(), c[k].get_mpz_t());
+      mpz_addmul(x[k].get_mpz_t(), K.get_mpz_t(), g[k].get_mpz_t());
+    }
+    append_ints(out, x);
   };
   ++stats.cut;
-  return ints(push(*pos, 1)) + ' ' + ints(push(*neg, -1));
+  push(*pos, negate_pos, 1);
+  out += ' ';
+  push(*neg, negate_neg, -1);
+  return out;
 }
 
 std::string CellCertifier::farkas(const Cell& cell, const Vec6<Int>& target) {
@@ -169,14 +270,20 @@ std::string CellCertifier::farkas(const Cell& cell, const Vec6<Int>& target) {
     ++stats.uncertified_farkas;
     return "0 0";  // the checker rejects a zero denominator
   }
-  std::string terms;
   int k = 0;
+  for (const auto& x : r->lambda) k += sgn(x) != 0;
+  std::string out;
+  append(out, r->denominator);
+  out += ' ';
+  out += std::to_string(k);
   for (size_t f = 0; f < r->lambda.size(); ++f)
-    if (r->lambda[f] != 0) {
-      terms += " " + std::to_string(cell.facet_tags[f]) + " " + r->lambda[f].get_str();
-      ++k;
+    if (sgn(r->lambda[f]) != 0) {
+      out += ' ';
+      out += std::to_string(cell.facet_tags[f]);
+      out += ' ';
+      append(out, r->lambda[f]);
     }
-  return r->denominator.get_str() + " " + std::to_string(k) + terms;
+  return out;
 }
 
 bool CellCertifier::nonnegative_gram(const Cell& cell, int tau) {
