@@ -66,37 +66,78 @@ std::optional<std::pair<Point3, Point3>> real_line_at(const std::vector<const Ve
     }
     return true;
   };
-  long unused_fallbacks = 0;
-  auto q_sign = [&](const Vec6<Int>& x) { return Arith<Int>::quadric_sign(x, 0, true, unused_fallbacks); };
+  // Q of the candidates from scalars: Q(u + v) = Q(u) + side(u, v) + Q(v)
+  // exactly, so Q(c + k r) = Q(c) + k side(c, r) + k^2 Q(r) and
+  // Q(2^k p + c) = 4^k Q(p) + 2^k side(p, c) + Q(c): the same signs as the
+  // vectors' own, without forming each vector.
+  auto quadric = [](Int& out, const Vec6<Int>& u) {
+    mpz_mul(out.get_mpz_t(), u[0].get_mpz_t(), u[3].get_mpz_t());
+    mpz_addmul(out.get_mpz_t(), u[1].get_mpz_t(), u[4].get_mpz_t());
+    mpz_addmul(out.get_mpz_t(), u[2].get_mpz_t(), u[5].get_mpz_t());
+  };
+  auto side_into = [](Int& out, const Vec6<Int>& u, const Vec6<Int>& v) {
+    mpz_mul(out.get_mpz_t(), u[0].get_mpz_t(), v[3].get_mpz_t());
+    for (int i = 1; i < 6; ++i) mpz_addmul(out.get_mpz_t(), u[i].get_mpz_t(), v[(i + 3) % 6].get_mpz_t());
+  };
   thread_local Vec6<Int> a, b, x, l;
+  thread_local std::vector<Int> side_cr, q_r;  // per ray, computed on first use
+  thread_local std::vector<char> known;
+  thread_local Int qc, v;
+  const size_t nr = rays.size();
+  if (side_cr.size() < nr) side_cr.resize(nr), q_r.resize(nr);
+  known.assign(nr, 0);
+  quadric(qc, interior);
+  auto set_candidate = [&](Vec6<Int>& out, const Vec6<Int>& r, long k) {
+    for (int i = 0; i < 6; ++i) {
+      mpz_set(out[i].get_mpz_t(), interior[i].get_mpz_t());
+      mpz_addmul_ui(out[i].get_mpz_t(), r[i].get_mpz_t(), static_cast<unsigned long>(k));
+    }
+  };
   bool have_a = false, have_b = false;
   // Interior points c + k r near each ray: the first of each sign of Q.
-  for (long k : {1L, static_cast<long>(rays.size()), static_cast<long>(rays.size() * rays.size())})
-    for (const Vec6<Int>* r : rays) {
+  for (long k : {1L, static_cast<long>(nr), static_cast<long>(nr * nr)})
+    for (size_t j = 0; j < nr; ++j) {
       if (have_a && have_b) break;
-      for (int i = 0; i < 6; ++i) {
-        mpz_set(x[i].get_mpz_t(), interior[i].get_mpz_t());
-        mpz_addmul_ui(x[i].get_mpz_t(), (*r)[i].get_mpz_t(), static_cast<unsigned long>(k));
+      if (!known[j]) {
+        side_into(side_cr[j], interior, *rays[j]);
+        quadric(q_r[j], *rays[j]);
+        known[j] = 1;
       }
-      const int s = q_sign(x);
-      if (s > 0 && !have_a) a = x, have_a = true;
-      if (s < 0 && !have_b) b = x, have_b = true;
+      // Q(c) + k (side(c, r) + k Q(r))
+      mpz_mul_si(v.get_mpz_t(), q_r[j].get_mpz_t(), k);
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), side_cr[j].get_mpz_t());
+      mpz_mul_si(v.get_mpz_t(), v.get_mpz_t(), k);
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), qc.get_mpz_t());
+      const int s = sgn(v);
+      if (s > 0 && !have_a) set_candidate(a, *rays[j], k), have_a = true;
+      if (s < 0 && !have_b) set_candidate(b, *rays[j], k), have_b = true;
     }
-  const int si = q_sign(interior);
+  const int si = sgn(qc);
   if (si > 0 && !have_a) a = interior, have_a = true;
   if (si < 0 && !have_b) b = interior, have_b = true;
   // Otherwise push the given closed points into the interior: x + eps c
   // with eps = 2^-k, i.e. 2^k x + c scaled to integers.
   if (!(have_a && have_b)) {
     const Vec6<Int> p = primitive_integer_multiple(positive), n = primitive_integer_multiple(negative);
+    Int qp, qn, sp, sn;
+    quadric(qp, p);
+    quadric(qn, n);
+    side_into(sp, p, interior);
+    side_into(sn, n, interior);
+    // sign(Q(2^k u + c)) = sign(4^k Q(u) + 2^k side(u, c) + Q(c))
+    auto sign_at = [&](const Int& qu, const Int& su, int k) {
+      mpz_mul_2exp(v.get_mpz_t(), qu.get_mpz_t(), static_cast<mp_bitcnt_t>(k));
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), su.get_mpz_t());
+      mpz_mul_2exp(v.get_mpz_t(), v.get_mpz_t(), static_cast<mp_bitcnt_t>(k));
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), qc.get_mpz_t());
+      return sgn(v);
+    };
+    auto pushed = [&](Vec6<Int>& out, const Vec6<Int>& u, int k) {
+      for (int i = 0; i < 6; ++i) out[i] = (u[i] << k) + interior[i];
+    };
     for (int k = 0; k < 4000 && !(have_a && have_b); ++k) {
-      Vec6<Int> y;
-      for (int i = 0; i < 6; ++i) {
-        x[i] = (p[i] << k) + interior[i];
-        y[i] = (n[i] << k) + interior[i];
-      }
-      if (!have_a && grassmann(x) > 0) a = x, have_a = true;
-      if (!have_b && grassmann(y) < 0) b = y, have_b = true;
+      if (!have_a && sign_at(qp, sp, k) > 0) pushed(a, p, k), have_a = true;
+      if (!have_b && sign_at(qn, sn, k) < 0) pushed(b, n, k), have_b = true;
     }
     if (!(have_a && have_b)) return std::nullopt;
   }
