@@ -289,3 +289,21 @@ TEST_CASE("the oracle answers like exact 3-D ray shooting", "[exact][oracle][que
     CHECK(visible_checked > 0);
   }
 }
+
+TEST_CASE("ints() writes every integer as mpz_get_str does", "[exact][cert]") {
+  // The one- and two-limb fast path and its 19-digit chunks (issue 13).
+  const Int two64 = Int(1) << 64, ten19("10000000000000000000");
+  const std::vector<Int> values{0, 1, -1, 9, 10, -10, ten19 - 1, ten19, ten19 + 1, -ten19, two64 - 1, two64,
+                                -two64, two64 * 7 + 5, ten19 * ten19, ten19 * ten19 - 1, ten19 * ten19 + 100,
+                                -(ten19 * ten19 * 3 + 42), (Int(1) << 128) - 1, -((Int(1) << 128) - 1),
+                                Int(1) << 128, (Int(1) << 200) + 3, -(Int(1) << 190)};
+  for (size_t i = 0; i + 6 <= values.size(); ++i) {
+    Vec6<Int> v;
+    std::string want;
+    for (int k = 0; k < 6; ++k) {
+      v[k] = values[i + k];
+      want += (k ? " " : "") + v[k].get_str();
+    }
+    CHECK(ints(v) == want);
+  }
+}

@@ -4,16 +4,41 @@
 #include "exact/core/version.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <sstream>
 
 namespace psp {
 
 namespace {
 
-// Appends the decimal digits of x (mpz_get_str into a reused buffer: no
-// temporary string per number).
+// Appends the decimal digits of x, as mpz_get_str writes them: numbers of
+// up to two limbs (most of a certificate's) in 19-digit chunks by machine
+// division, larger ones by mpz_get_str into a reused buffer.
 void append(std::string& s, const Int& x) {
+  const mpz_srcptr z = x.get_mpz_t();
+  const int limbs = z->_mp_size < 0 ? -z->_mp_size : z->_mp_size;
+  if (limbs <= 2) {
+    Limb2 v = limbs == 0 ? 0 : z->_mp_d[0];
+    if (limbs == 2) v |= static_cast<Limb2>(z->_mp_d[1]) << 64;
+    constexpr std::uint64_t kChunk = 10000000000000000000ULL;  // 10^19
+    std::uint64_t chunks[3];
+    int n = 0;
+    while (v >= kChunk) {
+      chunks[n++] = static_cast<std::uint64_t>(v % kChunk);
+      v /= kChunk;
+    }
+    char buf[24];
+    if (z->_mp_size < 0) s += '-';
+    s.append(buf, std::to_chars(buf, buf + sizeof buf, static_cast<std::uint64_t>(v)).ptr);
+    while (n > 0) {
+      char* end = std::to_chars(buf, buf + sizeof buf, chunks[--n]).ptr;
+      s.append(static_cast<size_t>(19 - (end - buf)), '0');
+      s.append(buf, end);
+    }
+    return;
+  }
   thread_local std::vector<char> buf;
   const size_t need = mpz_sizeinbase(x.get_mpz_t(), 10) + 2;
   if (buf.size() < need) buf.resize(need);
@@ -57,11 +82,24 @@ std::optional<std::pair<Point3, Point3>> real_line_at(const std::vector<const Ve
                                                       const std::vector<const Vec6<Int>*>& rays) {
   // All in integers: points of the projective segment are positive
   // combinations, and lines and signs do not change under positive scaling.
+  // a . x > 0 for every constraint: the vector store's static filter
+  // (proofs-notes/interval-filter.md) on the enclosures, exact when it
+  // cannot tell.
   thread_local Int acc;
+  thread_local std::vector<Filter<Int>::Approx> approx;
+  approx.clear();
+  for (const Vec6<Int>* a : constraints) approx.push_back(Filter<Int>::approx(*a));
   auto inside = [&](const Vec6<Int>& x) {
-    for (const Vec6<Int>* a : constraints) {
-      mpz_mul(acc.get_mpz_t(), (*a)[0].get_mpz_t(), x[0].get_mpz_t());
-      for (int k = 1; k < 6; ++k) mpz_addmul(acc.get_mpz_t(), (*a)[k].get_mpz_t(), x[k].get_mpz_t());
+    const Filter<Int>::Approx xa = Filter<Int>::approx(x);
+    for (size_t i = 0; i < constraints.size(); ++i) {
+      const FilterSign f = Filter<Int>::certain_dot_sign(approx[i], xa);
+      if (decided(f)) {
+        if (sign_of(f) <= 0) return false;
+        continue;
+      }
+      const Vec6<Int>& a = *constraints[i];
+      mpz_mul(acc.get_mpz_t(), a[0].get_mpz_t(), x[0].get_mpz_t());
+      for (int k = 1; k < 6; ++k) mpz_addmul(acc.get_mpz_t(), a[k].get_mpz_t(), x[k].get_mpz_t());
       if (sgn(acc) <= 0) return false;
     }
     return true;
