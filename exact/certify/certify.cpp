@@ -4,14 +4,62 @@
 #include "exact/core/version.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <sstream>
 
 namespace psp {
 
+namespace {
+
+// Appends the decimal digits of x, as mpz_get_str writes them: numbers of
+// up to two limbs (most of a certificate's) in 19-digit chunks by machine
+// division, larger ones by mpz_get_str into a reused buffer.
+void append(std::string& s, const Int& x) {
+  const mpz_srcptr z = x.get_mpz_t();
+  const int limbs = z->_mp_size < 0 ? -z->_mp_size : z->_mp_size;
+  if (limbs <= 2) {
+    Limb2 v = limbs == 0 ? 0 : z->_mp_d[0];
+    if (limbs == 2) v |= static_cast<Limb2>(z->_mp_d[1]) << 64;
+    constexpr std::uint64_t kChunk = 10000000000000000000ULL;  // 10^19
+    std::uint64_t chunks[3];
+    int n = 0;
+    while (v >= kChunk) {
+      chunks[n++] = static_cast<std::uint64_t>(v % kChunk);
+      v /= kChunk;
+    }
+    char buf[24];
+    if (z->_mp_size < 0) s += '-';
+    s.append(buf, std::to_chars(buf, buf + sizeof buf, static_cast<std::uint64_t>(v)).ptr);
+    while (n > 0) {
+      char* end = std::to_chars(buf, buf + sizeof buf, chunks[--n]).ptr;
+      s.append(static_cast<size_t>(19 - (end - buf)), '0');
+      s.append(buf, end);
+    }
+    return;
+  }
+  thread_local std::vector<char> buf;
+  const size_t need = mpz_sizeinbase(x.get_mpz_t(), 10) + 2;
+  if (buf.size() < need) buf.resize(need);
+  mpz_get_str(buf.data(), 10, x.get_mpz_t());
+  s += buf.data();
+}
+
+void append_ints(std::string& s, const Vec6<Int>& v) {
+  for (int k = 0; k < 6; ++k) {
+    if (k) s += ' ';
+    append(s, v[k]);
+  }
+}
+
+void dot_into(Int& out, const Vec6<Int>& a, const Vec6<Int>& b) { Arith<Int>::dot_into(out, a, b); }
+
+}  // namespace
+
 std::string ints(const Vec6<Int>& v) {
   std::string s;
-  for (int k = 0; k < 6; ++k) s += (k ? " " : "") + v[k].get_str();
+  append_ints(s, v);
   return s;
 }
 
@@ -22,44 +70,112 @@ Vec6<Int> scaled(const Vec6<Rat>& v) { return primitive_integer_multiple(v); }
 
 }  // namespace
 
-std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6<Int>>& constraints,
-                                                          const Vec6<Rat>& positive,
-                                                          const Vec6<Rat>& negative,
-                                                          const Vec6<Int>& interior,
-                                                          const std::vector<Vec6<Int>>& rays) {
+namespace {
+
+// real_line_inside over vectors held elsewhere (a cell's store), with its
+// integers in reused buffers: the certified build asks it at every
+// non-empty leaf. The same candidates in the same order, the same exact
+// signs (fixed width where they fit), so the same line.
+std::optional<std::pair<Point3, Point3>> real_line_at(const std::vector<const Vec6<Int>*>& constraints,
+                                                      const Vec6<Rat>& positive, const Vec6<Rat>& negative,
+                                                      const Vec6<Int>& interior,
+                                                      const std::vector<const Vec6<Int>*>& rays) {
   // All in integers: points of the projective segment are positive
   // combinations, and lines and signs do not change under positive scaling.
+  // a . x > 0 for every constraint: the vector store's static filter
+  // (proofs-notes/interval-filter.md) on the enclosures, exact when it
+  // cannot tell.
+  thread_local Int acc;
+  thread_local std::vector<Filter<Int>::Approx> approx;
+  approx.clear();
+  for (const Vec6<Int>* a : constraints) approx.push_back(Filter<Int>::approx(*a));
   auto inside = [&](const Vec6<Int>& x) {
-    for (const auto& a : constraints)
-      if (dot(a, x) <= 0) return false;
+    const Filter<Int>::Approx xa = Filter<Int>::approx(x);
+    for (size_t i = 0; i < constraints.size(); ++i) {
+      const FilterSign f = Filter<Int>::certain_dot_sign(approx[i], xa);
+      if (decided(f)) {
+        if (sign_of(f) <= 0) return false;
+        continue;
+      }
+      const Vec6<Int>& a = *constraints[i];
+      mpz_mul(acc.get_mpz_t(), a[0].get_mpz_t(), x[0].get_mpz_t());
+      for (int k = 1; k < 6; ++k) mpz_addmul(acc.get_mpz_t(), a[k].get_mpz_t(), x[k].get_mpz_t());
+      if (sgn(acc) <= 0) return false;
+    }
     return true;
   };
-  Vec6<Int> a, b;
+  // Q of the candidates from scalars: Q(u + v) = Q(u) + side(u, v) + Q(v)
+  // exactly, so Q(c + k r) = Q(c) + k side(c, r) + k^2 Q(r) and
+  // Q(2^k p + c) = 4^k Q(p) + 2^k side(p, c) + Q(c): the same signs as the
+  // vectors' own, without forming each vector.
+  auto quadric = [](Int& out, const Vec6<Int>& u) {
+    mpz_mul(out.get_mpz_t(), u[0].get_mpz_t(), u[3].get_mpz_t());
+    mpz_addmul(out.get_mpz_t(), u[1].get_mpz_t(), u[4].get_mpz_t());
+    mpz_addmul(out.get_mpz_t(), u[2].get_mpz_t(), u[5].get_mpz_t());
+  };
+  auto side_into = [](Int& out, const Vec6<Int>& u, const Vec6<Int>& v) {
+    mpz_mul(out.get_mpz_t(), u[0].get_mpz_t(), v[3].get_mpz_t());
+    for (int i = 1; i < 6; ++i) mpz_addmul(out.get_mpz_t(), u[i].get_mpz_t(), v[(i + 3) % 6].get_mpz_t());
+  };
+  thread_local Vec6<Int> a, b, x, l;
+  thread_local std::vector<Int> side_cr, q_r;  // per ray, computed on first use
+  thread_local std::vector<char> known;
+  thread_local Int qc, v;
+  const size_t nr = rays.size();
+  if (side_cr.size() < nr) side_cr.resize(nr), q_r.resize(nr);
+  known.assign(nr, 0);
+  quadric(qc, interior);
+  auto set_candidate = [&](Vec6<Int>& out, const Vec6<Int>& r, long k) {
+    for (int i = 0; i < 6; ++i) {
+      mpz_set(out[i].get_mpz_t(), interior[i].get_mpz_t());
+      mpz_addmul_ui(out[i].get_mpz_t(), r[i].get_mpz_t(), static_cast<unsigned long>(k));
+    }
+  };
   bool have_a = false, have_b = false;
   // Interior points c + k r near each ray: the first of each sign of Q.
-  for (long k : {1L, static_cast<long>(rays.size()), static_cast<long>(rays.size() * rays.size())})
-    for (const auto& r : rays) {
+  for (long k : {1L, static_cast<long>(nr), static_cast<long>(nr * nr)})
+    for (size_t j = 0; j < nr; ++j) {
       if (have_a && have_b) break;
-      Vec6<Int> x;
-      for (int i = 0; i < 6; ++i) x[i] = interior[i] + k * r[i];
-      const int s = sgn(grassmann(x));
-      if (s > 0 && !have_a) a = x, have_a = true;
-      if (s < 0 && !have_b) b = x, have_b = true;
+      if (!known[j]) {
+        side_into(side_cr[j], interior, *rays[j]);
+        quadric(q_r[j], *rays[j]);
+        known[j] = 1;
+      }
+      // Q(c) + k (side(c, r) + k Q(r))
+      mpz_mul_si(v.get_mpz_t(), q_r[j].get_mpz_t(), k);
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), side_cr[j].get_mpz_t());
+      mpz_mul_si(v.get_mpz_t(), v.get_mpz_t(), k);
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), qc.get_mpz_t());
+      const int s = sgn(v);
+      if (s > 0 && !have_a) set_candidate(a, *rays[j], k), have_a = true;
+      if (s < 0 && !have_b) set_candidate(b, *rays[j], k), have_b = true;
     }
-  if (sgn(grassmann(interior)) > 0 && !have_a) a = interior, have_a = true;
-  if (sgn(grassmann(interior)) < 0 && !have_b) b = interior, have_b = true;
+  const int si = sgn(qc);
+  if (si > 0 && !have_a) a = interior, have_a = true;
+  if (si < 0 && !have_b) b = interior, have_b = true;
   // Otherwise push the given closed points into the interior: x + eps c
   // with eps = 2^-k, i.e. 2^k x + c scaled to integers.
   if (!(have_a && have_b)) {
     const Vec6<Int> p = primitive_integer_multiple(positive), n = primitive_integer_multiple(negative);
+    Int qp, qn, sp, sn;
+    quadric(qp, p);
+    quadric(qn, n);
+    side_into(sp, p, interior);
+    side_into(sn, n, interior);
+    // sign(Q(2^k u + c)) = sign(4^k Q(u) + 2^k side(u, c) + Q(c))
+    auto sign_at = [&](const Int& qu, const Int& su, int k) {
+      mpz_mul_2exp(v.get_mpz_t(), qu.get_mpz_t(), static_cast<mp_bitcnt_t>(k));
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), su.get_mpz_t());
+      mpz_mul_2exp(v.get_mpz_t(), v.get_mpz_t(), static_cast<mp_bitcnt_t>(k));
+      mpz_add(v.get_mpz_t(), v.get_mpz_t(), qc.get_mpz_t());
+      return sgn(v);
+    };
+    auto pushed = [&](Vec6<Int>& out, const Vec6<Int>& u, int k) {
+      for (int i = 0; i < 6; ++i) out[i] = (u[i] << k) + interior[i];
+    };
     for (int k = 0; k < 4000 && !(have_a && have_b); ++k) {
-      Vec6<Int> x, y;
-      for (int i = 0; i < 6; ++i) {
-        x[i] = (p[i] << k) + interior[i];
-        y[i] = (n[i] << k) + interior[i];
-      }
-      if (!have_a && grassmann(x) > 0) a = x, have_a = true;
-      if (!have_b && grassmann(y) < 0) b = y, have_b = true;
+      if (!have_a && sign_at(qp, sp, k) > 0) pushed(a, p, k), have_a = true;
+      if (!have_b && sign_at(qn, sn, k) < 0) pushed(b, n, k), have_b = true;
     }
     if (!(have_a && have_b)) return std::nullopt;
   }
@@ -70,23 +186,34 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
     for (const auto& c : v) m = std::max(m, static_cast<long>(mpz_sizeinbase(c.get_mpz_t(), 2)));
     return m;
   };
+  thread_local Int dd, dm, t;
   for (int step = 0; step < 4000; ++step) {
     // A projective midpoint: both ends scaled to about the same size first.
     const long ba = bits(a), bb = bits(b);
-    Vec6<Int> x;
-    for (int i = 0; i < 6; ++i)
-      x[i] = (ba < bb ? Int(a[i] << static_cast<mp_bitcnt_t>(bb - ba)) : a[i]) +
-             (bb < ba ? Int(b[i] << static_cast<mp_bitcnt_t>(ba - bb)) : b[i]);
-    make_primitive(x);
-    const Int dd = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-    const Int dm = x[0] * x[3] + x[1] * x[4] + x[2] * x[5];
-    if (dd != 0) {
-      Vec6<Int> l;
-      for (int i = 0; i < 3; ++i) {
-        l[i] = x[i];
-        l[i + 3] = dd * x[i + 3] - dm * x[i];
+    for (int i = 0; i < 6; ++i) {
+      if (ba < bb) {
+        mpz_mul_2exp(x[i].get_mpz_t(), a[i].get_mpz_t(), static_cast<mp_bitcnt_t>(bb - ba));
+        mpz_add(x[i].get_mpz_t(), x[i].get_mpz_t(), b[i].get_mpz_t());
+      } else if (bb < ba) {
+        mpz_mul_2exp(x[i].get_mpz_t(), b[i].get_mpz_t(), static_cast<mp_bitcnt_t>(ba - bb));
+        mpz_add(x[i].get_mpz_t(), x[i].get_mpz_t(), a[i].get_mpz_t());
+      } else {
+        mpz_add(x[i].get_mpz_t(), a[i].get_mpz_t(), b[i].get_mpz_t());
       }
-      for (int i = 0; i < 3; ++i) l[i] *= dd;  // the same line, scaled by dd > 0
+    }
+    make_primitive(x);
+    mpz_mul(dd.get_mpz_t(), x[0].get_mpz_t(), x[0].get_mpz_t());
+    mpz_mul(dm.get_mpz_t(), x[0].get_mpz_t(), x[3].get_mpz_t());
+    for (int i = 1; i < 3; ++i) {
+      mpz_addmul(dd.get_mpz_t(), x[i].get_mpz_t(), x[i].get_mpz_t());
+      mpz_addmul(dm.get_mpz_t(), x[i].get_mpz_t(), x[i + 3].get_mpz_t());
+    }
+    if (sgn(dd) != 0) {
+      for (int i = 0; i < 3; ++i) {
+        mpz_mul(l[i].get_mpz_t(), x[i].get_mpz_t(), dd.get_mpz_t());  // the same line, scaled by dd > 0
+        mpz_mul(l[i + 3].get_mpz_t(), dd.get_mpz_t(), x[i + 3].get_mpz_t());
+        mpz_submul(l[i + 3].get_mpz_t(), dm.get_mpz_t(), x[i].get_mpz_t());
+      }
       if (inside(l)) {
         const Rat ll = Rat(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
         // p = (d x m) / |d|^2 lies on the line; q = p + d.
@@ -97,11 +224,29 @@ std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6
       }
     }
     const int s = sgn(dm);  // Q(x) = d . m
-    if (s > 0) a = x;
-    else if (s < 0) b = x;
+    if (s > 0) std::swap(a, x);
+    else if (s < 0) std::swap(b, x);
     else return std::nullopt;  // x is a real line, yet not strictly inside: cannot happen
   }
   return std::nullopt;
+}
+
+template <class V>
+std::vector<const Vec6<Int>*> pointers(const std::vector<V>& v) {
+  std::vector<const Vec6<Int>*> out;
+  out.reserve(v.size());
+  for (const auto& x : v) out.push_back(&x);
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::pair<Point3, Point3>> real_line_inside(const std::vector<Vec6<Int>>& constraints,
+                                                          const Vec6<Rat>& positive,
+                                                          const Vec6<Rat>& negative,
+                                                          const Vec6<Int>& interior,
+                                                          const std::vector<Vec6<Int>>& rays) {
+  return real_line_at(pointers(constraints), positive, negative, interior, pointers(rays));
 }
 
 // ------------------------------------------------------ single cells ---
@@ -115,9 +260,12 @@ Vec6<Int> ray_sum(const Cone<Int>& cell) {
 
 std::optional<std::pair<Point3, Point3>> real_line_in_cell(const Cone<Int>& cell, const EmptinessResult<Int>& r,
                                                            const Vec6<Int>& interior) {
-  std::vector<Vec6<Int>> constraints;
-  for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(cell.facet(f));
-  return real_line_inside(constraints, *r.positive, *r.negative, interior, cell.rays());
+  thread_local std::vector<const Vec6<Int>*> constraints, rays;  // the cell's own, no copies
+  constraints.clear();
+  rays.clear();
+  for (size_t f = 0; f < cell.facet_count(); ++f) constraints.push_back(&cell.facet(f));
+  for (size_t i = 0; i < cell.ray_count(); ++i) rays.push_back(&cell.ray(i));
+  return real_line_at(constraints, *r.positive, *r.negative, interior, rays);
 }
 
 const Vec6<Int>& CellCertifier::interior(const Cell& cell, long key) {
@@ -130,53 +278,91 @@ const Vec6<Int>& CellCertifier::interior(const Cell& cell, long key) {
 
 std::string CellCertifier::cut_points(const Cell& cell, const Vec6<Int>& h, long key) {
   // Generators on both strict sides (a lineality vector off H gives both),
-  // pushed into the interior along c, far enough to keep their signs.
-  std::optional<Vec6<Int>> pos, neg;
+  // pushed into the interior along c, far enough to keep their signs. The
+  // rays' signs from the store's enclosures when they decide (exact past them).
+  thread_local Int hx, hc, K;
+  thread_local Vec6<Int> x;
+  const Vec6<Int>* pos = nullptr;
+  const Vec6<Int>* neg = nullptr;
+  bool negate_pos = false, negate_neg = false;  // a lineality vector used as -l
   for (const auto& l : cell.lineality) {
-    const int sl = sgn(dot(h, l));
+    dot_into(hx, h, l);
+    const int sl = sgn(hx);
     if (sl == 0) continue;
-    pos = sl > 0 ? l : negated(l);
-    neg = sl > 0 ? negated(l) : l;
+    pos = neg = &l;
+    negate_pos = sl < 0;
+    negate_neg = sl > 0;
     break;
   }
-  for (size_t i = 0; i < cell.ray_count() && !(pos && neg); ++i) {
-    const int sr = sgn(dot(h, cell.ray(i)));
-    if (sr > 0 && !pos) pos = cell.ray(i);
-    if (sr < 0 && !neg) neg = cell.ray(i);
+  if (!(pos && neg)) {
+    const auto ha = Filter<Int>::approx(h);
+    for (size_t i = 0; i < cell.ray_count() && !(pos && neg); ++i) {
+      const FilterSign f = Filter<Int>::certain_dot_sign(cell.store->approx(cell.ray_ids[i]), ha);
+      int sr;
+      if (decided(f)) {
+        sr = sign_of(f);
+      } else {
+        dot_into(hx, h, cell.ray(i));
+        sr = sgn(hx);
+      }
+      if (sr > 0 && !pos) pos = &cell.ray(i);
+      if (sr < 0 && !neg) neg = &cell.ray(i);
+    }
   }
   const Vec6<Int>& c = interior(cell, key);
-  const Int hc = dot(h, c);
-  auto push = [&](const Vec6<Int>& r, int sign) {
-    const Int hr = sign * dot(h, r);  // > 0
-    const Int bad = sign * hc;        // want K hr + bad > 0
-    Int K = 1;
-    if (bad <= 0) K = Int(-bad) / hr + 1;
-    Vec6<Int> x;
-    for (int k = 0; k < 6; ++k) x[k] = K * r[k] + c[k];
-    return x;
+  dot_into(hc, h, c);
+  std::string out;
+  // K r + c for r = sign * (*g) with h . r > 0, K the least with h . (K r + c) > 0.
+  auto push = [&](const Vec6<Int>& g, bool flip, int sign) {
+    dot_into(hx, h, g);
+    if (flip != (sign < 0)) mpz_neg(hx.get_mpz_t(), hx.get_mpz_t());  // h . (sign r) > 0 ... as hr
+    // hx = sign * h . r > 0 with r = (flip ? -g : g); bad = sign * hc.
+    const int bad_sign = sign * sgn(hc);
+    if (bad_sign <= 0) {
+      mpz_abs(K.get_mpz_t(), hc.get_mpz_t());  // -bad >= 0
+      mpz_tdiv_q(K.get_mpz_t(), K.get_mpz_t(), hx.get_mpz_t());
+      mpz_add_ui(K.get_mpz_t(), K.get_mpz_t(), 1);
+    } else {
+      K = 1;
+    }
+    if (flip) mpz_neg(K.get_mpz_t(), K.get_mpz_t());  // K (-g) = (-K) g
+    for (int k = 0; k < 6; ++k) {
+      mpz_set(x[k].get_mpz_t(), c[k].get_mpz_t());
+      mpz_addmul(x[k].get_mpz_t(), K.get_mpz_t(), g[k].get_mpz_t());
+    }
+    append_ints(out, x);
   };
   ++stats.cut;
-  return ints(push(*pos, 1)) + ' ' + ints(push(*neg, -1));
+  push(*pos, negate_pos, 1);
+  out += ' ';
+  push(*neg, negate_neg, -1);
+  return out;
 }
 
 std::string CellCertifier::farkas(const Cell& cell, const Vec6<Int>& target) {
-  std::vector<Vec6<Int>> a;
-  a.reserve(cell.facet_count());
-  for (size_t f = 0; f < cell.facet_count(); ++f) a.push_back(cell.facet(f));
+  thread_local std::vector<const Vec6<Int>*> a;  // the facets in place, no copies
+  a.clear();
+  for (size_t f = 0; f < cell.facet_count(); ++f) a.push_back(&cell.facet(f));
   const auto r = farkas_combination(a, target, &guided);
   if (!r) {
     ++stats.uncertified;
     ++stats.uncertified_farkas;
     return "0 0";  // the checker rejects a zero denominator
   }
-  std::string terms;
   int k = 0;
+  for (const auto& x : r->lambda) k += sgn(x) != 0;
+  std::string out;
+  append(out, r->denominator);
+  out += ' ';
+  out += std::to_string(k);
   for (size_t f = 0; f < r->lambda.size(); ++f)
-    if (r->lambda[f] != 0) {
-      terms += " " + std::to_string(cell.facet_tags[f]) + " " + r->lambda[f].get_str();
-      ++k;
+    if (sgn(r->lambda[f]) != 0) {
+      out += ' ';
+      out += std::to_string(cell.facet_tags[f]);
+      out += ' ';
+      append(out, r->lambda[f]);
     }
-  return r->denominator.get_str() + " " + std::to_string(k) + terms;
+  return out;
 }
 
 bool CellCertifier::nonnegative_gram(const Cell& cell, int tau) {
