@@ -82,8 +82,9 @@ bool in_list(const std::vector<int>& list, int k) { return std::find(list.begin(
 // The certificate's body, checked against the scene and the query.
 class Body {
  public:
-  Body(const Scene& scene, const Query& q, Lines& in, std::optional<Clock::time_point> deadline)
-      : scene_(scene), q_(q), in_(in), deadline_(deadline) {}
+  Body(const Scene& scene, const Query& q, Lines& in, std::optional<Clock::time_point> deadline,
+       const VisibleCheckLimits& limits)
+      : scene_(scene), q_(q), in_(in), deadline_(deadline), limits_(limits) {}
 
   void hidden(Verdict& v) {
     for (const int f : q_.target) {
@@ -170,16 +171,15 @@ class Body {
   // "cut f O n0 n1 n2 c": the piece is cut by polygon O's plane n . x = c
   // into its parts n . x >= c and n . x <= c, each with interior, made
   // here (part_above_plane); they go onto `pieces`, the first on top.
-  static constexpr size_t kMaxCutDepth = 1000;
-  static constexpr long kMaxCuts = 100000;
   void cut(const Tokens& tok, int f, const Piece& piece, std::vector<Piece>& pieces) {
     check_deadline();
     if (minor_ < 1) in_.fail("'cut' is a fact of format 1.1; the file is PSPVCERT 1." + std::to_string(minor_));
     if (tok.size() != 7) in_.malformed("'cut f O n0 n1 n2 c' needs 6 values");
     if (tok[1] != std::to_string(f))
       in_.fail("expected a piece of face " + std::to_string(f) + ", found 'cut " + tok[1] + "'");
-    if (piece.depth >= kMaxCutDepth) in_.fail("cuts are nested deeper than " + std::to_string(kMaxCutDepth));
-    if (++cuts_ > kMaxCuts) in_.fail("more than " + std::to_string(kMaxCuts) + " cuts");
+    if (static_cast<long>(piece.depth) >= limits_.max_cut_depth)
+      in_.fail("cuts are nested deeper than " + std::to_string(limits_.max_cut_depth));
+    if (++cuts_ > limits_.max_cuts) in_.fail("more than " + std::to_string(limits_.max_cuts) + " cuts");
     const long o = in_.small(tok[2], 0, static_cast<long>(scene_.polygons.size()) - 1);
     const std::string who = "cut by polygon " + tok[2];
     if (o == f) in_.fail(who + ": it is the face itself");
@@ -303,6 +303,7 @@ class Body {
   const Query& q_;
   Lines& in_;
   std::optional<Clock::time_point> deadline_;
+  VisibleCheckLimits limits_;
   std::map<int, std::optional<Polygon>> beyond_;
   std::map<std::string, long> facts_;
   long nodes_ = 0, leaves_ = 0;
@@ -320,7 +321,8 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
 }
 
 Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
-                      const std::string& certificate_name, double time_limit, VisibleQuery* read_query_out) {
+                      const std::string& certificate_name, double time_limit, VisibleQuery* read_query_out,
+                      const VisibleCheckLimits& limits) {
   const auto start = Clock::now();
   Verdict v;
   guarded(v, time_limit, certificate_name, [&] {
@@ -340,7 +342,7 @@ Verdict check_visible(const Scene& scene, std::istream& query, const std::string
     std::optional<Clock::time_point> deadline;
     if (time_limit > 0)
       deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit));
-    Body body(scene, q, cl, deadline);
+    Body body(scene, q, cl, deadline, limits);
     body.set_minor_version(minor);
     v.answer = q.visible ? "VISIBLE" : "HIDDEN";
     if (q.visible) {

@@ -31,10 +31,19 @@ struct VisibleQuery {
   std::vector<int> target;
   bool visible = false;
 };
+// The bounds on cut facts (docs/visible-certificate-format.md): a file past
+// them is rejected. Lower values only for tests, which reach them on small
+// files (100,000 honest cuts need 100,001 proven pieces).
+struct VisibleCheckLimits {
+  long max_cut_depth = 1000;  // cuts above any piece
+  long max_cuts = 100000;     // cuts in the file
+};
+
 // The same, also handing back the query once it is read (*query is set
 // before the certificate is read; the caller takes it only when verified).
 Verdict check_visible(const Scene& scene, std::istream& query, const std::string& query_name, std::istream& certificate,
-                      const std::string& certificate_name, double time_limit, VisibleQuery* read_query);
+                      const std::string& certificate_name, double time_limit, VisibleQuery* read_query,
+                      const VisibleCheckLimits& limits = {});
 
 // The same from a directory (a missing or unreadable file: malformed).
 Verdict check_visible_dir(const std::string& dir, double time_limit = 0);

@@ -167,6 +167,31 @@ TEST_CASE("visible cuts: several walls cut the pieces again; nested cuts verify"
   CHECK(v.verified);
 }
 
+TEST_CASE("visible cuts: more cuts than the file's bound are rejected at the first cut past it", "[visible-cert][cuts][tamper]") {
+  // 100,000 honest cuts need 100,001 proven pieces, too big for a test: the
+  // same counter with a bound of one less than an honest file's cuts.
+  const Certified c = hidden(cross_walls(), corner_window());
+  long cuts = 0;
+  for (const auto& line : lines_of(c.files.certificate)) cuts += line.rfind("cut ", 0) == 0;
+  REQUIRE(cuts >= 2);
+  auto check_with = [&](long max_cuts) {
+    const Scene scene = parse_off(c.files.scene, "scene.off");
+    std::istringstream q(c.files.query), cert(c.files.certificate);
+    check::VisibleCheckLimits limits;
+    limits.max_cuts = max_cuts;
+    return check::check_visible(scene, q, "query.pspquery", cert, "certificate.pspvcert", 0, nullptr, limits);
+  };
+  const check::Verdict at = check_with(cuts);
+  INFO(at.message);
+  CHECK(at.verified);
+  const check::Verdict past = check_with(cuts - 1);
+  INFO(past.message);
+  CHECK_FALSE(past.verified);
+  CHECK(past.message.find("more than " + std::to_string(cuts - 1) + " cuts") != std::string::npos);
+  CHECK(check::VisibleCheckLimits{}.max_cuts == 100000);  // the format's bound
+  CHECK(check::VisibleCheckLimits{}.max_cut_depth == 1000);
+}
+
 TEST_CASE("visible cuts: a VISIBLE answer with a crossing is a witness, format 1.0", "[visible-cert][cuts]") {
   Scene s = crossing();
   s.polygons.pop_back();  // no ledge: the square's x > 5 part is seen
