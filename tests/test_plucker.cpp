@@ -2,6 +2,9 @@
 #include "exact/core/random_scene.hpp"
 #include "exact/core/window.hpp"
 
+#include <cstdint>
+#include <cstdlib>
+
 #include <catch2/catch.hpp>
 
 using namespace psp;
@@ -81,6 +84,27 @@ TEST_CASE("side() is zero exactly for meeting or parallel lines, antisymmetric i
   CHECK(side(a, b) != 0);
   CHECK(side(a, b) == -side(a, b_rev));
   CHECK(side(a, b) == side(b, a));
+}
+
+TEST_CASE("plucker_integer equals the primitive multiple of the rational vector", "[exact][plucker]") {
+  // The integer path (common denominators per point) against the rational
+  // one, on mixed denominators, negatives, zeros and equal points.
+  std::uint64_t s = 12345;
+  auto next = [&] {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<long>((s >> 33) % 2001) - 1000;
+  };
+  auto coord = [&] {
+    const long den = 1 + std::labs(next()) % 64;
+    Rat r(next(), den);
+    r.canonicalize();
+    return r;
+  };
+  for (int t = 0; t < 500; ++t) {
+    const Point3 p = P(coord(), coord(), coord());
+    const Point3 q = t % 50 == 0 ? p : P(coord(), t % 7 == 0 ? p.y : coord(), coord());
+    CHECK(plucker_integer(p, q) == primitive_integer_multiple(plucker_rational(p, q)));
+  }
 }
 
 TEST_CASE("integer Plücker vectors are primitive positive multiples", "[exact][plucker]") {

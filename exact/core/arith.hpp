@@ -92,6 +92,15 @@ struct Arith<Int> {
     ++fallbacks;
     dot_into(out.big, a, b);
   }
+  // sign(a . b), exactly: in fixed width when it fits (no allocation: the
+  // filter's undecided signs are mostly exact zeros, a hyperplane through a
+  // ray), in GMP otherwise. Nothing is counted (not a step's arithmetic).
+  static int dot_sign(const Vec6<Int>& a, const Vec6<Int>& b, bool fixed) {
+    thread_local Dot d;
+    long ignored = 0;
+    dot_into(d, a, b, fixed, ignored);
+    return d.wide ? d.w.sign() : sgn(d.big);
+  }
   static void to_int(Int& out, const Dot& d) {
     if (d.wide)
       d.w.get(out.get_mpz_t());

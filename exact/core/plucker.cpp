@@ -31,8 +31,42 @@ Vec6<Int> primitive_integer_multiple(const Vec6<Rat>& v) {
   return out;
 }
 
+namespace {
+
+// x = X / d: d the lcm of the coordinates' denominators (> 0), X integers.
+void integer_point(const Point3& x, Int X[3], Int& d) {
+  d = x.x.get_den();
+  mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), x.y.get_den_mpz_t());
+  mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), x.z.get_den_mpz_t());
+  const Rat* c[3] = {&x.x, &x.y, &x.z};
+  for (int a = 0; a < 3; ++a) {
+    mpz_divexact(X[a].get_mpz_t(), d.get_mpz_t(), c[a]->get_den_mpz_t());
+    X[a] *= c[a]->get_num();
+  }
+}
+
+}  // namespace
+
+// With p = P / dp and q = Q / dq, dp dq plucker_rational(p, q) is the
+// integer vector (dp Q - dq P, P x Q): a positive multiple, so its primitive
+// form is the one primitive_integer_multiple makes, without rationals
+// (the hot part of SceneGeometry::edges on a mesh).
 Vec6<Int> plucker_integer(const Point3& p, const Point3& q) {
-  return primitive_integer_multiple(plucker_rational(p, q));
+  thread_local Int P[3], Q[3], dp, dq;
+  integer_point(p, P, dp);
+  integer_point(q, Q, dq);
+  Vec6<Int> out;
+  for (int a = 0; a < 3; ++a) {
+    mpz_mul(out[a].get_mpz_t(), dp.get_mpz_t(), Q[a].get_mpz_t());
+    mpz_submul(out[a].get_mpz_t(), dq.get_mpz_t(), P[a].get_mpz_t());
+  }
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    mpz_mul(out[3 + a].get_mpz_t(), P[b].get_mpz_t(), Q[c].get_mpz_t());
+    mpz_submul(out[3 + a].get_mpz_t(), P[c].get_mpz_t(), Q[b].get_mpz_t());
+  }
+  make_primitive(out);
+  return out;
 }
 
 bool is_zero(const Vec6<Int>& v) {

@@ -164,7 +164,9 @@ class VectorStore {
       }
     }
     ++counters.exact;
-    const int s = Arith<T>::sign(dot(vec(id), b), tolerance_);
+    int s;
+    if constexpr (Arith<T>::exact) s = Arith<T>::dot_sign(vec(id), b, filter_);
+    else s = Arith<T>::sign(dot(vec(id), b), tolerance_);
     counters.zeros += s == 0;
     return s;
   }

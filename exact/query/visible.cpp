@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 
 namespace psp {
@@ -98,6 +99,16 @@ struct Occluder {
   bool tie = false;
 };
 
+// An occluder still in play in a cell, with the edges whose side the cell
+// (or an ancestor) already showed: a sub-cell lies on the same side, so
+// they are not classified again (proofs-notes/from-region.md, "Inherited
+// edge sides"). Bit i: edge i (the first 64 edges; the rest are always
+// classified).
+struct InPlay {
+  int k;
+  std::uint64_t known = 0, positive = 0;
+};
+
 // The search over the lines from the source to one target face.
 class Search {
  public:
@@ -126,8 +137,8 @@ class Search {
       if (rec_) rec_->root_infeasible(rows);
       return false;  // no line crosses the source and the face this way
     }
-    std::vector<int> all(occluders_.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    std::vector<InPlay> all(occluders_.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i].k = static_cast<int>(i);
     ++st_.cells;
     return cell(root, all, true, answer);
   }
@@ -137,12 +148,21 @@ class Search {
   // before the face), blocking (every line does), or undecided, with a
   // hyperplane that cuts the cell.
   enum class Verdict { Gone, Blocks, Undecided };
-  Verdict judge(const Cone<Int>& c, const Occluder& o, const Hyperplane<Int>*& cut, int& cuts) const {
+  Verdict judge(const Cone<Int>& c, const Occluder& o, InPlay& p, const Hyperplane<Int>*& cut, int& cuts) const {
     bool pos = false, neg = false;
     cut = nullptr;
     cuts = 0;
-    for (const auto& h : *o.edges) {
-      const Side s = classify(c, h);
+    const auto& edges = *o.edges;
+    for (size_t i = 0; i < edges.size(); ++i) {
+      const auto& h = edges[i];
+      const std::uint64_t bit = i < 64 ? std::uint64_t{1} << i : 0;
+      Side s;
+      if (p.known & bit) {
+        s = p.positive & bit ? Side::Positive : Side::Negative;
+      } else {
+        s = classify(c, h);
+        if (s != Side::Cut) p.known |= bit, p.positive |= s == Side::Positive ? bit : 0;
+      }
       pos = pos || s == Side::Positive;
       neg = neg || s == Side::Negative;
       if (pos && neg) return Verdict::Gone;  // strict opposite sides: the closed polygon is missed
@@ -167,22 +187,23 @@ class Search {
     return Verdict::Undecided;
   }
 
-  bool cell(const Cone<Int>& c, const std::vector<int>& in_play, bool root, VisibleAnswer& answer) {
+  bool cell(const Cone<Int>& c, const std::vector<InPlay>& in_play, bool root, VisibleAnswer& answer) {
     check_stop();
-    std::vector<int> still;
+    std::vector<InPlay> still;
     const Hyperplane<Int>* split = nullptr;
     int fewest = 1 << 30;
-    for (const int k : in_play) {
+    for (InPlay p : in_play) {
+      const int k = p.k;
       const Hyperplane<Int>* cut = nullptr;
       int cuts = 0;
-      const Verdict v = judge(c, occluders_[static_cast<size_t>(k)], cut, cuts);
+      const Verdict v = judge(c, occluders_[static_cast<size_t>(k)], p, cut, cuts);
       if (v == Verdict::Blocks) {
         ++st_.blocked;
         if (rec_) record_blocked(c, occluders_[static_cast<size_t>(k)]);
         return false;
       }
       if (v == Verdict::Undecided) {
-        still.push_back(k);
+        still.push_back(p);
         // Split where an occluder is nearest to being decided: the fewest
         // of its edges cut the cell (a separator alone counts as none).
         if (cuts < fewest) split = cut, fewest = cuts;
@@ -200,7 +221,8 @@ class Search {
       ++st_.cells;
       if (o_.emptiness_on_split) {
         ++st_.emptiness_tests;
-        const EmptinessResult<Int> r = decide_emptiness(*half);
+        // Only the verdict, q_sign and zero are read (the recorder's): no points.
+        const EmptinessResult<Int> r = decide_emptiness(*half, false);
         if (r.verdict == Emptiness::Empty) {
           ++st_.empty;
           if (rec_) rec_->empty(*half, r);
@@ -221,13 +243,16 @@ class Search {
   bool free_cell(const Cone<Int>& c, VisibleAnswer& answer) {
     ++st_.free_cells;
     ++st_.emptiness_tests;
-    const EmptinessResult<Int> r = decide_emptiness(c);
-    if (r.verdict != Emptiness::NonEmpty) {
+    // The verdict first, without points; the points only for the witness
+    // (the same test again, with them: the same result as ever).
+    const EmptinessResult<Int> v = decide_emptiness(c, false);
+    if (v.verdict != Emptiness::NonEmpty) {
       ++st_.empty;
-      if (rec_) rec_->empty(c, r);
+      if (rec_) rec_->empty(c, v);
       return false;
     }
     if (answer.witness) return true;  // counting every cell: keep the first witness
+    const EmptinessResult<Int> r = decide_emptiness(c);
     const auto line = real_line_in_cell(c, r, ray_sum(c));
     if (!line) throw std::logic_error("visible: a non-empty free cell without a rational real line");
     answer.witness = endpoints(line->first, line->second);
