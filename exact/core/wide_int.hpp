@@ -205,7 +205,20 @@ template <int L>
 void gcd_of(WideInt<L>& g, const WideInt<L>* v, int n) {
   g.size = 0;
   Limb a[L], b[L];
-  for (int k = 0; k < n; ++k) {
+  // The shortest entries first (the gcd does not depend on the order): the
+  // running gcd is then never longer than the shortest, and each further
+  // step is a division by it and a gcd of that length.
+  int order[16];
+  const int m = n < 16 ? n : 16;
+  for (int k = 0; k < m; ++k) order[k] = k;
+  for (int k = 1; k < m; ++k)
+    for (int i = k; i > 0 && v[order[i]].limbs() < v[order[i - 1]].limbs(); --i) {
+      const int t = order[i];
+      order[i] = order[i - 1];
+      order[i - 1] = t;
+    }
+  for (int o = 0; o < n; ++o) {
+    const int k = o < m ? order[o] : o;
     const int nk = v[k].limbs();
     if (nk == 0) continue;
     if (g.size == 0) {

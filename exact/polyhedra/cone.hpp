@@ -64,6 +64,7 @@ struct Hyperplane {
   Vec6<T> normal;
   typename Filter<T>::Approx approx;
   explicit Hyperplane(const Vec6<T>& n) : normal(n), approx(Filter<T>::approx(n)) {}
+  explicit Hyperplane(Vec6<T>&& n) : normal(std::move(n)), approx(Filter<T>::approx(normal)) {}
 };
 
 // All of R^6: lineality = the unit vectors, no rays, no facets.

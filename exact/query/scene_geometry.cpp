@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 
 namespace psp {
 
@@ -26,7 +27,13 @@ std::vector<Hyperplane<Int>> edge_hyperplanes(const Polygon& polygon) {
   const auto& v = polygon.vertices;
   std::vector<Hyperplane<Int>> out;
   out.reserve(v.size());
-  for (size_t j = 0; j < v.size(); ++j) out.emplace_back(hyperplane_normal(plucker_integer(v[j], v[(j + 1) % v.size()])));
+  for (size_t j = 0; j < v.size(); ++j) {
+    // hyperplane_normal in place: the halves swapped, no integer copied
+    // (a mesh's edges are made by the thousand on a query's first use).
+    Vec6<Int> h = plucker_integer(v[j], v[(j + 1) % v.size()]);
+    for (int k = 0; k < 3; ++k) std::swap(h[static_cast<size_t>(k)], h[static_cast<size_t>(k + 3)]);
+    out.emplace_back(std::move(h));
+  }
   return out;
 }
 
