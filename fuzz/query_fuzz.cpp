@@ -245,23 +245,37 @@ Case tie_case(SplitMix64& g) {
   return c;
 }
 
-// Is [p, q] clear: q on the face (exact ray shooting at the face alone),
-// and no closed polygon outside the target object meets the segment (SPEC
-// §8: a tie among the target's own faces is a first hit in the target; a
-// tie with any other polygon is not).
-bool clear(const Scene& scene, const Point3& p, const Point3& q, int face, const std::vector<int>& target) {
-  const Point3 d{q.x - p.x, q.y - p.y, q.z - p.z};
-  Scene alone, others;
-  for (int k = 0; k < static_cast<int>(scene.polygons.size()); ++k) {
-    if (k == face) alone.polygons.push_back(scene.polygons[static_cast<size_t>(k)]);
-    if (std::find(target.begin(), target.end(), k) == target.end())
-      others.polygons.push_back(scene.polygons[static_cast<size_t>(k)]);
+// The polygons outside one target object, gathered once per target: is
+// [p, q] clear? q on the face (exact ray shooting at the face alone), and
+// no closed polygon outside the object meets the segment (SPEC §8: a tie
+// among the object's own faces is a first hit in it; a tie with any other
+// polygon is not).
+class Clearance {
+ public:
+  Clearance(const Scene& scene, const std::vector<int>& target) : scene_(scene) {
+    for (int k = 0; k < static_cast<int>(scene.polygons.size()); ++k)
+      if (std::find(target.begin(), target.end(), k) == target.end()) {
+        occluders.push_back(k);
+        others_.polygons.push_back(scene.polygons[static_cast<size_t>(k)]);
+      }
   }
-  const RayHit at_face = first_closed_hit(alone, p, d);
-  if (at_face.polygon != 0 || at_face.t != 1) return false;
-  const RayHit other = first_closed_hit(others, p, d);
-  return other.polygon < 0 || other.t > 1;
-}
+
+  bool clear(const Point3& p, const Point3& q, int face) const {
+    const Point3 d{q.x - p.x, q.y - p.y, q.z - p.z};
+    Scene alone;
+    alone.polygons.push_back(scene_.polygons[static_cast<size_t>(face)]);
+    const RayHit at_face = first_closed_hit(alone, p, d);
+    if (at_face.polygon != 0 || at_face.t != 1) return false;
+    const RayHit other = first_closed_hit(others_, p, d);
+    return other.polygon < 0 || other.t > 1;
+  }
+
+  std::vector<int> occluders;  // the scene's indices of the polygons outside the object
+
+ private:
+  const Scene& scene_;
+  Scene others_;
+};
 
 std::vector<Point3> vertices(const Polygon& p) { return p.vertices; }
 
@@ -305,25 +319,24 @@ class Runner {
           finding("answer", where + ": " + (a.visible ? "VISIBLE" : "HIDDEN") + " but the scene is " +
                                 to_string(c.expected) + " by construction");
       }
+      const Clearance clearance(c.scene, target);
       if (a.visible) {
-        if (!a.witness || !clear(c.scene, a.witness->first, a.witness->second, a.witness_face, target) ||
+        if (!a.witness || !clearance.clear(a.witness->first, a.witness->second, a.witness_face) ||
             !strictly_inside(c.source, a.witness->first))
           finding("witness", where + ": the witness fails exact ray shooting");
         // The sampler's power: how many VISIBLE answers it confirms.
-        if (sampled_free(c, target, g)) ++r_.visible_sampled;
+        if (sampled_free(c, target, clearance, g)) ++r_.visible_sampled;
         continue;
       }
-      if (sampled_free(c, target, g)) finding("sample", where + ": HIDDEN, but a sampled segment is clear");
+      if (sampled_free(c, target, clearance, g)) finding("sample", where + ": HIDDEN, but a sampled segment is clear");
     }
   }
 
  private:
   // Sampled segments from the source to the target's faces; true when one
   // is clear (which proves VISIBLE).
-  bool sampled_free(const Case& c, const std::vector<int>& target, SplitMix64& g) {
-    std::vector<int> occluders;
-    for (int k = 0; k < static_cast<int>(c.scene.polygons.size()); ++k)
-      if (std::find(target.begin(), target.end(), k) == target.end()) occluders.push_back(k);
+  bool sampled_free(const Case& c, const std::vector<int>& target, const Clearance& clearance, SplitMix64& g) {
+    const std::vector<int>& occluders = clearance.occluders;
     for (int i = 0; i < o_.samples; ++i) {
       const int face = target[static_cast<size_t>(g.uniform(0, static_cast<std::int64_t>(target.size()) - 1))];
       const Polygon& f = c.scene.polygons[static_cast<size_t>(face)];
@@ -344,7 +357,7 @@ class Runner {
       }
       if (!(height_above(c.source, q) > 0)) continue;
       ++r_.samples;
-      if (clear(c.scene, p, q, face, target)) {
+      if (clearance.clear(p, q, face)) {
         ++r_.free_samples;
         return true;
       }
