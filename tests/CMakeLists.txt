@@ -32,6 +32,8 @@ add_executable(psp_tests
   test_scene_geometry.cpp
   test_query_scenes.cpp
   test_tree_source.cpp
+  # Issue 12's speed: exact tests in integers at one scale.
+  test_integer_points.cpp
 )
 # Certified from-region answers (issue 12): psp visible --certify, psp check --visible.
 target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.cpp test_visible_cuts.cpp test_visible_ties.cpp

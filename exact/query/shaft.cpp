@@ -1,9 +1,14 @@
 #include "exact/query/shaft.hpp"
 
+#include "exact/core/integer_points.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
+#include <type_traits>
+#include <utility>
 
 namespace psp {
 
@@ -37,6 +42,34 @@ Box box_of(const Points& points) {
     }
   }
   return b;
+}
+
+// The normal of the plane through points a, b, c of `p` when every point
+// lies on one closed side of it, signed to hold them on its >= side; none
+// when the points are collinear, the plane separates some, or it is a plane
+// already kept (a facet with four or more of the points is found from
+// several triples: same direction, and a on it).
+template <class T>
+std::optional<Vec3> supporting_normal(const std::vector<IVec3<T>>& p, size_t a, size_t b, size_t c,
+                                      std::vector<std::pair<IVec3<T>, T>>& kept) {
+  const IVec3<T> n = cross(p[b] - p[a], p[c] - p[a]);
+  if (is_zero(n)) return std::nullopt;
+  bool pos = false, neg = false;
+  for (const auto& x : p) {
+    const int s = sign_of_value(dot(n, x - p[a]));
+    pos = pos || s > 0;
+    neg = neg || s < 0;
+  }
+  if (pos && neg) return std::nullopt;
+  const IVec3<T> m = neg ? -n : n;
+  for (const auto& [hn, hc] : kept)
+    if (is_zero(cross(hn, m)) && dot(hn, m) > 0 && dot(hn, p[a]) == hc) return std::nullopt;
+  kept.emplace_back(m, dot(m, p[a]));
+  Vec6<Int> r{to_int(m.x), to_int(m.y), to_int(m.z), Int(0), Int(0), Int(0)};
+  // A large scale (a mesh's doubles) would make large normals: the
+  // primitive one is the same plane, and its intervals stay finite.
+  if constexpr (std::is_same_v<T, Int>) make_primitive(r);
+  return Vec3{Rat(r[0]), Rat(r[1]), Rat(r[2])};
 }
 
 Box merged(const Box& a, const Box& b) {
@@ -132,40 +165,36 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
   std::vector<std::array<Interval, 3>> ip;
   for (const auto& p : points) ip.push_back({to_interval(p.x), to_interval(p.y), to_interval(p.z)});
   auto index_of = [&](const Point3* p) { return static_cast<size_t>(p - points.data()); };
+  ScaledPoints scaled;
+  scale_to_integers(scaled, points);
+  std::vector<std::pair<IVec3<Int128>, Int128>> kept_narrow;
+  std::vector<std::pair<IVec3<Int>, Int>> kept_wide;
   auto consider = [&](const Point3& a, const Point3& b, const Point3& c) {
+    const size_t ia = index_of(&a), ib = index_of(&b), ic = index_of(&c);
     // Most candidates have points strictly on both sides, which intervals
     // show without the exact normal.
     {
-      const auto& ia = ip[index_of(&a)];
-      const auto& ib = ip[index_of(&b)];
-      const auto& ic = ip[index_of(&c)];
-      const Interval u[3] = {ib[0] - ia[0], ib[1] - ia[1], ib[2] - ia[2]};
-      const Interval w[3] = {ic[0] - ia[0], ic[1] - ia[1], ic[2] - ia[2]};
+      const auto& xa = ip[ia];
+      const auto& xb = ip[ib];
+      const auto& xc = ip[ic];
+      const Interval u[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+      const Interval w[3] = {xc[0] - xa[0], xc[1] - xa[1], xc[2] - xa[2]};
       const Interval m[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
       bool pos = false, neg = false;
       for (const auto& x : ip) {
-        const FilterSign f = (m[0] * (x[0] - ia[0]) + m[1] * (x[1] - ia[1]) + m[2] * (x[2] - ia[2])).certain_sign();
+        const FilterSign f = (m[0] * (x[0] - xa[0]) + m[1] * (x[1] - xa[1]) + m[2] * (x[2] - xa[2])).certain_sign();
         pos = pos || f == FilterSign::Positive;
         neg = neg || f == FilterSign::Negative;
       }
       if (pos && neg) return;
     }
-    const Vec3 n = cross(b - a, c - a);
-    if (is_zero(n)) return;
-    bool pos = false, neg = false;
-    for (const auto& p : points) {
-      const Rat s = dot(n, p - a);
-      pos = pos || s > 0;
-      neg = neg || s < 0;
-    }
-    if (pos && neg) return;
-    const Vec3 m = neg ? Vec3{-n.x, -n.y, -n.z} : n;
-    const Rat offset = dot(m, a);
-    // A facet with four or more of the points is found from several
-    // triples: keep it once (same direction, and a on it).
-    for (const auto& h : planes_)
-      if (is_zero(cross(h.n, m)) && dot(h.n, m) > 0 && dot(h.n, a) == h.c) return;
-    planes_.push_back({m, offset, to_interval(m.x), to_interval(m.y), to_interval(m.z), to_interval(offset)});
+    // Exactly, in integers at one scale (integer_points.hpp): a scaled
+    // normal is the rational one times L^2 > 0, the same plane.
+    const std::optional<Vec3> m = scaled.fits ? supporting_normal(scaled.narrow, ia, ib, ic, kept_narrow)
+                                              : supporting_normal(scaled.wide, ia, ib, ic, kept_wide);
+    if (!m) return;
+    const Rat offset = dot(*m, a);
+    planes_.push_back({*m, offset, to_interval(m->x), to_interval(m->y), to_interval(m->z), to_interval(offset)});
   };
   // points = the source's corners, then the face's vertices.
   const size_t ks = source.corners.size(), kf = f.size();

@@ -2,6 +2,7 @@
 
 #include "exact/tree/builder.hpp"
 #include "exact/polyhedra/grassmann.hpp"
+#include "exact/core/integer_points.hpp"
 #include "exact/core/polygon_normal.hpp"
 #include "exact/core/vec3.hpp"
 #include "exact/tree/ray_engine.hpp"
@@ -22,36 +23,61 @@ Vec3 normal_of(const Polygon& p) {
 
 }  // namespace
 
-std::optional<SeparatingPlane> separating_plane(const Polygon& p, const Polygon& q) {
+namespace {
+
+// The separating axis of p = v[0..np-1] and q = v[np..np+nq-1], signed so
+// that p lies below q along it, or nothing. Homogeneous in the points, so
+// it is the same direction at any positive scale (integer_points.hpp).
+template <class T>
+std::optional<IVec3<T>> separating_axis(const std::vector<IVec3<T>>& v, std::size_t np, std::size_t nq) {
+  const IVec3<T>* p = v.data();
+  const IVec3<T>* q = v.data() + np;
   // Candidate normals (separating axes): the two face normals, the cross
   // products of their edges, and the in-plane edge normals (coplanar case).
-  std::vector<Vec3> axes = {normal_of(p), normal_of(q)};
-  auto edges = [](const Polygon& a) {
-    std::vector<Vec3> e;
-    for (size_t i = 0; i < a.vertices.size(); ++i)
-      e.push_back(a.vertices[(i + 1) % a.vertices.size()] - a.vertices[i]);
-    return e;
-  };
-  for (const auto& e : edges(p))
-    for (const auto& f : edges(q)) axes.push_back(cross(e, f));
-  for (const auto& e : edges(p)) axes.push_back(cross(normal_of(p), e));
-  for (const auto& f : edges(q)) axes.push_back(cross(normal_of(q), f));
+  const IVec3<T> normal_p = newell_normal(p, np), normal_q = newell_normal(q, nq);
+  std::vector<IVec3<T>> axes = {normal_p, normal_q};
+  auto edge = [](const IVec3<T>* a, std::size_t n, std::size_t i) { return a[(i + 1) % n] - a[i]; };
+  for (std::size_t i = 0; i < np; ++i)
+    for (std::size_t j = 0; j < nq; ++j) axes.push_back(cross(edge(p, np, i), edge(q, nq, j)));
+  for (std::size_t i = 0; i < np; ++i) axes.push_back(cross(normal_p, edge(p, np, i)));
+  for (std::size_t j = 0; j < nq; ++j) axes.push_back(cross(normal_q, edge(q, nq, j)));
+  T pmin, pmax, qmin, qmax, d;
   for (const auto& n : axes) {
     if (is_zero(n)) continue;
-    Rat pmin = dot(n, p.vertices[0]), pmax = pmin, qmin = dot(n, q.vertices[0]), qmax = qmin;
-    for (const auto& v : p.vertices) pmin = std::min(pmin, dot(n, v)), pmax = std::max(pmax, dot(n, v));
-    for (const auto& v : q.vertices) qmin = std::min(qmin, dot(n, v)), qmax = std::max(qmax, dot(n, v));
+    pmin = pmax = dot(n, p[0]);
+    qmin = qmax = dot(n, q[0]);
+    for (std::size_t i = 1; i < np; ++i) d = dot(n, p[i]), pmin = std::min(pmin, d), pmax = std::max(pmax, d);
+    for (std::size_t j = 1; j < nq; ++j) d = dot(n, q[j]), qmin = std::min(qmin, d), qmax = std::max(qmax, d);
     // A below B along n with their relative interiors strictly apart: a
     // gap, or touching where at most one of them lies in the touching plane.
-    auto apart = [](const Rat& amin, const Rat& amax, const Rat& bmin, const Rat& bmax) {
+    auto apart = [](const T& amin, const T& amax, const T& bmin, const T& bmax) {
       return amax <= bmin && (amax < bmin || amin < amax || bmin < bmax);
     };
-    if (apart(pmin, pmax, qmin, qmax))
-      return SeparatingPlane{primitive_integer_multiple(Vec6<Rat>{n.x, n.y, n.z, 0, 0, 0})};
-    if (apart(qmin, qmax, pmin, pmax))
-      return SeparatingPlane{primitive_integer_multiple(Vec6<Rat>{-n.x, -n.y, -n.z, 0, 0, 0})};
+    if (apart(pmin, pmax, qmin, qmax)) return n;
+    if (apart(qmin, qmax, pmin, pmax)) return -n;
   }
   return std::nullopt;
+}
+
+template <class T>
+std::optional<SeparatingPlane> primitive_plane(const std::optional<IVec3<T>>& axis) {
+  if (!axis) return std::nullopt;
+  Vec6<Int> n{to_int(axis->x), to_int(axis->y), to_int(axis->z), Int(0), Int(0), Int(0)};
+  make_primitive(n);
+  return SeparatingPlane{std::move(n)};
+}
+
+}  // namespace
+
+std::optional<SeparatingPlane> separating_plane(const Polygon& p, const Polygon& q) {
+  // In integers at one scale (no rational is made): __int128 when the
+  // scaled coordinates are small, GMP otherwise.
+  thread_local ScaledPoints scaled;
+  scale_to_integers(scaled, p.vertices, q.vertices);
+  const std::size_t np = p.vertices.size(), nq = q.vertices.size();
+  if (scaled.fits && np <= kNarrowMaxVertices && nq <= kNarrowMaxVertices)
+    return primitive_plane(separating_axis(scaled.narrow, np, nq));
+  return primitive_plane(separating_axis(scaled.wide, np, nq));
 }
 
 bool coplanar(const Polygon& p, const Polygon& q) {
