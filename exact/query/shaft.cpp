@@ -215,27 +215,35 @@ bool Shaft::box_beyond(const Box& b) const {
     if (!std::isfinite(b.lo[a]) || !std::isfinite(b.hi[a])) return false;
   const RoundToNearestScope nearest;
   for (const auto& h : planes_) {
-    // An upper bound of max over the box of n . x - c: per axis the larger
-    // upper bound of n_a lo_a and n_a hi_a (n . x is linear in each x_a).
+    // An upper bound of max over the box of n . x - c, n_a in its interval
+    // [l, u] and x_a in [lo_a, hi_a] (n . x is linear in each x_a): per axis
+    // the largest of the products at the ends, which are only l lo_a and
+    // u hi_a when l < 0 < u, and the products at hi_a (l >= 0) or at lo_a
+    // (u <= 0) otherwise; of those two the sign of the end picks one. Each
+    // product is rounded up (Interval::up of its round-to-nearest value
+    // bounds it), and so is each sum.
     const Interval* n[3] = {&h.nx, &h.ny, &h.nz};
-    // An overflow gives NaN (interval.hpp), which must not be dropped by a
-    // max: such a plane is "unsure".
-    Interval bound = -h.ic;
+    double top[3];
     bool sure = true;
     for (int a = 0; a < 3 && sure; ++a) {
-      // A component of certain sign takes its maximum at one end.
       const Interval& na = *n[a];
-      double top;
-      if (na.lo >= 0) top = (na * Interval::exact(b.hi[a])).hi;
-      else if (na.hi <= 0) top = (na * Interval::exact(b.lo[a])).hi;
+      const double lo = b.lo[static_cast<size_t>(a)], hi = b.hi[static_cast<size_t>(a)];
+      if (na.lo >= 0)
+        top[a] = Interval::up(hi >= 0 ? na.hi * hi : na.lo * hi);
+      else if (na.hi <= 0)
+        top[a] = Interval::up(lo >= 0 ? na.hi * lo : na.lo * lo);
       else {
-        const double u = (na * Interval::exact(b.lo[a])).hi, v = (na * Interval::exact(b.hi[a])).hi;
-        top = std::isnan(u) ? u : std::isnan(v) ? v : std::max(u, v);
+        const double u = Interval::up(na.lo * lo), v = Interval::up(na.hi * hi);
+        top[a] = std::isnan(u) || std::isnan(v) ? u + v : std::max(u, v);  // a NaN is kept, not dropped by max
       }
-      sure = !std::isnan(top);
-      bound += Interval{top, top};
+      sure = !std::isnan(top[a]);
     }
-    if (sure && bound.hi < 0) return true;  // n . x < c on the whole box: strictly beyond (NaN < 0 is false)
+    // An overflow gives an infinity or NaN (0 times an infinite bound of an
+    // overflowed plane): unsure, or +inf, and +inf < 0 is false; such a
+    // plane never culls.
+    if (!sure) continue;
+    const double bound = Interval::up(Interval::up(Interval::up(top[0] + top[1]) + top[2]) - h.ic.lo);
+    if (bound < 0) return true;  // n . x < c on the whole box: strictly beyond (NaN < 0 is false)
   }
   return false;
 }
