@@ -291,7 +291,20 @@ TEST_CASE("shaft: a box beyond a hull plane holds only missed polygons, and prun
   // Two unit squares 10 apart: the hull is a box, six facets, each found
   // once although several triples of points span it.
   const Source s = make_source({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
-  CHECK(Shaft(s, poly({{0, 0, 10}, {1, 0, 10}, {1, 1, 10}, {0, 1, 10}})).planes() == 6);
+  const Shaft box_shaft(s, poly({{0, 0, 10}, {1, 0, 10}, {1, 1, 10}, {0, 1, 10}}));
+  CHECK(box_shaft.planes() == 6);
+  // A box inside the hull is on every plane's hull side: each plane's bit
+  // is cleared, as nothing in it can be beyond one. One beside it keeps the
+  // bits of the planes it crosses (x = 1 and x = 0 here: it spans x 0.5..3).
+  std::uint64_t active = Shaft::all_planes();
+  CHECK_FALSE(box_shaft.box_beyond(Box{{0.25, 0.25, 2}, {0.75, 0.75, 8}}, active));
+  CHECK(active == ~std::uint64_t{0x3f});
+  active = Shaft::all_planes();
+  CHECK_FALSE(box_shaft.box_beyond(Box{{0.5, 0.25, 2}, {3, 0.75, 8}}, active));
+  CHECK(active != Shaft::all_planes());
+  CHECK(active != ~std::uint64_t{0x3f});
+  active = Shaft::all_planes();
+  CHECK(box_shaft.box_beyond(Box{{2, 0.25, 2}, {3, 0.75, 8}}, active));
   SplitMix64 g(5);
   auto coordinate = [&] { return Rat(static_cast<long>(g.uniform(0, 90)) - 30, static_cast<long>(g.uniform(1, 3))); };
   int culled = 0, kept = 0;
@@ -315,9 +328,15 @@ TEST_CASE("shaft: a box beyond a hull plane holds only missed polygons, and prun
     const Box everywhere{{-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9}};
     tree.overlapping(everywhere, all);
     tree.overlapping(everywhere, pruned, [&](const Box& b) { return shaft.box_beyond(b); });
+    // Handing down the planes that can still cull prunes the same boxes.
+    std::vector<int> masked;
+    tree.overlapping(everywhere, masked, Shaft::all_planes(),
+                     [&](const Box& b, std::uint64_t& planes) { return !shaft.box_beyond(b, planes); });
+    std::sort(masked.begin(), masked.end());
     std::sort(all.begin(), all.end());
     std::sort(pruned.begin(), pruned.end());
     REQUIRE(all.size() == polygons.size());
+    CHECK(masked == pruned);
     for (const int k : all) {
       const bool beyond = shaft.box_beyond(boxes[static_cast<size_t>(k)]);
       const bool in_pruned = std::binary_search(pruned.begin(), pruned.end(), k);

@@ -136,7 +136,8 @@ inline Interval to_interval(const Int& x, long shift = 0) {
   return {Interval::down(d), Interval::up(d)};
 }
 
-// An interval enclosing the rational x. mpq_get_d truncates towards zero,
+// An interval enclosing the rational x: the point x when x is an integer
+// that a double holds exactly; otherwise mpq_get_d truncates towards zero,
 // an error below one ulp (or below the least subnormal), which the outward
 // steps of down/up cover; a value beyond double's range gives the whole line.
 inline Interval to_interval(const Rat& x) {
@@ -144,6 +145,11 @@ inline Interval to_interval(const Rat& x) {
   // much cheaper than mpq_get_d's division.
   if (mpz_cmp_ui(x.get_den_mpz_t(), 1) == 0) {
     const double d = mpz_get_d(x.get_num_mpz_t());
+    // At most 53 significant bits: d is x exactly, the point interval. (The
+    // outward step would make an exact 0 into [-2^-1074, 2^-1074], whose
+    // subnormal bounds cost a microcode assist in every product with them:
+    // measured on the cities' shaft planes and vertices at z = 0, issue 12.)
+    if (mpz_sizeinbase(x.get_num_mpz_t(), 2) <= 53) return {d, d};
     if (std::isfinite(d)) return {Interval::down(d), Interval::up(d)};
   }
   const double d = mpq_get_d(x.get_mpq_t());

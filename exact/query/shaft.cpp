@@ -123,27 +123,11 @@ int BoxTree::build(int first, int count) {
 }
 
 void BoxTree::overlapping(const Box& query, std::vector<int>& out) const {
-  overlapping(query, out, [](const Box&) { return false; });
+  overlapping(query, out, 0, [](const Box&, int&) { return true; });
 }
 
 void BoxTree::overlapping(const Box& query, std::vector<int>& out, const std::function<bool(const Box&)>& skip) const {
-  if (nodes_.empty()) return;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const Node& n = nodes_[static_cast<size_t>(stack.back())];
-    stack.pop_back();
-    if (!overlap(n.box, query) || skip(n.box)) continue;
-    if (n.left < 0) {
-      for (int i = 0; i < n.count; ++i) {
-        const int k = order_[static_cast<size_t>(n.first + i)];
-        const Box& b = boxes_[static_cast<size_t>(k)];
-        if (overlap(b, query) && !skip(b)) out.push_back(k);
-      }
-    } else {
-      stack.push_back(n.left);
-      stack.push_back(n.right);
-    }
-  }
+  overlapping(query, out, 0, [&](const Box& b, int&) { return !skip(b); });
 }
 
 Shaft::Shaft(const Source& source, const Polygon& face) {
@@ -211,39 +195,54 @@ Shaft::Shaft(const Source& source, const Polygon& face) {
 }
 
 bool Shaft::box_beyond(const Box& b) const {
+  std::uint64_t active = all_planes();
+  return box_beyond(b, active);
+}
+
+bool Shaft::box_beyond(const Box& b, std::uint64_t& active) const {
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(b.lo[a]) || !std::isfinite(b.hi[a])) return false;
   const RoundToNearestScope nearest;
-  for (const auto& h : planes_) {
-    // An upper bound of max over the box of n . x - c, n_a in its interval
+  for (size_t i = 0; i < planes_.size(); ++i) {
+    const std::uint64_t bit = i < 64 ? std::uint64_t{1} << i : 0;
+    if (bit && !(active & bit)) continue;
+    const Plane& h = planes_[i];
+    // Upper and lower bounds of n . x - c over the box, n_a in its interval
     // [l, u] and x_a in [lo_a, hi_a] (n . x is linear in each x_a): per axis
-    // the largest of the products at the ends, which are only l lo_a and
-    // u hi_a when l < 0 < u, and the products at hi_a (l >= 0) or at lo_a
-    // (u <= 0) otherwise; of those two the sign of the end picks one. Each
-    // product is rounded up (Interval::up of its round-to-nearest value
-    // bounds it), and so is each sum.
+    // the largest (smallest) of the products at the ends, which are only
+    // l lo_a and u hi_a (l hi_a and u lo_a) when l < 0 < u, and the
+    // products at hi_a (lo_a) when l >= 0, at lo_a (hi_a) when u <= 0; of
+    // those two the sign of the end picks one. Each product is rounded up
+    // (down) from its round-to-nearest value, and so is each sum.
     const Interval* n[3] = {&h.nx, &h.ny, &h.nz};
-    double top[3];
+    double top[3], bottom[3];
     bool sure = true;
     for (int a = 0; a < 3 && sure; ++a) {
       const Interval& na = *n[a];
       const double lo = b.lo[static_cast<size_t>(a)], hi = b.hi[static_cast<size_t>(a)];
-      if (na.lo >= 0)
+      if (na.lo >= 0) {
         top[a] = Interval::up(hi >= 0 ? na.hi * hi : na.lo * hi);
-      else if (na.hi <= 0)
+        bottom[a] = Interval::down(lo >= 0 ? na.lo * lo : na.hi * lo);
+      } else if (na.hi <= 0) {
         top[a] = Interval::up(lo >= 0 ? na.hi * lo : na.lo * lo);
-      else {
+        bottom[a] = Interval::down(hi >= 0 ? na.lo * hi : na.hi * hi);
+      } else {
         const double u = Interval::up(na.lo * lo), v = Interval::up(na.hi * hi);
-        top[a] = std::isnan(u) || std::isnan(v) ? u + v : std::max(u, v);  // a NaN is kept, not dropped by max
+        const double w = Interval::down(na.lo * hi), x = Interval::down(na.hi * lo);
+        // A NaN is kept, not dropped by max or min.
+        top[a] = std::isnan(u) || std::isnan(v) ? u + v : std::max(u, v);
+        bottom[a] = std::isnan(w) || std::isnan(x) ? w + x : std::min(w, x);
       }
-      sure = !std::isnan(top[a]);
+      sure = !std::isnan(top[a]) && !std::isnan(bottom[a]);
     }
     // An overflow gives an infinity or NaN (0 times an infinite bound of an
-    // overflowed plane): unsure, or +inf, and +inf < 0 is false; such a
-    // plane never culls.
+    // overflowed plane): unsure, or an infinite bound, which decides
+    // nothing (inf < 0 and -inf >= 0 are false).
     if (!sure) continue;
-    const double bound = Interval::up(Interval::up(Interval::up(top[0] + top[1]) + top[2]) - h.ic.lo);
-    if (bound < 0) return true;  // n . x < c on the whole box: strictly beyond (NaN < 0 is false)
+    const double upper = Interval::up(Interval::up(Interval::up(top[0] + top[1]) + top[2]) - h.ic.lo);
+    if (upper < 0) return true;  // n . x < c on the whole box: strictly beyond (NaN < 0 is false)
+    const double lower = Interval::down(Interval::down(Interval::down(bottom[0] + bottom[1]) + bottom[2]) - h.ic.hi);
+    if (lower >= 0) active &= ~bit;  // n . x >= c on the whole box: nothing inside it is beyond
   }
   return false;
 }

@@ -12,7 +12,9 @@
 #include "exact/core/source.hpp"
 
 #include <array>
+#include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace psp {
@@ -35,6 +37,13 @@ class BoxTree {
   // The same, skipping every subtree (and box) for which skip(its box) is
   // true: skip must hold only of boxes none of whose points is wanted.
   void overlapping(const Box& query, std::vector<int>& out, const std::function<bool(const Box&)>& skip) const;
+  // The same with a state handed down the tree: keep(box, state) says
+  // whether to visit the box (a node's, then a polygon's), and may narrow
+  // `state` for what lies inside that box (a node's children and polygons
+  // start from the node's narrowed state). Shaft culling hands down the
+  // hull planes that can still cull (Shaft::box_beyond's mask).
+  template <class State, class Keep>
+  void overlapping(const Box& query, std::vector<int>& out, State root, Keep&& keep) const;
   std::size_t size() const { return boxes_.size(); }
 
  private:
@@ -67,6 +76,12 @@ class Shaft {
   // when unsure). A polygon inside such a box misses: the box hierarchy's
   // subtrees are culled whole (proofs-notes/shaft.md).
   bool box_beyond(const Box& box) const;
+  // The same for the planes whose bit is set in `active` (plane i < 64 is
+  // bit i; later planes are always tested); clears the bit of each plane
+  // that holds the whole box on its closed hull side, as no part of the box
+  // can then be beyond it. all_planes() sets every bit.
+  bool box_beyond(const Box& box, std::uint64_t& active) const;
+  static constexpr std::uint64_t all_planes() { return ~std::uint64_t{0}; }
 
  private:
   struct Plane {
@@ -79,5 +94,28 @@ class Shaft {
   std::array<Interval, 3> ilo_, ihi_;  // lo_, hi_ in intervals
   Box box_;
 };
+
+template <class State, class Keep>
+void BoxTree::overlapping(const Box& query, std::vector<int>& out, State root, Keep&& keep) const {
+  if (nodes_.empty()) return;
+  std::vector<std::pair<int, State>> stack{{0, root}};
+  while (!stack.empty()) {
+    auto [id, state] = stack.back();
+    stack.pop_back();
+    const Node& n = nodes_[static_cast<std::size_t>(id)];
+    if (!overlap(n.box, query) || !keep(n.box, state)) continue;
+    if (n.left < 0) {
+      for (int i = 0; i < n.count; ++i) {
+        const int k = order_[static_cast<std::size_t>(n.first + i)];
+        const Box& b = boxes_[static_cast<std::size_t>(k)];
+        State s = state;
+        if (overlap(b, query) && keep(b, s)) out.push_back(k);
+      }
+    } else {
+      stack.emplace_back(n.left, state);
+      stack.emplace_back(n.right, state);
+    }
+  }
+}
 
 }  // namespace psp

@@ -532,7 +532,8 @@ void VisibilityQuery::search_piece(const std::vector<int>& target, int face, con
     const Shaft shaft(source_, piece);
     // Subtrees of boxes beyond one of the hull's planes are culled whole;
     // misses() then decides each remaining polygon exactly.
-    geometry_->boxes().overlapping(shaft.box(), candidates, [&](const Box& b) { return shaft.box_beyond(b); });
+    geometry_->boxes().overlapping(shaft.box(), candidates, Shaft::all_planes(),
+                                   [&](const Box& b, std::uint64_t& planes) { return !shaft.box_beyond(b, planes); });
     std::sort(candidates.begin(), candidates.end());  // file order, as without culling
     for (const int k : candidates) {
       if (k == face || !beyond_[static_cast<size_t>(k)]) continue;
