@@ -1,6 +1,6 @@
 # The independent checker: it links psp_core (numbers, Plücker primitives,
 # the scene parser) and nothing of the solver.
-add_library(psp_checker checker.cpp fact_pool.cpp cone_check.cpp header.cpp linalg.cpp report.cpp rules.cpp separation.cpp structure.cpp)
+add_library(psp_checker checker.cpp fact_pool.cpp cone_check.cpp header.cpp linalg.cpp extreme_rays.cpp report.cpp rules.cpp separation.cpp structure.cpp)
 # psp check --visible DIR: from-region answers (issue 12).
 target_sources(psp_checker PRIVATE visible_check.cpp visible_geometry.cpp visible_leaves.cpp segment_filter.cpp)
 # psp check --pvs DIR: a certified PVS, object by object.

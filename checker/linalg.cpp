@@ -116,28 +116,6 @@ int sign_of_product(const Vec6<Int>& a, const Vec6<Int>& b) {
   return sgn(s);
 }
 
-std::vector<Vec6<Int>> extreme_rays(const std::vector<Vec6<Int>>& a, WorkBudget& budget) {
-  std::set<Vec6<Int>> rays;
-  const std::int64_t per_candidate = 1 + static_cast<std::int64_t>(a.size()) / 8;
-  for_each_kernel_of_five(
-      a,
-      [&](const Vec6<Int>& r) {
-        budget.charge(per_candidate);
-        int s = 0;
-        for (const auto& c : a) {
-          const int t = sign_of_product(c, r);
-          if (t == 0) continue;
-          if (s == 0) s = t;
-          else if (t != s) return;  // not a ray of the cone
-        }
-        Vec6<Int> ray = r;
-        if (s < 0)
-          for (auto& x : ray) x = -x;
-        make_primitive(ray);
-        rays.insert(ray);
-      },
-      budget);
-  return {rays.begin(), rays.end()};
-}
+// extreme_rays: checker/extreme_rays.cpp.
 
 }  // namespace psp::check

@@ -56,6 +56,8 @@ void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
 // primitive integer vectors, sorted: the kernels of five independent rows
 // that satisfy every row after a sign change (proofs-notes/certificates.md,
 // Rule 6). Each candidate costs |a| dot products, charged to the budget.
+// Its arithmetic is filtered in doubles (extreme_rays.cpp): the same rays
+// and charges as the exact enumeration of for_each_kernel_of_five.
 std::vector<Vec6<Int>> extreme_rays(const std::vector<Vec6<Int>>& a, WorkBudget& budget);
 
 // sign(a . b), exactly.

@@ -1,4 +1,5 @@
 #include "checker/rules.hpp"
+#include "checker/sign_filter.hpp"
 
 #include <stdexcept>
 
@@ -81,9 +82,19 @@ void rays_one_signed(const Site& in, const Rows& a, int tau, const std::string& 
   if (rank(a) < 6) in.fail(what + ": the cell is not pointed (unsupported)");
   const Rows r = extreme_rays(a, budget);
   budget.charge(static_cast<std::int64_t>(r.size() * r.size() / 16));
+  // side(r_i, r_j) = r_i . swap(r_j), swap exchanging the halves: its sign
+  // by the filter (sign_filter.hpp) where it decides, else exactly.
+  std::vector<Approx6> approx, swapped;
+  Rows swaps;
+  for (const auto& x : r) {
+    swaps.push_back({x[3], x[4], x[5], x[0], x[1], x[2]});
+    approx.emplace_back(x);
+    swapped.emplace_back(swaps.back());
+  }
   for (size_t i = 0; i < r.size(); ++i)
     for (size_t j = i; j < r.size(); ++j)
-      if (tau * sgn(side_form(r[i], r[j])) < 0) in.fail(what + ": two rays of a region have side of the wrong sign");
+      if (tau * filtered_sign_of_product(r[i], approx[i], swaps[j], swapped[j], sign_of_product) < 0)
+        in.fail(what + ": two rays of a region have side of the wrong sign");
 }
 
 }  // namespace
