@@ -38,6 +38,10 @@ target_sources(psp_tests PRIVATE test_visible_cert.cpp test_visible_cert_tamper.
   test_visible_witness_filter.cpp)
 # Issue 13, item 5: psp check --threads N, the serial verdict.
 target_sources(psp_tests PRIVATE test_check_threads.cpp)
+# Issue 12: the checker's extreme rays filtered in doubles, the exact ones.
+target_sources(psp_tests PRIVATE test_extreme_rays.cpp)
+# Issue 12: the scene reader's fast paths (fractions, triangles), the exact results.
+target_sources(psp_tests PRIVATE test_parse_fraction.cpp test_face_filter.cpp)
 # psp pvs --certify DIR, psp check --pvs DIR.
 target_sources(psp_tests PRIVATE test_pvs_cert.cpp test_pvs_cells_cert.cpp)
 # Issue 14: the default of every --jobs.

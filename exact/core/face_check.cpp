@@ -1,5 +1,7 @@
 #include "exact/core/face_check.hpp"
 
+#include <cmath>
+
 namespace psp {
 
 namespace {
@@ -130,6 +132,47 @@ FaceCheck face_defect(size_t m, const Coord& c) {
   return {};
 }
 
+// A floating-point filter for the common face, a triangle (issue 12: the
+// checker reads every face of a certificate's scene.off): true only when
+// its normal (v1 - v0) x (v2 - v0) -- Newell's normal of a triangle -- is
+// provably nonzero, so that face_defect would return no defect; false
+// sends it to the exact test. Never an epsilon on a geometric sign: each
+// coordinate converts with relative error below u = 2^-52 (mpq_get_d
+// truncates), and a component a_i b_j - a_k b_l of the differences is then
+// off by less than 9 u (A_i B_j + A_k B_l), A and B the sums |x1| + |x0|
+// and |x2| + |x0| of the coordinates' magnitudes: 1e-13 bounds that more
+// than fifty times. Coordinates far from 1 in size (past 2^+-300, where
+// products could underflow or overflow) are left to the exact test.
+bool surely_a_triangle(const PolygonVertices& v) {
+  double c[3][3];
+  for (int i = 0; i < 3; ++i) {
+    const Point3& p = v[static_cast<size_t>(i)];
+    const Rat* xyz[3] = {&p.x, &p.y, &p.z};
+    for (int k = 0; k < 3; ++k) {
+      const mpq_srcptr q = xyz[k]->get_mpq_t();
+      if (mpz_sgn(mpq_numref(q)) == 0) {
+        c[i][k] = 0;
+        continue;
+      }
+      const long bits = static_cast<long>(mpz_sizeinbase(mpq_numref(q), 2)) -
+                        static_cast<long>(mpz_sizeinbase(mpq_denref(q), 2));
+      if (bits > 300 || bits < -300) return false;
+      c[i][k] = mpq_get_d(q);
+    }
+  }
+  double a[3], b[3], am[3], bm[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = c[1][k] - c[0][k], b[k] = c[2][k] - c[0][k];
+    am[k] = std::fabs(c[1][k]) + std::fabs(c[0][k]), bm[k] = std::fabs(c[2][k]) + std::fabs(c[0][k]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const double n = a[i] * b[j] - a[j] * b[i], bound = 1e-13 * (am[i] * bm[j] + am[j] * bm[i]);
+    if (std::fabs(n) > bound) return true;
+  }
+  return false;
+}
+
 // Fewer than 3 distinct points among the vertices (O(m)).
 bool fewer_than_three_distinct(const PolygonVertices& v) {
   size_t b = 1;
@@ -153,6 +196,7 @@ FaceCheck check_face(const PolygonVertices& v) {
         return {FaceProblem::Degenerate, "the face is degenerate, fewer than 3 distinct vertices: " + which};
       return {FaceProblem::RepeatedVertex, which};
     }
+  if (m == 3 && surely_a_triangle(v)) return {};
   if (all_integral(v)) return face_defect<Int>(m, FaceCoordinates<Int>{v});
   return face_defect<Rat>(m, FaceCoordinates<Rat>{v});
 }

@@ -54,6 +54,29 @@ bool small_integer(std::string_view s, long& out) {
   return true;
 }
 
+// "p/q" with p "[+-]digits" and q "digits", each at most 18 digits, q != 0:
+// reduced in longs (a certificate's scene.off writes every coordinate so),
+// the same canonical value as Rat(p, q).canonicalize(). Anything else, a
+// zero denominator included, is left to the general path and its errors.
+bool small_fraction(std::string_view s, Rat& out) {
+  const size_t slash = s.find('/');
+  if (slash == std::string_view::npos) return false;
+  const std::string_view den = s.substr(slash + 1);
+  long p = 0, q = 0;
+  if (den.empty() || den[0] < '0' || den[0] > '9') return false;  // no sign on q
+  if (!small_integer(s.substr(0, slash), p) || !small_integer(den, q) || q == 0) return false;
+  long a = p < 0 ? -p : p, b = q;  // |p| < 10^18: no overflow
+  while (b != 0) {
+    const long t = a % b;
+    a = b;
+    b = t;
+  }
+  // a = gcd(|p|, q) >= 1 (q != 0).
+  mpz_set_si(mpq_numref(out.get_mpq_t()), p / a);
+  mpz_set_si(mpq_denref(out.get_mpq_t()), q / a);
+  return true;
+}
+
 }  // namespace
 
 ParsedRational parse_rational(std::string_view text) {
@@ -64,6 +87,10 @@ ParsedRational parse_rational(std::string_view text) {
   }
   if (long v = 0; small_integer(text, v)) {  // the common case of a scene file
     r.value = v;
+    r.ok = true;
+    return r;
+  }
+  if (small_fraction(text, r.value)) {
     r.ok = true;
     return r;
   }

@@ -147,15 +147,25 @@ void check_length(const std::string& name, int line, std::string_view token, con
                                      std::to_string(kMaxNumberChars));
 }
 
+// The length check builds its message only for a token past the limit
+// (every coordinate and index of a file passes here).
 Rat coordinate(const std::string& name, int line, std::string_view token, const char* axis) {
-  check_length(name, line, token, std::string(axis) + " coordinate");
+  if (token.size() > kMaxNumberChars) check_length(name, line, token, std::string(axis) + " coordinate");
   auto r = parse_rational(token);
   if (!r.ok) throw InputError(name, line, std::string(axis) + " coordinate: " + r.error);
   return std::move(r.value);
 }
 
 long count(const std::string& name, int line, std::string_view token, const char* what) {
-  check_length(name, line, token, what);
+  if (token.size() > kMaxNumberChars) check_length(name, line, token, what);
+  // 1 to 18 plain digits (a face's indices): the value parse_rational would
+  // give, without making a rational; anything else takes the general path.
+  if (!token.empty() && token.size() <= 18) {
+    long v = 0;
+    size_t i = 0;
+    for (; i < token.size() && token[i] >= '0' && token[i] <= '9'; ++i) v = v * 10 + (token[i] - '0');
+    if (i == token.size()) return v;
+  }
   auto r = parse_rational(token);
   if (!r.ok || r.value.get_den() != 1 || r.value < 0 || !r.value.get_num().fits_slong_p())
     throw InputError(name, line, std::string(what) + " '" + std::string(token) +
