@@ -268,6 +268,10 @@ QueryResult run_query(const Scene& scene, const Source& source, const std::vecto
     }
     const VisibleCertificateFiles files = visible_certificate_files(scene, source, target, a);
     c.certificate_bytes = static_cast<long>(files.certificate.size());
+    // PSP_BENCH_KEEP_CERTS=DIR keeps each certificate directory (DIR/q<pid>),
+    // to time `psp check --visible` on the benchmark's own queries.
+    if (const char* keep = std::getenv("PSP_BENCH_KEEP_CERTS"))
+      write_visible_certificate(std::string(keep) + "/q" + std::to_string(getpid()), files);
     const Stopwatch tk;
     const Scene read = parse_off(files.scene, "scene.off");
     c.check_read_seconds = tk.seconds();
