@@ -13,6 +13,7 @@
 #include "checker/linalg.hpp"
 #include "checker/sign_filter.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
@@ -71,6 +72,7 @@ class Rays {
       double n = 0;
       for (const double x : approx_.back().v) n += std::fabs(x);
       norm_.push_back(n);
+      order_.push_back(order_.size());
     }
   }
 
@@ -203,12 +205,6 @@ class Rays {
     if (L > exact_level_) exact_level_ = L;
   }
 
-  bool is_chosen(int row) const {
-    for (int l = 1; l <= 5; ++l)
-      if (chosen_[l] == row) return true;
-    return false;
-  }
-
   // The kernel of the five chosen rows: v_j = (-1)^j minor[5][all but j].
   Vec6<Int> kernel() {
     exact_to(5);
@@ -225,15 +221,23 @@ class Rays {
   // conflict rejects it; signs from the filter where it decides them.
   void visit() {
     const double* v = kernel_;
+    const bool filtered = approx_ok_[5];
     bool have_exact = false;
     Vec6<Int> exact;
     int s = 0;
-    for (size_t row = 0; row < a_.size(); ++row) {
+    // Rows in any order give the same outcome (a ray: no two opposite
+    // signs; its orientation: the sign they share). The row that last
+    // refuted a candidate goes first: it often refutes the next one too.
+    for (size_t at = 0; at < order_.size(); ++at) {
+      const size_t row = order_[at];
       // The five chosen rows: c . v is a determinant with a repeated row, 0.
-      if (is_chosen(static_cast<int>(row))) continue;
+      if (row == static_cast<size_t>(chosen_[5]) || row == static_cast<size_t>(chosen_[4]) ||
+          row == static_cast<size_t>(chosen_[3]) || row == static_cast<size_t>(chosen_[2]) ||
+          row == static_cast<size_t>(chosen_[1]))
+        continue;
       const Approx6& c = approx_[row];
       int t = 2;
-      if (c.ok && approx_ok_[5]) {
+      if (filtered && c.ok) {
         double sum = 0;
         for (int q = 0; q < 6; ++q) sum += c.v[q] * v[q];
         t = SignFilter::sign(sum, norm_[row] * scale_[5]);
@@ -243,8 +247,13 @@ class Rays {
         t = sign_of_product(a_[row], exact);
       }
       if (t == 0) continue;
-      if (s == 0) s = t;
-      else if (t != s) return;  // not a ray of the cone
+      if (s == 0) {
+        s = t;
+      } else if (t != s) {  // not a ray of the cone
+        std::rotate(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(at),
+                    order_.begin() + static_cast<std::ptrdiff_t>(at) + 1);
+        return;
+      }
     }
     Vec6<Int> ray = have_exact ? std::move(exact) : kernel();
     if (s < 0)
@@ -257,7 +266,8 @@ class Rays {
   WorkBudget& budget_;
   std::vector<Approx6> approx_;
   int chosen_[6] = {0, 0, 0, 0, 0, 0};  // chosen_[L]: the row of level L
-  std::vector<double> norm_;  // each row's 1-norm, in doubles
+  std::vector<double> norm_;   // each row's 1-norm, in doubles
+  std::vector<size_t> order_;  // the order visit() tests the rows in
   double value_[6][64] = {}, scale_[6] = {};
   double k_[6][6] = {}, kernel_[6] = {};  // level 5: v = K r, and the candidate v
   bool k_valid_ = false;                  // K is for the four rows chosen now  // scale_[L]: the chosen rows' norms' product
