@@ -4,6 +4,8 @@
 // here as the reference -- on fractions, malformed numbers, signs, zero
 // denominators, huge exponents and integers past a long.
 #include "exact/core/numbers.hpp"
+#include "exact/core/scene.hpp"
+#include "exact/core/text_input.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -137,5 +139,41 @@ TEST_CASE("parse_rational: random strings of number characters", "[numbers][pars
     for (int k = 0; k < np; ++k) p += static_cast<char>('0' + rng() % 10);
     for (int k = 0; k < nq; ++k) q += static_cast<char>('0' + (rng() % 4 == 0 ? 0 : rng() % 10));
     same(p + "/" + q);
+  }
+}
+
+TEST_CASE("text::count: plain digits read directly, the rest as before", "[numbers][parse]") {
+  // What count() accepted before its fast path: parse_rational's value when
+  // it is a non-negative integer that fits a long, else the error.
+  auto reference = [](const std::string& s) -> std::pair<bool, long> {
+    const ParsedRational r = parse_rational(s);
+    if (!r.ok || r.value.get_den() != 1 || r.value < 0 || !r.value.get_num().fits_slong_p()) return {false, 0};
+    return {true, r.value.get_num().get_si()};
+  };
+  std::mt19937 rng(4);
+  std::vector<std::string> cases = {"0", "7", "007", "-0", "+0", "+5", "-5", "5/1", "10/2", "1e2", "3.0", "1.5", "",
+                                    "123456789012345678", "999999999999999999", "1234567890123456789",
+                                    "9223372036854775807", "9223372036854775808", "x", "1 ", "0x1"};
+  const std::string alphabet = "0123456789+-/.e";
+  for (int i = 0; i < 5000; ++i) {
+    std::string s;
+    const int n = 1 + static_cast<int>(rng() % 22);
+    for (int k = 0; k < n; ++k) s += alphabet[rng() % (i % 2 ? 10 : alphabet.size())];
+    cases.push_back(s);
+  }
+  for (const std::string& s : cases) {
+    CAPTURE(s);
+    const auto want = reference(s);
+    bool ok = true;
+    long got = 0;
+    try {
+      got = text::count("f", 1, s, "face vertex count");
+    } catch (const InputError& e) {
+      ok = false;
+      CHECK(std::string(e.what()).find("face vertex count '" + s + "' is not a non-negative integer") !=
+            std::string::npos);
+    }
+    CHECK(ok == want.first);
+    if (ok) CHECK(got == want.second);
   }
 }
