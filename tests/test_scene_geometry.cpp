@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <memory>
 #include <random>
 
 using namespace psp;
@@ -94,5 +96,44 @@ TEST_CASE("scene geometry: boxes hold their polygons, planes and edges are the p
     std::vector<int> near;
     g.boxes().overlapping(b, near);
     CHECK(std::find(near.begin(), near.end(), k) != near.end());
+  }
+}
+
+TEST_CASE("scene geometry: a mesh's polygons read its shared table's intervals", "[query][geometry]") {
+  // Polygons of two shared tables and polygons with their own points, mixed:
+  // each polygon's view gives its own vertices' intervals, in its order.
+  std::mt19937 rng(5);
+  Scene scene;
+  auto a = std::make_shared<PolygonVertices::Table>(), b = std::make_shared<PolygonVertices::Table>();
+  for (int k = 0; k < 60; ++k) {
+    const Polygon p = lattice_polygon(rng, Rat(1, 3));
+    if (k % 3 == 2) {
+      scene.polygons.push_back(p);
+      continue;
+    }
+    auto& t = k % 3 == 0 ? a : b;
+    std::vector<std::uint32_t> index;
+    for (const Point3& v : p.vertices) {
+      index.push_back(static_cast<std::uint32_t>(t->size()));
+      t->push_back(v);
+    }
+    std::reverse(index.begin(), index.end());  // reversed indices, reversed points: the same polygon
+    std::reverse(t->end() - static_cast<long>(index.size()), t->end());
+    Polygon q;
+    q.vertices = PolygonVertices(t, index);
+    REQUIRE(q.vertices == p.vertices);
+    scene.polygons.push_back(q);
+  }
+  const SceneGeometry g(scene);
+  const RoundToNearestScope nearest;
+  for (int k = 0; k < 60; ++k) {
+    const Polygon& poly = scene.polygons[static_cast<size_t>(k)];
+    const VertexIntervals& iv = g.vertices(k);
+    REQUIRE(iv.size() == poly.vertices.size());
+    size_t i = 0;
+    for (const Interval3& x : iv) {
+      const Interval3 want = to_intervals(poly.vertices[i++]);
+      for (size_t c = 0; c < 3; ++c) CHECK((x[c].lo == want[c].lo && x[c].hi == want[c].hi));
+    }
   }
 }

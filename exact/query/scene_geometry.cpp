@@ -45,36 +45,44 @@ SceneGeometry::SceneGeometry(const Scene& scene)
       edges_(scene.polygons.size()) {
   const RoundToNearestScope nearest;
   const size_t n = scene.polygons.size();
-  vertices_.resize(n);
-  normal_.resize(n);
-  box_.resize(n);
-  // A mesh's polygons share a vertex table: each entry is converted once.
-  struct TableIntervals {
-    std::vector<Interval3> iv;
-    std::vector<char> made;
-  };
-  std::unordered_map<const PolygonVertices::Table*, TableIntervals> tables;
+  // A mesh's polygons share a vertex table: each entry is converted once,
+  // and the polygon's view reads it through the polygon's own indices (no
+  // list per polygon). The other polygons' points go in one array, sized
+  // first so that the views into it stay put.
+  std::unordered_map<const PolygonVertices::Table*, size_t> tables;  // into tables_
+  size_t owned = 0;
+  for (const Polygon& polygon : scene.polygons) {
+    const PolygonVertices::Table* t = polygon.vertices.table();
+    if (!t) {
+      owned += polygon.vertices.size();
+    } else if (tables.emplace(t, tables_.size()).second) {
+      tables_.emplace_back();
+      tables_.back().reserve(t->size());
+      for (const Point3& p : *t) tables_.back().push_back(to_intervals(p));
+    }
+  }
+  owned_.reserve(owned);
+  vertices_.reserve(n);
+  normal_.reserve(n);
+  std::vector<Box> boxes;
+  boxes.reserve(n);
   for (size_t k = 0; k < n; ++k) {
     const auto& v = scene.polygons[k].vertices;
-    auto& iv = vertices_[k];
-    iv.reserve(v.size());
     if (const PolygonVertices::Table* t = v.table()) {
-      TableIntervals& ti = tables[t];
-      if (ti.made.empty()) ti.iv.resize(t->size()), ti.made.assign(t->size(), 0);
-      for (const std::uint32_t i : v.indices()) {
-        if (!ti.made[i]) ti.iv[i] = to_intervals((*t)[i]), ti.made[i] = 1;
-        iv.push_back(ti.iv[i]);
-      }
+      vertices_.emplace_back(tables_[tables.at(t)].data(), v.indices().data(), v.size());
     } else {
-      for (const Point3& p : v) iv.push_back(to_intervals(p));
+      const size_t first = owned_.size();
+      for (const Point3& p : v) owned_.push_back(to_intervals(p));
+      vertices_.emplace_back(owned_.data() + first, nullptr, v.size());
     }
+    const VertexIntervals& iv = vertices_.back();
     Box b{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
-    for (const Interval3& x : iv)
-      for (size_t a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], x[a].lo), b.hi[a] = std::max(b.hi[a], x[a].hi);
+    for (size_t i = 0; i < iv.size(); ++i)
+      for (size_t a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], iv[i][a].lo), b.hi[a] = std::max(b.hi[a], iv[i][a].hi);
     // A NaN bound (a coordinate beyond double's range) makes the box the whole space.
     for (size_t a = 0; a < 3; ++a)
       if (!(b.lo[a] <= b.hi[a])) b.lo[a] = -kInf, b.hi[a] = kInf;
-    box_[k] = b;
+    boxes.push_back(b);
     // Newell's normal, as polygon_normal.hpp computes it, in intervals.
     Interval3 nn{Interval{0, 0}, Interval{0, 0}, Interval{0, 0}};
     for (size_t i = 0; i < iv.size(); ++i) {
@@ -84,9 +92,9 @@ SceneGeometry::SceneGeometry(const Scene& scene)
       nn[1] += (a[2] - c[2]) * (a[0] + c[0]);
       nn[2] += (a[0] - c[0]) * (a[1] + c[1]);
     }
-    normal_[k] = nn;
+    normal_.push_back(nn);
   }
-  boxes_ = BoxTree(box_);
+  boxes_ = BoxTree(std::move(boxes));
 }
 
 SceneGeometry::~SceneGeometry() = default;

@@ -15,6 +15,7 @@
 #include "exact/core/vec3.hpp"
 #include "exact/polyhedra/cone.hpp"
 #include "exact/query/shaft.hpp"
+#include "exact/query/vertex_intervals.hpp"
 
 #include <array>
 #include <memory>
@@ -22,8 +23,6 @@
 #include <vector>
 
 namespace psp {
-
-using Interval3 = std::array<Interval, 3>;
 
 // Intervals enclosing a point's coordinates (round-to-nearest is the caller's).
 Interval3 to_intervals(const Point3& p);
@@ -52,9 +51,10 @@ class SceneGeometry {
   SceneGeometry& operator=(const SceneGeometry&) = delete;
 
   const Scene& scene() const { return scene_; }
-  std::size_t size() const { return box_.size(); }
-  const Box& box(int k) const { return box_[static_cast<size_t>(k)]; }
-  const std::vector<Interval3>& vertices(int k) const { return vertices_[static_cast<size_t>(k)]; }
+  std::size_t size() const { return vertices_.size(); }
+  const Box& box(int k) const { return boxes_.box(k); }
+  // Polygon k's vertices in intervals (a view into this geometry).
+  const VertexIntervals& vertices(int k) const { return vertices_[static_cast<size_t>(k)]; }
   const BoxTree& boxes() const { return boxes_; }  // every polygon, whole; indices are polygons
 
   // Made on first use; safe to call from several threads.
@@ -72,10 +72,11 @@ class SceneGeometry {
 
  private:
   const Scene& scene_;
-  std::vector<std::vector<Interval3>> vertices_;
-  std::vector<Interval3> normal_;  // Newell's, in intervals
-  std::vector<Box> box_;
-  BoxTree boxes_;
+  std::vector<std::vector<Interval3>> tables_;  // per shared vertex table: every entry's intervals
+  std::vector<Interval3> owned_;                // the polygons with their own points, one after another
+  std::vector<VertexIntervals> vertices_;       // per polygon, into tables_ or owned_
+  std::vector<Interval3> normal_;               // Newell's, in intervals
+  BoxTree boxes_;                               // holds the polygons' boxes
   mutable std::unique_ptr<std::once_flag[]> plane_once_, edges_once_;
   mutable std::vector<std::unique_ptr<const ExactPlane>> plane_;  // null until made: no rational is made for the rest
   mutable std::vector<std::vector<Hyperplane<Int>>> edges_;

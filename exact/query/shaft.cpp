@@ -58,10 +58,18 @@ bool overlap(const Box& a, const Box& b) {
 
 BoxTree::BoxTree(std::vector<Box> boxes) : boxes_(std::move(boxes)), order_(boxes_.size()) {
   std::iota(order_.begin(), order_.end(), 0);
-  if (!boxes_.empty()) build(0, static_cast<int>(boxes_.size()));
+  if (boxes_.empty()) return;
+  // The split keys, lo + hi per axis, made once (the same doubles the
+  // comparisons always saw, so the same tree), and every node in one go.
+  const size_t n = boxes_.size();
+  std::vector<double> centres(3 * n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t a = 0; a < 3; ++a) centres[a * n + i] = boxes_[i].lo[a] + boxes_[i].hi[a];
+  nodes_.reserve(2 * (n / 2 + 1));
+  build(0, static_cast<int>(n), centres);
 }
 
-int BoxTree::build(int first, int count) {
+int BoxTree::build(int first, int count, const std::vector<double>& centres) {
   const int id = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Box b = boxes_[static_cast<size_t>(order_[static_cast<size_t>(first)])];
@@ -75,15 +83,12 @@ int BoxTree::build(int first, int count) {
   int axis = 0;
   for (int k = 1; k < 3; ++k)
     if (b.hi[k] - b.lo[k] > b.hi[axis] - b.lo[axis]) axis = k;
-  const auto centre = [&](int i) {
-    const Box& x = boxes_[static_cast<size_t>(i)];
-    return x.lo[static_cast<size_t>(axis)] + x.hi[static_cast<size_t>(axis)];
-  };
+  const double* centre = centres.data() + static_cast<size_t>(axis) * boxes_.size();
   const int half = count / 2;
   std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
-                   [&](int a, int c) { return centre(a) < centre(c); });
-  const int left = build(first, half);
-  const int right = build(first + half, count - half);
+                   [&](int a, int c) { return centre[a] < centre[c]; });
+  const int left = build(first, half, centres);
+  const int right = build(first + half, count - half, centres);
   nodes_[static_cast<size_t>(id)].left = left;
   nodes_[static_cast<size_t>(id)].right = right;
   return id;
@@ -213,13 +218,13 @@ bool Shaft::box_beyond(const Box& b) const {
 
 bool Shaft::misses(const Polygon& polygon) const {
   const RoundToNearestScope nearest;
-  std::vector<std::array<Interval, 3>> iv;
+  std::vector<Interval3> iv;
   iv.reserve(polygon.vertices.size());
   for (const Point3& p : polygon.vertices) iv.push_back({to_interval(p.x), to_interval(p.y), to_interval(p.z)});
   return misses(polygon, iv);
 }
 
-bool Shaft::misses(const Polygon& polygon, const std::vector<std::array<Interval, 3>>& iv) const {
+bool Shaft::misses(const Polygon& polygon, const VertexIntervals& iv) const {
   const auto& v = polygon.vertices;
   auto all = [&](auto&& pred) { return std::all_of(v.begin(), v.end(), pred); };
   // Strictly outside the hull's exact box (measured: first is fastest, as

@@ -10,6 +10,7 @@
 #include "exact/core/interval.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/core/source.hpp"
+#include "exact/query/vertex_intervals.hpp"
 
 #include <array>
 #include <functional>
@@ -36,6 +37,7 @@ class BoxTree {
   // true: skip must hold only of boxes none of whose points is wanted.
   void overlapping(const Box& query, std::vector<int>& out, const std::function<bool(const Box&)>& skip) const;
   std::size_t size() const { return boxes_.size(); }
+  const Box& box(int i) const { return boxes_[static_cast<std::size_t>(i)]; }
 
  private:
   struct Node {
@@ -43,7 +45,7 @@ class BoxTree {
     int left = -1, right = -1;  // children, or -1 for a leaf
     int first = 0, count = 0;   // a leaf's run of order_
   };
-  int build(int first, int count);
+  int build(int first, int count, const std::vector<double>& centres);
   std::vector<Box> boxes_;
   std::vector<int> order_;
   std::vector<Node> nodes_;
@@ -60,7 +62,7 @@ class Shaft {
   // the hull's supporting planes. Exact.
   bool misses(const Polygon& polygon) const;
   // The same, with the polygon's vertices in intervals (SceneGeometry's).
-  bool misses(const Polygon& polygon, const std::vector<std::array<Interval, 3>>& vertices) const;
+  bool misses(const Polygon& polygon, const VertexIntervals& vertices) const;
   std::size_t planes() const { return planes_.size(); }
   // True when every point of the box is strictly beyond one of the hull's
   // supporting planes, shown in interval arithmetic (conservative: false

@@ -361,8 +361,9 @@ const Polygon& VisibilityQuery::beyond(int k) const {
   return beyond_[static_cast<size_t>(k)] == 2 ? clipped(k).part : scene_.polygons[static_cast<size_t>(k)];
 }
 
-const std::vector<Interval3>& VisibilityQuery::beyond_vertices(int k) const {
-  return beyond_[static_cast<size_t>(k)] == 2 ? clipped(k).vertices : geometry_->vertices(k);
+VertexIntervals VisibilityQuery::beyond_vertices(int k) const {
+  if (beyond_[static_cast<size_t>(k)] == 2) return clipped(k).vertices;
+  return geometry_->vertices(k);
 }
 
 bool VisibilityQuery::in_face_plane(int face, int k) const {

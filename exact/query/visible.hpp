@@ -150,7 +150,7 @@ class VisibilityQuery {
   long beyond_count_ = 0;                     // polygons with a part beyond
   std::vector<bool> in_plane_;  // polygons in the source's plane (never occluders)
   const Polygon& beyond(int k) const;                     // the part beyond (beyond_[k] != 0)
-  const std::vector<Interval3>& beyond_vertices(int k) const;
+  VertexIntervals beyond_vertices(int k) const;
   // Does polygon k's part beyond the source lie in face `face`'s plane? (Exact, filtered.)
   bool in_face_plane(int face, int k) const;
   std::vector<bool> back_face_;  // back faces of closed meshes (options_.back_faces)
