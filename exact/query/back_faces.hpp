@@ -23,7 +23,9 @@ struct BackFaceStats {
 };
 
 // The scene's closed, consistently oriented components of non-zero volume,
-// whatever the source.
+// whatever the source. Vertices are one when their exact coordinates are
+// equal, whatever table or index holds them (vertex_ids.hpp's identity: a
+// mesh written face by face is closed all the same).
 struct ClosedMeshes {
   struct Component {
     int sign;       // of the signed volume: +1 when the faces' normals point outward

@@ -3,8 +3,14 @@
 // intervals and its outward box, made once; its exact plane and its edges'
 // hyperplanes, made on first use (most polygons are never an occluder nor
 // near a witness); a box hierarchy over every polygon; the closed,
-// oriented meshes (back_faces.hpp). A PVS makes it once for all its
-// sources (a view cell's six faces), `psp visible` once per run.
+// oriented meshes (back_faces.hpp), made on first use. A PVS makes it once
+// for all its sources (a view cell's six faces), `psp visible` once per run.
+//
+// Building it is mostly touching memory (each new page costs; on the
+// 10,000-box city that was most of it), so it keeps few arrays: a mesh's
+// shared vertex table is converted to intervals once, entry by entry, and
+// a polygon's vertices are a view through the polygon's own indices into
+// it (no list per polygon); the other polygons' points go in one array.
 //
 // Intervals only ever filter: every sign they cannot decide is computed
 // exactly (proofs-notes/interval-filter.md).
