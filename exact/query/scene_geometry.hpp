@@ -3,8 +3,14 @@
 // intervals and its outward box, made once; its exact plane and its edges'
 // hyperplanes, made on first use (most polygons are never an occluder nor
 // near a witness); a box hierarchy over every polygon; the closed,
-// oriented meshes (back_faces.hpp). A PVS makes it once for all its
-// sources (a view cell's six faces), `psp visible` once per run.
+// oriented meshes (back_faces.hpp), made on first use. A PVS makes it once
+// for all its sources (a view cell's six faces), `psp visible` once per run.
+//
+// Building it is mostly touching memory (each new page costs; on the
+// 10,000-box city that was most of it), so it keeps few arrays: a mesh's
+// shared vertex table is converted to intervals once, entry by entry, and
+// a polygon's vertices are a view through the polygon's own indices into
+// it (no list per polygon); the other polygons' points go in one array.
 //
 // Intervals only ever filter: every sign they cannot decide is computed
 // exactly (proofs-notes/interval-filter.md).
@@ -15,6 +21,7 @@
 #include "exact/core/vec3.hpp"
 #include "exact/polyhedra/cone.hpp"
 #include "exact/query/shaft.hpp"
+#include "exact/query/vertex_intervals.hpp"
 
 #include <array>
 #include <memory>
@@ -22,8 +29,6 @@
 #include <vector>
 
 namespace psp {
-
-using Interval3 = std::array<Interval, 3>;
 
 // Intervals enclosing a point's coordinates (round-to-nearest is the caller's).
 Interval3 to_intervals(const Point3& p);
@@ -52,9 +57,10 @@ class SceneGeometry {
   SceneGeometry& operator=(const SceneGeometry&) = delete;
 
   const Scene& scene() const { return scene_; }
-  std::size_t size() const { return box_.size(); }
-  const Box& box(int k) const { return box_[static_cast<size_t>(k)]; }
-  const std::vector<Interval3>& vertices(int k) const { return vertices_[static_cast<size_t>(k)]; }
+  std::size_t size() const { return vertices_.size(); }
+  const Box& box(int k) const { return boxes_.box(k); }
+  // Polygon k's vertices in intervals (a view into this geometry).
+  const VertexIntervals& vertices(int k) const { return vertices_[static_cast<size_t>(k)]; }
   const BoxTree& boxes() const { return boxes_; }  // every polygon, whole; indices are polygons
 
   // Made on first use; safe to call from several threads.
@@ -72,10 +78,11 @@ class SceneGeometry {
 
  private:
   const Scene& scene_;
-  std::vector<std::vector<Interval3>> vertices_;
-  std::vector<Interval3> normal_;  // Newell's, in intervals
-  std::vector<Box> box_;
-  BoxTree boxes_;
+  std::vector<std::vector<Interval3>> tables_;  // per shared vertex table: every entry's intervals
+  std::vector<Interval3> owned_;                // the polygons with their own points, one after another
+  std::vector<VertexIntervals> vertices_;       // per polygon, into tables_ or owned_
+  std::vector<Interval3> normal_;               // Newell's, in intervals
+  BoxTree boxes_;                               // holds the polygons' boxes
   mutable std::unique_ptr<std::once_flag[]> plane_once_, edges_once_;
   mutable std::vector<std::unique_ptr<const ExactPlane>> plane_;  // null until made: no rational is made for the rest
   mutable std::vector<std::vector<Hyperplane<Int>>> edges_;

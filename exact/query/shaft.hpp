@@ -10,6 +10,7 @@
 #include "exact/core/interval.hpp"
 #include "exact/core/scene.hpp"
 #include "exact/core/source.hpp"
+#include "exact/query/vertex_intervals.hpp"
 
 #include <array>
 #include <cstdint>
@@ -45,6 +46,7 @@ class BoxTree {
   template <class State, class Keep>
   void overlapping(const Box& query, std::vector<int>& out, State root, Keep&& keep) const;
   std::size_t size() const { return boxes_.size(); }
+  const Box& box(int i) const { return boxes_[static_cast<std::size_t>(i)]; }
 
  private:
   struct Node {
@@ -52,7 +54,7 @@ class BoxTree {
     int left = -1, right = -1;  // children, or -1 for a leaf
     int first = 0, count = 0;   // a leaf's run of order_
   };
-  int build(int first, int count);
+  int build(int first, int count, const std::vector<double>& centres);
   std::vector<Box> boxes_;
   std::vector<int> order_;
   std::vector<Node> nodes_;
@@ -69,7 +71,7 @@ class Shaft {
   // the hull's supporting planes. Exact.
   bool misses(const Polygon& polygon) const;
   // The same, with the polygon's vertices in intervals (SceneGeometry's).
-  bool misses(const Polygon& polygon, const std::vector<std::array<Interval, 3>>& vertices) const;
+  bool misses(const Polygon& polygon, const VertexIntervals& vertices) const;
   std::size_t planes() const { return planes_.size(); }
   // True when every point of the box is strictly beyond one of the hull's
   // supporting planes, shown in interval arithmetic (conservative: false
