@@ -81,3 +81,24 @@ TEST_CASE("interval determinants enclose exact ones and small_det is right", "[e
     REQUIRE(encloses(small_det(mi.data(), k), Rat(d), 150L * k));
   }
 }
+
+TEST_CASE("interval: a rational is enclosed, and an integer a double holds is its point", "[interval]") {
+  const RoundToNearestScope nearest;
+  // Exact zero stays zero (no subnormal bounds), as do integers below 2^53.
+  const Int big = (Int(1) << 53) - 1;
+  for (const Int& x : std::vector<Int>{Int(0), Int(1), Int(-7), big, Int(-big), Int(Int(1) << 52)}) {
+    const Interval i = to_interval(Rat(x));
+    CHECK(i.lo == i.hi);
+    CHECK(Rat(i.lo) == Rat(x));
+  }
+  // Past 53 bits, and non-integers: a proper enclosure.
+  for (const Rat& x : std::vector<Rat>{Rat(Int((Int(1) << 53) + 1)), Rat(Int(-((Int(1) << 60) + 3))), Rat(1, 3), Rat(-5, 7),
+                                       Rat(Int(Int(1) << 1100))}) {
+    const Interval i = to_interval(x);
+    CHECK(i.lo < i.hi);
+    if (std::isfinite(i.lo)) CHECK(Rat(i.lo) < x);
+    if (std::isfinite(i.hi)) CHECK(x < Rat(i.hi));
+  }
+  CHECK(to_interval(Rat(0)).certain_sign() == FilterSign::Uncertain);
+  CHECK(to_interval(Rat(1)).certain_sign() == FilterSign::Positive);
+}
