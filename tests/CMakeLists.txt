@@ -18,6 +18,7 @@ add_executable(psp_tests
   test_certify.cpp
   test_arith.cpp
   test_wide_int.cpp
+  test_wide_primitive.cpp
   test_visibility.cpp
   test_checker_hostile.cpp
   test_theorems.cpp

@@ -8,6 +8,7 @@
 #include "exact/core/numbers.hpp"
 #include "exact/core/plucker.hpp"
 #include "exact/core/wide_int.hpp"
+#include "exact/core/wide_primitive.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -122,10 +123,7 @@ struct Arith<Int> {
           if (ok) ok = add_product(x[k], cv.w, wu[k], -1);
         }
         if (ok) {
-          WideInt<kCombLimbs> g;
-          gcd_of(g, x, 6);
-          if (!(g.size == 1 && g.d[0] == 1) && g.size != 0)
-            for (auto& c : x) divexact(c, g);
+          make_primitive_wide(x);  // one gcd, then Hensel divisions
           for (int k = 0; k < 6; ++k) x[k].get(out[k].get_mpz_t());
           return;
         }
