@@ -117,15 +117,18 @@ void make_primitive_wide(WideInt<L>* x) {
         const int m = shift_right_limbs(x[k].d, x[k].limbs(), shift);
         x[k].size = x[k].size < 0 ? -m : m;
       }
-  // The candidate: gcd of the two shortest nonzero coordinates.
+  // The candidate: gcd of the two shortest nonzero coordinates (in bits:
+  // the gcd's work grows with its operands' lengths).
   int a = -1, b = -1;
+  int bits[n];
   for (int k = 0; k < n; ++k) {
     const int m = x[k].limbs();
+    bits[k] = m == 0 ? 0 : 64 * m - __builtin_clzll(x[k].d[m - 1]);
     if (m == 0) continue;
-    if (a < 0 || m < x[a].limbs()) {
+    if (a < 0 || bits[k] < bits[a]) {
       b = a;
       a = k;
-    } else if (b < 0 || m < x[b].limbs()) {
+    } else if (b < 0 || bits[k] < bits[b]) {
       b = k;
     }
   }
