@@ -133,6 +133,7 @@ void make_primitive_wide(WideInt<L>* x) {
     }
   }
   Limb g[L], s[L], t[L];
+  g[0] = 0;  // written by mpn_gcd, which the compiler cannot see
   int ng;
   if (b < 0) {  // one nonzero coordinate, odd now: its magnitude is the content
     ng = x[a].limbs();
