@@ -10,6 +10,7 @@
 // the chosen rows' 1-norms, which bounds the sum of the absolute values of
 // every term of their minors (and, times a row's 1-norm, of the 6 x 6
 // expansion that is the candidate's dot product with that row).
+#include "checker/column_masks.hpp"
 #include "checker/linalg.hpp"
 #include "checker/sign_filter.hpp"
 
@@ -21,18 +22,6 @@
 namespace psp::check {
 
 namespace {
-
-// The column sets (bit masks of 6 columns) of each size.
-struct Masks {
-  std::vector<int> of_size[7];
-  Masks() {
-    for (int m = 0; m < 64; ++m) of_size[__builtin_popcount(static_cast<unsigned>(m))].push_back(m);
-  }
-};
-const Masks& masks() {
-  static const Masks m;
-  return m;
-}
 
 // For each mask of size L, the terms of its minor's expansion along the
 // newest row: column c, the level L-1 mask without it, and the sign.
@@ -49,7 +38,7 @@ const Expansion& expansion(int L) {
   static const auto table = [] {
     std::array<Expansion, 7> t{};
     for (int l = 1; l <= 6; ++l)
-      for (const int mask : masks().of_size[l]) {
+      for (const int mask : column_masks().of_size[l]) {
         Expansion& e = t[static_cast<size_t>(l)];
         int j = 0;
         for (int c = 0; c < 6; ++c) {
@@ -140,7 +129,7 @@ class Rays {
       if (decided) return true;
     }
     exact_to(L);
-    for (const int mask : masks().of_size[L])
+    for (const int mask : column_masks().of_size[L])
       if (minor_[L][mask] != 0) return true;
     return false;
   }
@@ -174,7 +163,7 @@ class Rays {
     }
     if (decided) return true;
     exact_to(5);
-    for (const int mask : masks().of_size[5])
+    for (const int mask : column_masks().of_size[5])
       if (minor_[5][mask] != 0) return true;
     return false;
   }
@@ -183,7 +172,7 @@ class Rays {
   void exact_to(int L) {
     for (int l = exact_level_ + 1; l <= L; ++l) {
       const Vec6<Int>& r = a_[static_cast<size_t>(chosen_[l])];
-      for (const int mask : masks().of_size[l]) {
+      for (const int mask : column_masks().of_size[l]) {
         Int& out = minor_[l][mask];
         if (l == 1) {
           out = r[__builtin_ctz(static_cast<unsigned>(mask))];

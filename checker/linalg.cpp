@@ -1,5 +1,7 @@
 #include "checker/linalg.hpp"
 
+#include "checker/column_masks.hpp"
+
 #include <set>
 
 namespace psp::check {
@@ -44,23 +46,6 @@ int rank(const std::vector<Vec6<Int>>& rows) {
   return r;
 }
 
-namespace {
-
-// The column sets (bit masks of 6 columns) of each size, and for a set and
-// one of its columns the sign of that column's cofactor along the last row.
-struct Masks {
-  std::vector<int> of_size[7];
-  Masks() {
-    for (int m = 0; m < 64; ++m) of_size[__builtin_popcount(static_cast<unsigned>(m))].push_back(m);
-  }
-};
-const Masks& masks() {
-  static const Masks m;
-  return m;
-}
-
-}  // namespace
-
 void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
                              const std::function<void(const Vec6<Int>&)>& visit, WorkBudget& budget) {
   // minor[L][mask]: the L x L minor of the first L chosen rows on the columns
@@ -74,7 +59,7 @@ void for_each_kernel_of_five(const std::vector<Vec6<Int>>& rows,
       const int L = level + 1;
       budget.charge(1);
       bool nonzero = false;
-      for (int mask : masks().of_size[L]) {
+      for (int mask : column_masks().of_size[L]) {
         Int& out = minor[L][mask];
         if (L == 1) {
           out = r[__builtin_ctz(static_cast<unsigned>(mask))];
