@@ -133,6 +133,13 @@ inline Int to_int(Int128 x) {
   return negative ? Int(-r) : r;
 }
 
+// (n, 0, 0, 0): a plane's normal as the hyperplane vector the trees and
+// certificates use, in GMP integers.
+template <class T>
+Vec6<Int> plane_normal(const IVec3<T>& n) {
+  return {to_int(n.x), to_int(n.y), to_int(n.z), Int(0), Int(0), Int(0)};
+}
+
 inline int sign_of_value(const Int& x) { return sgn(x); }
 inline int sign_of_value(Int128 x) { return (x > 0) - (x < 0); }
 

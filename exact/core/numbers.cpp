@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cctype>
+#include <numeric>
 #include <cstdlib>
 
 namespace psp {
@@ -65,13 +66,7 @@ bool small_fraction(std::string_view s, Rat& out) {
   long p = 0, q = 0;
   if (den.empty() || den[0] < '0' || den[0] > '9') return false;  // no sign on q
   if (!small_integer(s.substr(0, slash), p) || !small_integer(den, q) || q == 0) return false;
-  long a = p < 0 ? -p : p, b = q;  // |p| < 10^18: no overflow
-  while (b != 0) {
-    const long t = a % b;
-    a = b;
-    b = t;
-  }
-  // a = gcd(|p|, q) >= 1 (q != 0).
+  const long a = std::gcd(p, q);  // >= 1 as q != 0; |p| < 10^18: no overflow
   mpz_set_si(mpq_numref(out.get_mpq_t()), p / a);
   mpz_set_si(mpq_denref(out.get_mpq_t()), q / a);
   return true;

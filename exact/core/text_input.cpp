@@ -140,24 +140,25 @@ bool Tokens::next() {
   return false;
 }
 
-void check_length(const std::string& name, int line, std::string_view token, const std::string& what) {
+// The message is built only for a token past the limit (every coordinate
+// and index of a file passes here).
+void check_length(const std::string& name, int line, std::string_view token, std::string_view what,
+                  std::string_view suffix) {
   if (token.size() > kMaxNumberChars)
-    throw InputError(name, line, what + ": the number has " + std::to_string(token.size()) +
-                                     " characters, more than the limit of " +
+    throw InputError(name, line, std::string(what) + std::string(suffix) + ": the number has " +
+                                     std::to_string(token.size()) + " characters, more than the limit of " +
                                      std::to_string(kMaxNumberChars));
 }
 
-// The length check builds its message only for a token past the limit
-// (every coordinate and index of a file passes here).
 Rat coordinate(const std::string& name, int line, std::string_view token, const char* axis) {
-  if (token.size() > kMaxNumberChars) check_length(name, line, token, std::string(axis) + " coordinate");
+  check_length(name, line, token, axis, " coordinate");
   auto r = parse_rational(token);
   if (!r.ok) throw InputError(name, line, std::string(axis) + " coordinate: " + r.error);
   return std::move(r.value);
 }
 
 long count(const std::string& name, int line, std::string_view token, const char* what) {
-  if (token.size() > kMaxNumberChars) check_length(name, line, token, what);
+  check_length(name, line, token, what);
   // 1 to 18 plain digits (a face's indices): the value parse_rational would
   // give, without making a rational; anything else takes the general path.
   if (!token.empty() && token.size() <= 18) {

@@ -81,7 +81,8 @@ void window_comment(const std::string& name, int line, std::string_view comment,
                     std::optional<std::string>& hint);
 
 // Exact numbers of a line, with the number length limit.
-void check_length(const std::string& name, int line, std::string_view token, const std::string& what);
+void check_length(const std::string& name, int line, std::string_view token, std::string_view what,
+                  std::string_view suffix = {});
 Rat coordinate(const std::string& name, int line, std::string_view token, const char* axis);
 long count(const std::string& name, int line, std::string_view token, const char* what);
 

@@ -65,7 +65,7 @@ std::optional<Vec3> supporting_normal(const std::vector<IVec3<T>>& p, size_t a, 
   for (const auto& [hn, hc] : kept)
     if (is_zero(cross(hn, m)) && dot(hn, m) > 0 && dot(hn, p[a]) == hc) return std::nullopt;
   kept.emplace_back(m, dot(m, p[a]));
-  Vec6<Int> r{to_int(m.x), to_int(m.y), to_int(m.z), Int(0), Int(0), Int(0)};
+  Vec6<Int> r = plane_normal(m);
   // A large scale (a mesh's doubles) would make large normals: the
   // primitive one is the same plane, and its intervals stay finite.
   if constexpr (std::is_same_v<T, Int>) make_primitive(r);

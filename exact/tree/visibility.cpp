@@ -21,10 +21,6 @@ Vec3 normal_of(const Polygon& p) {
   return {n.x, n.y, n.z};
 }
 
-}  // namespace
-
-namespace {
-
 // The separating axis of p = v[0..np-1] and q = v[np..np+nq-1], signed so
 // that p lies below q along it, or nothing. Homogeneous in the points, so
 // it is the same direction at any positive scale (integer_points.hpp).
@@ -62,7 +58,7 @@ std::optional<IVec3<T>> separating_axis(const std::vector<IVec3<T>>& v, std::siz
 template <class T>
 std::optional<SeparatingPlane> primitive_plane(const std::optional<IVec3<T>>& axis) {
   if (!axis) return std::nullopt;
-  Vec6<Int> n{to_int(axis->x), to_int(axis->y), to_int(axis->z), Int(0), Int(0), Int(0)};
+  Vec6<Int> n = plane_normal(*axis);
   make_primitive(n);
   return SeparatingPlane{std::move(n)};
 }
